@@ -1,0 +1,97 @@
+// `csbench check CASE`: validates a deck (strictly, solver sections included)
+// and prints what it describes; runs nothing.
+#include "commands.hpp"
+
+#include "cs/deck/case_deck.hpp"
+#include "cs/mat/hugoniot.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#if CS_HAVE_SPH
+#include "cs/sph/sph_options.hpp"
+#endif
+#if CS_HAVE_FEM
+#include "cs/fem/fem_options.hpp"
+#endif
+
+namespace cs::bench {
+namespace {
+
+void print_material(const char* role, const mat::MaterialParams& m, double T0) {
+  std::printf("  %-9s %s at %.0f K (Tm %.0f K)\n", role, m.name.c_str(), T0, m.T_melt);
+  std::printf("            rho0 %.0f kg/m^3, G %.1f GPa, K %.1f GPa, E %.1f GPa, nu %.3f, "
+              "c_L %.0f m/s\n",
+              m.rho0, m.shear_modulus * 1e-9, m.bulk_modulus() * 1e-9, m.youngs_modulus() * 1e-9,
+              m.poisson_ratio(), m.longitudinal_wave_speed());
+  std::printf("            JC A %.1f MPa, B %.1f MPa, n %.3f, C %.4f, m %.3f; damage d1..d5 "
+              "%.3g %.3g %.3g %.3g %.3g\n",
+              m.jc.A * 1e-6, m.jc.B * 1e-6, m.jc.n, m.jc.C, m.jc.m, m.damage.d1, m.damage.d2,
+              m.damage.d3, m.damage.d4, m.damage.d5);
+  std::printf("            source: %s\n", m.source.c_str());
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("check", "Validate a case deck and print what it describes");
+  cmd->add_option("CASE", *file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->callback([file] {
+    const deck::Case c = deck::load_case(*file);
+#if CS_HAVE_SPH
+    (void)sph::parse_sph_options(c);
+#endif
+#if CS_HAVE_FEM
+    (void)fem::parse_fem_options(c);
+#endif
+    const auto& p = c.particle;
+    const auto& s = c.substrate;
+    const mat::MaterialParams mp = deck::particle_material(c);
+    const mat::MaterialParams ms = deck::substrate_material(c);
+    std::printf("%s: valid deck (sha256 %.12s…)\n", c.file.string().c_str(), c.sha256.c_str());
+    std::printf("case      %s — %s\n", c.name.c_str(), c.description.c_str());
+    std::printf("geometry  %s\n", deck::to_string(c.geometry));
+    std::printf("particle  D = %.2f um, substrate %.1f x %.1f um (%.1f D x %.1f D), base %s, "
+                "sides %s\n",
+                p.diameter * 1e6, s.width * 1e6, s.depth * 1e6, s.width / p.diameter,
+                s.depth / p.diameter, s.fix_base ? "fixed" : "free",
+                s.fix_sides ? "fixed" : "free");
+    print_material("particle", mp, p.temperature);
+    print_material("substrate", ms, s.temperature);
+    std::printf("impact    %.1f m/s across a %.3f um gap; sweep %zu velocities", c.impact.velocity,
+                c.impact.gap * 1e6, c.impact.velocities.size());
+    if (!c.impact.velocities.empty())
+      std::printf(" %.0f..%.0f m/s", c.impact.velocities.front(), c.impact.velocities.back());
+    std::printf("\n");
+    const double E_kin_per_mass = 0.5 * c.impact.velocity * c.impact.velocity;
+    std::printf("          specific kinetic energy %.3g J/kg = %.0f K if all heated (c_p %.0f)\n",
+                E_kin_per_mass, E_kin_per_mass / mp.specific_heat, mp.specific_heat);
+    if (c.particle.material == c.substrate.material) {
+      const mat::ShockState sh = mat::symmetric_impact_shock(mp, c.impact.velocity);
+      std::printf("          1D shock pressure at contact %.2f GPa (csbench hugoniot)\n",
+                  sh.pressure * 1e-9);
+    }
+    if (c.cohesion.enabled)
+      std::printf("cohesion  Dugdale-Barenblatt on: traction %.3g MPa, delta_c %.3g um, "
+                  "G_c %.3g J/m^2\n",
+                  c.cohesion.traction * 1e-6, c.cohesion.critical_opening * 1e6,
+                  c.cohesion.traction * c.cohesion.critical_opening);
+    else
+      std::printf("cohesion  off (traction %.3g MPa, delta_c %.3g um when switched on)\n",
+                  c.cohesion.traction * 1e-6, c.cohesion.critical_opening * 1e6);
+    std::printf("run       end %.1f ns, resolution %d points per diameter (dx %.3f um), "
+                "plasticity %s, damage %s, Taylor-Quinney %.2f\n",
+                c.simulation.end_time * 1e9, c.simulation.resolution,
+                p.diameter / c.simulation.resolution * 1e6, c.simulation.plasticity ? "on" : "off",
+                c.simulation.damage_degradation ? "degrades stress" : "indicator",
+                c.simulation.taylor_quinney);
+    std::printf("output    %d frames\n", c.output.frames);
+    std::printf("solvers   [sph] %s, [fem] %s\n", c.sph ? "given" : "defaults",
+                c.fem ? "given" : "defaults");
+  });
+}
+
+}  // namespace cs::bench

@@ -1,0 +1,95 @@
+// A case deck: the TOML description of one impact case that both solvers run
+// (benchmarks/cases/*.toml). Parsing is strict (see deck_reader.hpp): unknown
+// keys, wrong types, missing required values and physically impossible values
+// are errors naming file, line and key.
+#pragma once
+
+#include "cs/mat/material_params.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace cs::deck {
+
+enum class Geometry { plane_strain, axisymmetric };
+
+const char* to_string(Geometry g);
+
+/// The impacting powder particle: a disc (plane strain) or sphere (axisymmetric).
+struct ParticleSpec {
+  std::string material;
+  double diameter = 0.0;     ///< [m]
+  double temperature = 0.0;  ///< initial temperature [K]
+};
+
+/// The substrate block below the particle.
+struct SubstrateSpec {
+  std::string material;
+  double width = 0.0;        ///< [m]
+  double depth = 0.0;        ///< [m]
+  double temperature = 0.0;  ///< initial temperature [K]
+  bool fix_base = true;      ///< base held fixed
+  bool fix_sides = false;    ///< sides held fixed (normal motion)
+};
+
+struct ImpactSpec {
+  double velocity = 0.0;          ///< impact speed for a single run [m/s]
+  std::vector<double> velocities; ///< default sweep velocities [m/s]
+  double gap = 0.0;               ///< initial particle–substrate gap [m]
+};
+
+/// Dugdale–Barenblatt interface bonding (seed Sect. 2.3).
+struct CohesionSpec {
+  bool enabled = false;
+  double traction = 0.0;          ///< cohesive traction σc [Pa]
+  double critical_opening = 0.0;  ///< δc [m]
+};
+
+struct SimulationSpec {
+  double end_time = 0.0;          ///< [s]
+  int resolution = 0;             ///< points across the particle diameter
+  bool plasticity = true;         ///< false: elastic deviatoric response (verification)
+  bool damage_degradation = false;///< JC damage degrades stress (default: indicator only)
+  double taylor_quinney = 0.9;    ///< fraction of plastic work to heat
+};
+
+struct OutputSpec {
+  int frames = 0;                 ///< field frames written over the run
+  int series_every = 0;           ///< time-series sample interval in steps (0 = auto)
+};
+
+/// Everything a deck describes.
+struct Case {
+  std::filesystem::path file;     ///< the deck's path
+  std::string sha256;             ///< of the deck's bytes, for provenance
+  std::string name;
+  std::string description;
+  Geometry geometry = Geometry::plane_strain;
+  ParticleSpec particle;
+  SubstrateSpec substrate;
+  ImpactSpec impact;
+  CohesionSpec cohesion;
+  SimulationSpec simulation;
+  OutputSpec output;
+  /// Method sections ([sph], [fem]) kept as parsed TOML: each solver reads its
+  /// own with the same strict DeckReader, and `csbench check` validates them.
+  std::optional<toml::table> sph;
+  std::optional<toml::table> fem;
+};
+
+/// Loads and validates a deck; throws DeckError ("file:line:col: key: message").
+Case load_case(const std::filesystem::path& file);
+
+/// Parses a deck from text (tests); `file` names it in error messages.
+Case parse_case(std::string_view text, const std::filesystem::path& file);
+
+/// The material parameters a body of the case uses, with the deck's
+/// Taylor–Quinney coefficient applied.
+mat::MaterialParams particle_material(const Case& c);
+mat::MaterialParams substrate_material(const Case& c);
+
+}  // namespace cs::deck

@@ -1,0 +1,73 @@
+// The result record every run ends with, whichever method made it (DESIGN.md,
+// "The result record"). Written as summary.json in the run directory and
+// printed by `csbench run --json`.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace cs::io {
+
+/// Energies at the end of the run [J per metre of depth in plane strain, J in
+/// axisymmetry], and the relative error of the budget.
+struct EnergyBudget {
+  double kinetic = 0.0;
+  double internal = 0.0;   ///< stored elastic + volumetric (EOS) energy
+  double plastic = 0.0;    ///< plastic work, cumulative
+  double thermal = 0.0;    ///< the Taylor–Quinney share of the plastic work
+  double viscous = 0.0;    ///< artificial-viscosity dissipation, cumulative
+  double contact = 0.0;    ///< energy held or dissipated by the contact law
+  double cohesive = 0.0;   ///< work of separation of the cohesive bonds
+  double total_error_rel = 0.0;  ///< |E(t) − E(0) − W_ext| / E(0)
+};
+
+struct Provenance {
+  std::string git_commit;
+  std::string build_type;
+  std::string compiler;
+  int threads = 1;
+  int ranks = 1;
+  std::string deck_sha256;
+  std::string started_utc;
+};
+
+struct ResultRecord {
+  std::string method;  ///< "sph" or "fem"
+  std::string case_name;
+  double velocity_m_s = 0.0;
+  int resolution = 0;
+  bool cohesion = false;
+  std::string status = "ok";  ///< "ok" or "failed: <reason>"
+  double cor = 0.0;
+  bool bonded = false;
+  double rebound_velocity_m_s = 0.0;
+  double flattening_ratio = 0.0;
+  double crater_depth_m = 0.0;
+  double penetration_depth_m = 0.0;
+  double max_temperature_K = 0.0;
+  double max_eqps = 0.0;
+  double contact_time_s = 0.0;
+  EnergyBudget energy;
+  long long n_points = 0;
+  long long n_steps = 0;
+  double wall_s = 0.0;
+  double point_steps_per_s = 0.0;
+  Provenance provenance;
+
+  bool ok() const { return status == "ok"; }
+};
+
+nlohmann::json to_json(const ResultRecord& r);
+ResultRecord result_from_json(const nlohmann::json& j);
+
+/// Writes `r` as JSON to `file` through a temporary and a rename, so that a
+/// crash never leaves a half-written record.
+void write_result(const ResultRecord& r, const std::filesystem::path& file);
+ResultRecord read_result(const std::filesystem::path& file);
+
+/// Provenance of this build and process (git commit baked in at configure time).
+Provenance current_provenance(const std::string& deck_sha256);
+
+}  // namespace cs::io

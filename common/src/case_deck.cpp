@@ -1,0 +1,174 @@
+// Loading and validating case decks (see case_deck.hpp for the schema and
+// benchmarks/cases/al_on_al_seed.toml for a commented example).
+#include "cs/deck/case_deck.hpp"
+
+#include "cs/deck/deck_reader.hpp"
+#include "cs/mat/material_library.hpp"
+
+#include <openssl/evp.h>
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace cs::deck {
+namespace {
+
+std::string sha256_hex(std::string_view bytes) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(bytes.data(), bytes.size(), digest, &len, EVP_sha256(), nullptr);
+  std::ostringstream os;
+  for (unsigned int i = 0; i < len; ++i)
+    os << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
+  return os.str();
+}
+
+/// A material key: must name a library entry.
+std::string read_material(const DeckReader& r) {
+  const std::string name = r.string("material");
+  if (!mat::has_material(name)) {
+    std::string known;
+    for (const auto& n : mat::material_names()) known += (known.empty() ? "" : ", ") + n;
+    r.require("material", false, "unknown material '" + name + "' (known: " + known + ")");
+  }
+  return name;
+}
+
+void read_temperature(const DeckReader& r, const std::string& material, double& T) {
+  T = r.quantity_or("temperature", Dimension::temperature, 300.0);
+  const auto& m = mat::find_material(material);
+  r.require("temperature", T > 0.0, "temperature must be > 0 K");
+  r.require("temperature", T < m.T_melt,
+            "initial temperature must be below the melting temperature of " + material + " (" +
+                std::to_string(m.T_melt) + " K)");
+}
+
+/// The reader of a required top-level section.
+DeckReader section(const DeckReader& root, const std::string& name) {
+  auto t = root.table(name);
+  if (!t) root.require(name, false, "missing required section [" + name + "]");
+  return *t;
+}
+
+}  // namespace
+
+const char* to_string(Geometry g) {
+  return g == Geometry::plane_strain ? "plane_strain" : "axisymmetric";
+}
+
+Case parse_case(std::string_view text, const std::filesystem::path& file) {
+  toml::table root_table;
+  try {
+    root_table = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw DeckError(file, e.source(), "(syntax)", std::string(e.description()));
+  }
+  const DeckReader root(root_table, file, "");
+  Case c;
+  c.file = file;
+  c.sha256 = sha256_hex(text);
+
+  {
+    const DeckReader r = section(root, "case");
+    c.name = r.string("name");
+    r.require("name", !c.name.empty(), "name must not be empty");
+    c.description = r.string_or("description", "");
+    const std::string g = r.choice_or("geometry", {"plane_strain", "axisymmetric"}, "plane_strain");
+    c.geometry = g == "plane_strain" ? Geometry::plane_strain : Geometry::axisymmetric;
+    r.finish();
+  }
+  {
+    const DeckReader r = section(root, "particle");
+    c.particle.material = read_material(r);
+    c.particle.diameter = r.quantity("diameter", Dimension::length);
+    r.require("diameter", c.particle.diameter > 0.0, "diameter must be > 0");
+    read_temperature(r, c.particle.material, c.particle.temperature);
+    r.finish();
+  }
+  {
+    const DeckReader r = section(root, "substrate");
+    c.substrate.material = read_material(r);
+    const double D = c.particle.diameter;
+    c.substrate.width = r.quantity_or("width", Dimension::length, 7.0 * D);
+    c.substrate.depth = r.quantity_or("depth", Dimension::length, 7.0 * D);
+    r.require("width", c.substrate.width > D, "substrate width must exceed the particle diameter");
+    r.require("depth", c.substrate.depth > 0.0, "substrate depth must be > 0");
+    read_temperature(r, c.substrate.material, c.substrate.temperature);
+    c.substrate.fix_base = r.boolean_or("fix_base", true);
+    c.substrate.fix_sides = r.boolean_or("fix_sides", false);
+    r.finish();
+  }
+  {
+    const DeckReader r = section(root, "impact");
+    c.impact.velocity = r.quantity("velocity", Dimension::velocity);
+    r.require("velocity", c.impact.velocity > 0.0, "impact velocity must be > 0");
+    c.impact.velocities = r.quantity_list_or("velocities", Dimension::velocity, {c.impact.velocity});
+    for (double v : c.impact.velocities)
+      r.require("velocities", v > 0.0, "every sweep velocity must be > 0");
+    c.impact.gap = r.quantity_or("gap", Dimension::length, 0.01 * c.particle.diameter);
+    r.require("gap", c.impact.gap >= 0.0, "gap must be >= 0");
+    r.finish();
+  }
+  if (auto r = root.table("cohesion")) {
+    c.cohesion.enabled = r->boolean_or("enabled", false);
+    c.cohesion.traction = r->quantity("traction", Dimension::stress);
+    r->require("traction", c.cohesion.traction >= 0.0, "cohesive traction must be >= 0");
+    c.cohesion.critical_opening = r->quantity("critical_opening", Dimension::length);
+    r->require("critical_opening", c.cohesion.critical_opening > 0.0,
+               "critical opening (delta_c) must be > 0");
+    r->finish();
+  }
+  {
+    const DeckReader r = section(root, "simulation");
+    c.simulation.end_time = r.quantity("end_time", Dimension::time);
+    r.require("end_time", c.simulation.end_time > 0.0, "end time must be > 0");
+    c.simulation.resolution = r.integer("resolution");
+    r.require("resolution", c.simulation.resolution >= 4,
+              "resolution (points across the diameter) must be >= 4");
+    c.simulation.plasticity = r.boolean_or("plasticity", true);
+    c.simulation.damage_degradation = r.boolean_or("damage_degradation", false);
+    c.simulation.taylor_quinney = r.quantity_or("taylor_quinney", Dimension::dimensionless, 0.9);
+    r.require("taylor_quinney",
+              c.simulation.taylor_quinney >= 0.0 && c.simulation.taylor_quinney <= 1.0,
+              "Taylor-Quinney coefficient must lie in [0, 1]");
+    r.finish();
+  }
+  if (auto r = root.table("output")) {
+    c.output.frames = r->integer_or("frames", 0);
+    r->require("frames", c.output.frames >= 0, "frames must be >= 0");
+    c.output.series_every = r->integer_or("series_every", 0);
+    r->require("series_every", c.output.series_every >= 0, "series_every must be >= 0");
+    r->finish();
+  }
+  if (root.table("sph")) c.sph = *root_table["sph"].as_table();
+  if (root.table("fem")) c.fem = *root_table["fem"].as_table();
+  root.finish();
+  return c;
+}
+
+Case load_case(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DeckError(file, "(file)", "cannot open the deck");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return parse_case(buf.str(), file);
+}
+
+namespace {
+mat::MaterialParams with_deck_options(mat::MaterialParams m, const Case& c) {
+  // A material that declares no heating (Taylor-bar copper) keeps β = 0.
+  if (m.taylor_quinney > 0.0) m.taylor_quinney = c.simulation.taylor_quinney;
+  return m;
+}
+}  // namespace
+
+mat::MaterialParams particle_material(const Case& c) {
+  return with_deck_options(mat::find_material(c.particle.material), c);
+}
+
+mat::MaterialParams substrate_material(const Case& c) {
+  return with_deck_options(mat::find_material(c.substrate.material), c);
+}
+
+}  // namespace cs::deck

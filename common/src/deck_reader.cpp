@@ -1,0 +1,273 @@
+// Strict, unit-aware reading of deck tables (see deck_reader.hpp).
+#include "cs/deck/deck_reader.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+#include <utility>
+
+namespace cs::deck {
+namespace {
+
+struct Unit {
+  const char* name;
+  double to_si;
+};
+
+// Accepted units per dimension; the first is the SI unit. "u" stands for µ.
+const std::vector<Unit>& units_of(Dimension dim) {
+  static const std::vector<Unit> none = {};
+  static const std::vector<Unit> length = {{"m", 1.0},     {"mm", 1e-3}, {"um", 1e-6},
+                                           {"µm", 1e-6},   {"nm", 1e-9}, {"cm", 1e-2}};
+  static const std::vector<Unit> velocity = {{"m/s", 1.0}, {"km/s", 1e3}, {"mm/us", 1e3},
+                                             {"um/ns", 1e3}};
+  static const std::vector<Unit> stress = {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}};
+  static const std::vector<Unit> time = {{"s", 1.0},   {"ms", 1e-3}, {"us", 1e-6},
+                                         {"µs", 1e-6}, {"ns", 1e-9}, {"ps", 1e-12}};
+  static const std::vector<Unit> temperature = {{"K", 1.0}};
+  static const std::vector<Unit> force = {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"µN", 1e-6}};
+  static const std::vector<Unit> density = {{"kg/m^3", 1.0}, {"kg/m3", 1.0}, {"g/cm^3", 1e3},
+                                            {"g/cm3", 1e3}};
+  switch (dim) {
+    case Dimension::length: return length;
+    case Dimension::velocity: return velocity;
+    case Dimension::stress: return stress;
+    case Dimension::time: return time;
+    case Dimension::temperature: return temperature;
+    case Dimension::force: return force;
+    case Dimension::density: return density;
+    case Dimension::dimensionless: return none;
+  }
+  return none;
+}
+
+const char* dimension_name(Dimension dim) {
+  switch (dim) {
+    case Dimension::length: return "a length";
+    case Dimension::velocity: return "a velocity";
+    case Dimension::stress: return "a stress";
+    case Dimension::time: return "a time";
+    case Dimension::temperature: return "a temperature";
+    case Dimension::force: return "a force";
+    case Dimension::density: return "a density";
+    case Dimension::dimensionless: return "a number";
+  }
+  return "a value";
+}
+
+std::string trim(const std::string& s) {
+  std::size_t b = 0, e = s.size();
+  while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
+  while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
+  return s.substr(b, e - b);
+}
+
+std::string location(const std::filesystem::path& file, const toml::source_region& where) {
+  std::ostringstream os;
+  os << file.string() << ':' << where.begin.line << ':' << where.begin.column;
+  return os.str();
+}
+
+/// Levenshtein distance, to spot a misspelt key.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+DeckError::DeckError(const std::filesystem::path& file, const toml::source_region& where,
+                     const std::string& key, const std::string& message)
+    : std::runtime_error(location(file, where) + ": " + key + ": " + message), key_(key),
+      line_(static_cast<int>(where.begin.line)) {}
+
+DeckError::DeckError(const std::filesystem::path& file, const std::string& key,
+                     const std::string& message)
+    : std::runtime_error(file.string() + ": " + key + ": " + message), key_(key) {}
+
+std::string accepted_units(Dimension dim) {
+  std::string out;
+  for (const auto& u : units_of(dim)) out += (out.empty() ? "" : ", ") + std::string(u.name);
+  return out.empty() ? "none (a plain number)" : out;
+}
+
+double parse_quantity(const std::string& text, Dimension dim) {
+  const std::string t = trim(text);
+  std::size_t consumed = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(t, &consumed);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("'" + text + "' is not " + dimension_name(dim));
+  }
+  const std::string unit = trim(t.substr(consumed));
+  if (!std::isfinite(value)) throw std::invalid_argument("'" + text + "' is not finite");
+  if (unit.empty()) return value;  // plain SI number
+  for (const auto& u : units_of(dim))
+    if (unit == u.name) return value * u.to_si;
+  throw std::invalid_argument("unit '" + unit + "' is not one of " + dimension_name(dim) + " (" +
+                              accepted_units(dim) + ")");
+}
+
+DeckReader::DeckReader(const toml::table& table, std::filesystem::path file, std::string section)
+    : table_(&table), file_(std::move(file)), section_(std::move(section)) {}
+
+std::string DeckReader::dotted(const std::string& key) const {
+  return section_.empty() ? key : section_ + "." + key;
+}
+
+void DeckReader::fail(const std::string& key, const std::string& message) const {
+  if (const toml::node* n = table_->get(key)) throw DeckError(file_, n->source(), dotted(key), message);
+  throw DeckError(file_, table_->source(), dotted(key), message);
+}
+
+void DeckReader::fail_missing(const std::string& key, const std::string& what) const {
+  // A missing key next to an unread one of similar spelling is a typo: name
+  // the typo's line, which is where the user has to look.
+  for (const auto& [k, v] : *table_) {
+    const std::string name(k.str());
+    if (!used_.count(name) && edit_distance(name, key) <= 2)
+      throw DeckError(file_, k.source(), dotted(name), "unknown key (did you mean '" + key + "'?)");
+  }
+  fail(key, "missing required value (" + what + ")");
+}
+
+const toml::node* DeckReader::node(const std::string& key) const {
+  used_.insert(key);
+  return table_->get(key);
+}
+
+bool DeckReader::has(const std::string& key) const { return table_->contains(key); }
+
+double DeckReader::quantity(const std::string& key, Dimension dim) const {
+  const toml::node* n = node(key);
+  if (!n) fail_missing(key, dimension_name(dim));
+  if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
+  if (n->is_floating_point()) return n->as_floating_point()->get();
+  if (n->is_string()) {
+    try {
+      return parse_quantity(n->as_string()->get(), dim);
+    } catch (const std::invalid_argument& e) {
+      fail(key, e.what());
+    }
+  }
+  fail(key, std::string("expected ") + dimension_name(dim) + " (number or \"value unit\" string)");
+}
+
+double DeckReader::quantity_or(const std::string& key, Dimension dim, double fallback) const {
+  return has(key) ? quantity(key, dim) : (used_.insert(key), fallback);
+}
+
+std::vector<double> DeckReader::quantity_list_or(const std::string& key, Dimension dim,
+                                                 std::vector<double> fallback) const {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  std::vector<double> out;
+  if (const toml::array* arr = n->as_array()) {
+    for (const auto& item : *arr) {
+      if (item.is_integer()) out.push_back(static_cast<double>(item.as_integer()->get()));
+      else if (item.is_floating_point()) out.push_back(item.as_floating_point()->get());
+      else if (item.is_string()) {
+        try {
+          out.push_back(parse_quantity(item.as_string()->get(), dim));
+        } catch (const std::invalid_argument& e) {
+          throw DeckError(file_, item.source(), dotted(key), e.what());
+        }
+      } else {
+        throw DeckError(file_, item.source(), dotted(key),
+                        std::string("expected ") + dimension_name(dim));
+      }
+    }
+    return out;
+  }
+  if (n->is_string()) {  // "start:stop:step", inclusive of stop
+    const std::string text = n->as_string()->get();
+    std::vector<std::string> parts;
+    std::stringstream ss(text);
+    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+    if (parts.size() != 3) fail(key, "expected a list or a range \"start:stop:step\", got '" + text + "'");
+    double a = 0, b = 0, step = 0;
+    try {
+      a = parse_quantity(parts[0], dim);
+      b = parse_quantity(parts[1], dim);
+      step = parse_quantity(parts[2], dim);
+    } catch (const std::invalid_argument& e) {
+      fail(key, e.what());
+    }
+    if (!(step > 0.0) || b < a) fail(key, "range needs start <= stop and step > 0");
+    const auto count = static_cast<long>(std::floor((b - a) / step + 1e-9));
+    for (long i = 0; i <= count; ++i) out.push_back(a + static_cast<double>(i) * step);
+    return out;
+  }
+  fail(key, "expected a list or a range \"start:stop:step\"");
+}
+
+int DeckReader::integer(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (!n) fail_missing(key, "an integer");
+  if (!n->is_integer()) fail(key, "expected an integer");
+  return static_cast<int>(n->as_integer()->get());
+}
+
+int DeckReader::integer_or(const std::string& key, int fallback) const {
+  return has(key) ? integer(key) : (used_.insert(key), fallback);
+}
+
+bool DeckReader::boolean_or(const std::string& key, bool fallback) const {
+  const toml::node* n = node(key);
+  if (!n) return fallback;
+  if (!n->is_boolean()) fail(key, "expected true or false");
+  return n->as_boolean()->get();
+}
+
+std::string DeckReader::string(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (!n) fail_missing(key, "a string");
+  if (!n->is_string()) fail(key, "expected a string");
+  return n->as_string()->get();
+}
+
+std::string DeckReader::string_or(const std::string& key, std::string fallback) const {
+  return has(key) ? string(key) : (used_.insert(key), fallback);
+}
+
+std::string DeckReader::choice_or(const std::string& key, const std::vector<std::string>& choices,
+                                  std::string fallback) const {
+  const std::string v = string_or(key, std::move(fallback));
+  for (const auto& c : choices)
+    if (v == c) return v;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+  fail(key, "'" + v + "' is not one of " + list);
+}
+
+std::optional<DeckReader> DeckReader::table(const std::string& key) const {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_table()) fail(key, "expected a table [" + dotted(key) + "]");
+  return DeckReader(*n->as_table(), file_, dotted(key));
+}
+
+void DeckReader::require(const std::string& key, bool ok, const std::string& what) const {
+  if (!ok) fail(key, what);
+}
+
+void DeckReader::finish() const {
+  for (const auto& [k, v] : *table_) {
+    const std::string name(k.str());
+    if (!used_.count(name)) throw DeckError(file_, k.source(), dotted(name), "unknown key");
+  }
+}
+
+}  // namespace cs::deck

@@ -1,0 +1,137 @@
+// JSON form of the result record (DESIGN.md) and its atomic writing.
+#include "cs/io/result_record.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <stdexcept>
+
+#ifndef CS_GIT_COMMIT
+#define CS_GIT_COMMIT "unknown"
+#endif
+#ifndef CS_BUILD_TYPE
+#define CS_BUILD_TYPE "unknown"
+#endif
+#ifndef CS_COMPILER
+#define CS_COMPILER "unknown"
+#endif
+
+namespace cs::io {
+
+using nlohmann::json;
+
+json to_json(const ResultRecord& r) {
+  const auto& e = r.energy;
+  const auto& p = r.provenance;
+  return json{
+      {"method", r.method},
+      {"case", r.case_name},
+      {"velocity_m_s", r.velocity_m_s},
+      {"resolution", r.resolution},
+      {"cohesion", r.cohesion},
+      {"status", r.status},
+      {"cor", r.cor},
+      {"bonded", r.bonded},
+      {"rebound_velocity_m_s", r.rebound_velocity_m_s},
+      {"flattening_ratio", r.flattening_ratio},
+      {"crater_depth_m", r.crater_depth_m},
+      {"penetration_depth_m", r.penetration_depth_m},
+      {"max_temperature_K", r.max_temperature_K},
+      {"max_eqps", r.max_eqps},
+      {"contact_time_s", r.contact_time_s},
+      {"energy",
+       {{"kinetic", e.kinetic},
+        {"internal", e.internal},
+        {"plastic", e.plastic},
+        {"thermal", e.thermal},
+        {"viscous", e.viscous},
+        {"contact", e.contact},
+        {"cohesive", e.cohesive},
+        {"total_error_rel", e.total_error_rel}}},
+      {"n_points", r.n_points},
+      {"n_steps", r.n_steps},
+      {"wall_s", r.wall_s},
+      {"point_steps_per_s", r.point_steps_per_s},
+      {"provenance",
+       {{"git_commit", p.git_commit},
+        {"build_type", p.build_type},
+        {"compiler", p.compiler},
+        {"threads", p.threads},
+        {"ranks", p.ranks},
+        {"deck_sha256", p.deck_sha256},
+        {"started_utc", p.started_utc}}},
+  };
+}
+
+ResultRecord result_from_json(const json& j) {
+  ResultRecord r;
+  r.method = j.at("method").get<std::string>();
+  r.case_name = j.at("case").get<std::string>();
+  r.velocity_m_s = j.at("velocity_m_s").get<double>();
+  r.resolution = j.at("resolution").get<int>();
+  r.cohesion = j.at("cohesion").get<bool>();
+  r.status = j.at("status").get<std::string>();
+  r.cor = j.at("cor").get<double>();
+  r.bonded = j.at("bonded").get<bool>();
+  r.rebound_velocity_m_s = j.at("rebound_velocity_m_s").get<double>();
+  r.flattening_ratio = j.at("flattening_ratio").get<double>();
+  r.crater_depth_m = j.at("crater_depth_m").get<double>();
+  r.penetration_depth_m = j.at("penetration_depth_m").get<double>();
+  r.max_temperature_K = j.at("max_temperature_K").get<double>();
+  r.max_eqps = j.at("max_eqps").get<double>();
+  r.contact_time_s = j.at("contact_time_s").get<double>();
+  const json& e = j.at("energy");
+  r.energy = {e.at("kinetic").get<double>(),  e.at("internal").get<double>(),
+              e.at("plastic").get<double>(),  e.at("thermal").get<double>(),
+              e.at("viscous").get<double>(),  e.at("contact").get<double>(),
+              e.at("cohesive").get<double>(), e.at("total_error_rel").get<double>()};
+  r.n_points = j.at("n_points").get<long long>();
+  r.n_steps = j.at("n_steps").get<long long>();
+  r.wall_s = j.at("wall_s").get<double>();
+  r.point_steps_per_s = j.at("point_steps_per_s").get<double>();
+  const json& p = j.at("provenance");
+  r.provenance = {p.at("git_commit").get<std::string>(), p.at("build_type").get<std::string>(),
+                  p.at("compiler").get<std::string>(),   p.at("threads").get<int>(),
+                  p.at("ranks").get<int>(),              p.at("deck_sha256").get<std::string>(),
+                  p.at("started_utc").get<std::string>()};
+  return r;
+}
+
+void write_result(const ResultRecord& r, const std::filesystem::path& file) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << to_json(r).dump(2) << '\n';
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, file);  // atomic on POSIX: never a half-written record
+}
+
+ResultRecord read_result(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file.string());
+  return result_from_json(json::parse(in));
+}
+
+Provenance current_provenance(const std::string& deck_sha256) {
+  Provenance p;
+  p.git_commit = CS_GIT_COMMIT;
+  p.build_type = CS_BUILD_TYPE;
+  p.compiler = CS_COMPILER;
+  p.threads = omp_get_max_threads();
+  p.ranks = 1;
+  p.deck_sha256 = deck_sha256;
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  p.started_utc = buf;
+  return p;
+}
+
+}  // namespace cs::io

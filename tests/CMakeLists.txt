@@ -1,0 +1,40 @@
+# GoogleTest suites: unit/ (one component), verification/ (analytic and
+# published answers), regression/ (whole runs). Each solver keeps its own list
+# in tests/<solver>_tests.cmake, included below when present.
+include(GoogleTest)
+
+# cs_add_gtest(NAME SOURCES ... LIBS ... [LABELS ...])
+function(cs_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} cs_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+cs_add_gtest(test_materials
+  SOURCES unit/test_johnson_cook.cpp unit/test_radial_return.cpp unit/test_mie_gruneisen.cpp
+          unit/test_objectivity.cpp unit/test_damage.cpp unit/test_cohesive_law.cpp
+          unit/test_material_library.cpp
+  LIBS cs_common LABELS unit)
+cs_add_gtest(test_decks
+  SOURCES unit/test_deck_parsing.cpp unit/test_quantities.cpp unit/test_result_record.cpp
+  LIBS cs_common LABELS unit)
+
+foreach(solver sph fem)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake AND TARGET cs_${solver})
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake)
+  endif()
+endforeach()
+
+# The command-line front end, end to end.
+add_test(NAME csbench.check_seed_deck
+  COMMAND csbench check ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml)
+add_test(NAME csbench.check_bad_deck_fails
+  COMMAND csbench check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_decks/unknown_key.toml)
+set_tests_properties(csbench.check_bad_deck_fails PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown_key.toml:[0-9]+:[0-9]+: particle.diametre: unknown key")
+add_test(NAME csbench.hugoniot_seed
+  COMMAND csbench hugoniot --material aluminium-seed --velocity 780)
+set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "pressure +P +6\\.24[0-9] GPa")

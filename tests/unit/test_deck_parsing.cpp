@@ -1,0 +1,184 @@
+// Case decks: the seed deck loads with the seed's values, and each kind of bad
+// deck fails with a one-line "file:line:col: key: message" error.
+#include "cs/deck/case_deck.hpp"
+#include "cs/deck/deck_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+using namespace cs::deck;
+
+namespace {
+
+const std::string kSeedDeck = std::string(CS_SOURCE_DIR) + "/benchmarks/cases/al_on_al_seed.toml";
+
+std::string seed_text() {
+  std::ifstream in(kSeedDeck);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The seed deck with the first line starting with `prefix` replaced.
+std::string replace_line(const std::string& prefix, const std::string& replacement) {
+  std::istringstream in(seed_text());
+  std::ostringstream out;
+  bool done = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!done && line.rfind(prefix, 0) == 0) {
+      out << replacement << '\n';
+      done = true;
+    } else {
+      out << line << '\n';
+    }
+  }
+  EXPECT_TRUE(done) << "no line starts with " << prefix;
+  return out.str();
+}
+
+/// Line number (1-based) of the first line starting with `prefix` in the seed deck.
+int seed_line_of(const std::string& prefix) {
+  std::istringstream in(seed_text());
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.rfind(prefix, 0) == 0) return n;
+  }
+  return -1;
+}
+
+/// Parses `text` and returns the error message (empty when it parsed).
+std::string error_of(const std::string& text) {
+  try {
+    parse_case(text, "bad.toml");
+  } catch (const DeckError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(DeckParsing, SeedDeckLoads) {
+  const Case c = load_case(kSeedDeck);
+  EXPECT_EQ(c.name, "al_on_al_seed");
+  EXPECT_EQ(c.geometry, Geometry::plane_strain);
+  EXPECT_EQ(c.particle.material, "aluminium-seed");
+  EXPECT_DOUBLE_EQ(c.particle.diameter, 25e-6);
+  EXPECT_DOUBLE_EQ(c.particle.temperature, 300.0);
+  EXPECT_DOUBLE_EQ(c.substrate.width, 175e-6);
+  EXPECT_DOUBLE_EQ(c.substrate.depth, 175e-6);
+  EXPECT_TRUE(c.substrate.fix_base);
+  EXPECT_DOUBLE_EQ(c.impact.velocity, 780.0);
+  ASSERT_EQ(c.impact.velocities.size(), 11u);
+  EXPECT_DOUBLE_EQ(c.impact.velocities.front(), 500.0);
+  EXPECT_DOUBLE_EQ(c.impact.velocities.back(), 1000.0);
+  EXPECT_FALSE(c.cohesion.enabled);
+  EXPECT_DOUBLE_EQ(c.cohesion.critical_opening, 0.2e-6);
+  EXPECT_DOUBLE_EQ(c.cohesion.traction, 6.1e6);
+  EXPECT_DOUBLE_EQ(c.simulation.end_time, 150e-9);
+  EXPECT_EQ(c.simulation.resolution, 20);
+  EXPECT_EQ(c.sha256.size(), 64u);
+  EXPECT_DOUBLE_EQ(particle_material(c).taylor_quinney, 0.9);
+}
+
+TEST(DeckParsing, PlainSiNumbersEqualUnitStrings) {
+  const Case a = parse_case(replace_line("diameter", "diameter = 2.5e-5"), "a.toml");
+  EXPECT_DOUBLE_EQ(a.particle.diameter, 25e-6);
+}
+
+TEST(DeckParsing, UnknownKeyNamesFileLineAndKey) {
+  const std::string msg = error_of(replace_line("diameter", "diametre = \"25 um\""));
+  const int line = seed_line_of("diameter");
+  EXPECT_NE(msg.find("bad.toml:" + std::to_string(line) + ":1: particle.diametre: unknown key"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, UnknownSectionIsAnError) {
+  const std::string msg = error_of(seed_text() + "\n[partcle]\nmaterial = \"x\"\n");
+  EXPECT_NE(msg.find("partcle: unknown key"), std::string::npos) << msg;
+}
+
+TEST(DeckParsing, WrongTypeNamesKey) {
+  const std::string msg = error_of(replace_line("resolution", "resolution = \"twenty\""));
+  EXPECT_NE(msg.find("bad.toml:" + std::to_string(seed_line_of("resolution")) +
+                     ":14: simulation.resolution: expected an integer"),
+            std::string::npos)
+      << msg;
+  const std::string msg2 = error_of(replace_line("fix_base", "fix_base = 1"));
+  EXPECT_NE(msg2.find("substrate.fix_base: expected true or false"), std::string::npos) << msg2;
+}
+
+TEST(DeckParsing, MissingRequiredValueNamesKey) {
+  const std::string msg = error_of(replace_line("end_time", "# no end time"));
+  EXPECT_NE(msg.find("simulation.end_time: missing required value"), std::string::npos) << msg;
+  EXPECT_TRUE(std::regex_search(msg, std::regex("^bad\\.toml:[0-9]+:[0-9]+: "))) << msg;
+}
+
+TEST(DeckParsing, NegativeDiameterIsImpossible) {
+  const std::string msg = error_of(replace_line("diameter", "diameter = \"-25 um\""));
+  EXPECT_NE(msg.find("bad.toml:" + std::to_string(seed_line_of("diameter")) +
+                     ":12: particle.diameter: diameter must be > 0"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, InitialTemperatureAtOrAboveMeltingIsImpossible) {
+  const std::string msg = error_of(replace_line("temperature", "temperature = \"916 K\""));
+  EXPECT_NE(msg.find("particle.temperature: initial temperature must be below the melting"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, NonPositiveCriticalOpeningIsImpossible) {
+  const std::string msg = error_of(replace_line("critical_opening", "critical_opening = 0.0"));
+  EXPECT_NE(msg.find("cohesion.critical_opening: critical opening (delta_c) must be > 0"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, WrongUnitNamesTheAcceptedOnes) {
+  const std::string msg = error_of(replace_line("velocity", "velocity = \"780 MPa\""));
+  EXPECT_NE(msg.find("impact.velocity: unit 'MPa' is not one of a velocity (m/s, km/s"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, UnknownMaterialListsKnownOnes) {
+  const std::string msg = error_of(replace_line("material", "material = \"aluminum\""));
+  EXPECT_NE(msg.find("particle.material: unknown material 'aluminum' (known: aluminium-seed"),
+            std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, SyntaxErrorNamesLine) {
+  const std::string msg = error_of(replace_line("gap", "gap = = 3"));
+  EXPECT_NE(msg.find("bad.toml:" + std::to_string(seed_line_of("gap")) + ":"), std::string::npos)
+      << msg;
+}
+
+TEST(DeckParsing, VelocityListAsArray) {
+  const Case c = parse_case(replace_line("velocities", "velocities = [\"0.6 km/s\", 700, 800.5]"),
+                            "v.toml");
+  ASSERT_EQ(c.impact.velocities.size(), 3u);
+  EXPECT_DOUBLE_EQ(c.impact.velocities[0], 600.0);
+  EXPECT_DOUBLE_EQ(c.impact.velocities[2], 800.5);
+}
+
+TEST(DeckParsing, ErrorsAreOneLine) {
+  for (const std::string& text :
+       {replace_line("diameter", "diametre = 1"), replace_line("end_time", "end_time = -1")}) {
+    const std::string msg = error_of(text);
+    ASSERT_FALSE(msg.empty());
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(DeckParsing, MissingFileIsAnError) {
+  EXPECT_THROW(load_case("/nonexistent/deck.toml"), DeckError);
+}
