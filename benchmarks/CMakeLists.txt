@@ -5,8 +5,12 @@ add_executable(csbench
   csbench/cmd_hugoniot.cpp
   csbench/cmd_materials.cpp
   csbench/cmd_run.cpp
+  csbench/cmd_sweep.cpp
+  csbench/mpi_context.cpp
+  csbench/solver_dispatch.cpp
+  csbench/sweep.cpp
 )
-target_link_libraries(csbench PRIVATE cs_common CLI11::CLI11 cs_warnings)
+target_link_libraries(csbench PRIVATE cs_common CLI11::CLI11 MPI::MPI_CXX cs_warnings)
 foreach(solver sph fem)
   if(TARGET cs_${solver})
     string(TOUPPER ${solver} SOLVER)

@@ -4,18 +4,12 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "cs/mat/hugoniot.hpp"
+#include "solver_dispatch.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
-
-#if CS_HAVE_SPH
-#include "cs/sph/sph_options.hpp"
-#endif
-#if CS_HAVE_FEM
-#include "cs/fem/fem_options.hpp"
-#endif
 
 namespace cs::bench {
 namespace {
@@ -41,12 +35,7 @@ void add_check_command(CLI::App& app) {
   cmd->add_option("CASE", *file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
   cmd->callback([file] {
     const deck::Case c = deck::load_case(*file);
-#if CS_HAVE_SPH
-    (void)sph::parse_sph_options(c);
-#endif
-#if CS_HAVE_FEM
-    (void)fem::parse_fem_options(c);
-#endif
+    validate_solver_sections(c);
     const auto& p = c.particle;
     const auto& s = c.substrate;
     const mat::MaterialParams mp = deck::particle_material(c);

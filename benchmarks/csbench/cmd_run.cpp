@@ -10,18 +10,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include <unistd.h>
 
-#if CS_HAVE_SPH
-#include "cs/sph/run.hpp"
-#endif
-#if CS_HAVE_FEM
-#include "cs/fem/run.hpp"
-#endif
+#include "solver_dispatch.hpp"
 
 namespace cs::bench {
 namespace {
@@ -40,23 +34,8 @@ struct RunArgs {
 /// runs/<case>/<method>_v<V>_r<N>_coh-<on|off>: one directory per combination.
 std::filesystem::path default_run_dir(const deck::Case& c, const std::string& method,
                                       const io::RunRequest& req) {
-  std::ostringstream os;
-  os << method << "_v" << std::lround(req.velocity) << "_r" << req.resolution << "_coh-"
-     << (req.cohesion ? "on" : "off");
-  return std::filesystem::path("runs") / c.name / os.str();
-}
-
-io::ResultRecord dispatch(const std::string& method, const deck::Case& c,
-                          const io::RunRequest& req) {
-#if CS_HAVE_SPH
-  if (method == "sph") return sph::run(c, req);
-#endif
-#if CS_HAVE_FEM
-  if (method == "fem") return fem::run(c, req);
-#endif
-  (void)c;
-  (void)req;
-  throw std::runtime_error("method '" + method + "' is not built into this csbench");
+  return std::filesystem::path("runs") / c.name /
+         run_name(method, req.velocity, req.resolution, req.cohesion);
 }
 
 }  // namespace
@@ -88,7 +67,7 @@ void add_run_command(CLI::App& app) {
     req.out_dir = a->out.empty() ? default_run_dir(c, a->method, req) : std::filesystem::path(a->out);
     req.progress = !a->json && isatty(STDERR_FILENO);
     req.threads = a->threads;
-    const io::ResultRecord r = dispatch(a->method, c, req);
+    const io::ResultRecord r = run_method(a->method, c, req);
     if (a->json) std::cout << io::to_json(r).dump(2) << '\n';
     else
       std::printf("%s %s v=%.0f m/s r=%d cohesion=%s: %s, COR %.3f, bonded %s, %lld steps, "

@@ -5,11 +5,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mpi_context.hpp"
+
 namespace cs::bench {
 
 void add_check_command(CLI::App& app);
 void add_hugoniot_command(CLI::App& app);
 void add_materials_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_sweep_command(CLI::App& app, const MpiContext& mpi);
 
 }  // namespace cs::bench

@@ -5,12 +5,14 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
+  const cs::bench::MpiContext mpi;  // MPI only under mpirun (sweeps across ranks)
   CLI::App app{"ColdSprayBench: cold-spray particle impacts by SPH and FEM, compared", "csbench"};
   app.require_subcommand(1);
   cs::bench::add_check_command(app);
   cs::bench::add_hugoniot_command(app);
   cs::bench::add_materials_command(app);
   cs::bench::add_run_command(app);
+  cs::bench::add_sweep_command(app, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

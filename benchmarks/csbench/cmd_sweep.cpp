@@ -1,0 +1,100 @@
+// `csbench sweep CASE [--methods sph,fem] [--velocities 500:1000:50]
+//  [--cohesion on,off] [--resolutions 20,40] [--refine] [--out DIR]`.
+// MPI-aware: `mpirun -n K csbench sweep ...` runs K impacts at once.
+#include "commands.hpp"
+
+#include "cs/deck/case_deck.hpp"
+#include "mpi_context.hpp"
+#include "solver_dispatch.hpp"
+#include "sweep.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace cs::bench {
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string p; std::getline(ss, p, ',');)
+    if (!p.empty()) out.push_back(p);
+  return out;
+}
+
+struct SweepArgs {
+  std::string file;
+  std::string methods = "sph";
+  std::string velocities;
+  std::string cohesion = "off";
+  std::string resolutions;
+  bool refine = false;
+  double bracket = 10.0;
+  std::string out;
+  int threads = 0;
+};
+
+}  // namespace
+
+void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Velocity sweep of a case: every combination, "
+                                              "optional bisection of the deposition window");
+  cmd->add_option("CASE", a->file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--methods", a->methods, "comma list of sph, fem")->capture_default_str();
+  cmd->add_option("--velocities", a->velocities,
+                  "start:stop:step or a comma list [m/s] (default: the deck's [impact] velocities)");
+  cmd->add_option("--cohesion", a->cohesion, "on, off or on,off")->capture_default_str();
+  cmd->add_option("--resolutions", a->resolutions, "comma list (default: the deck's resolution)");
+  cmd->add_flag("--refine", a->refine,
+                "bisect each rebound/deposit transition until its bracket is at most --bracket wide");
+  cmd->add_option("--bracket", a->bracket, "target bracket width for --refine [m/s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--out,-o", a->out, "sweep directory (default runs/<case>/sweep)");
+  cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)");
+  cmd->callback([a, &mpi] {
+    const deck::Case c = deck::load_case(a->file);
+    validate_solver_sections(c);
+    SweepOptions opt;
+    opt.methods = split(a->methods);
+    const auto built = available_methods();
+    for (const auto& m : opt.methods)
+      if (std::find(built.begin(), built.end(), m) == built.end())
+        throw std::invalid_argument("--methods: '" + m + "' is not built into this csbench");
+    if (!a->velocities.empty()) opt.velocities = parse_velocity_list(a->velocities);
+    opt.cohesion.clear();
+    for (const auto& s : split(a->cohesion)) {
+      if (s != "on" && s != "off") throw std::invalid_argument("--cohesion: expected on, off or on,off");
+      opt.cohesion.push_back(s == "on");
+    }
+    for (const auto& s : split(a->resolutions)) {
+      const int r = std::stoi(s);
+      if (r < 4) throw std::invalid_argument("--resolutions: each must be >= 4");
+      opt.resolutions.push_back(r);
+    }
+    opt.refine = a->refine;
+    opt.bracket_width = a->bracket;
+    opt.out_dir = a->out.empty() ? std::filesystem::path("runs") / c.name / "sweep"
+                                 : std::filesystem::path(a->out);
+    opt.threads = a->threads;
+    const SweepOutcome out = run_sweep(c, opt, mpi);
+    if (mpi.rank() != 0) return;
+    write_sweep_tables(c, opt, out);
+    int failed = 0;
+    for (const auto& r : out.records) failed += r.ok() ? 0 : 1;
+    std::printf("sweep %s: %zu runs (%d run now, %d already complete, %d failed) -> %s\n",
+                c.name.c_str(), out.records.size(), out.runs_executed, out.runs_skipped, failed,
+                (opt.out_dir / "sweep.csv").string().c_str());
+    for (const auto& t : out.transitions)
+      std::printf("  %s r=%d cohesion %s: %s velocity %.1f m/s, bracket [%g, %g]%s%s\n",
+                  t.series.method.c_str(), t.series.resolution, t.series.cohesion ? "on" : "off",
+                  t.kind.c_str(), t.estimate(), t.lo, t.hi, t.note.empty() ? "" : " — ",
+                  t.note.c_str());
+  });
+}
+
+}  // namespace cs::bench
