@@ -1,23 +1,31 @@
 # The harness (csbench), Google Benchmark micro-benchmarks and peer comparisons.
-add_executable(csbench
-  csbench/main.cpp
+# cs_harness: everything of csbench but main(), so tests can drive sweeps and
+# comparisons directly.
+add_library(cs_harness STATIC
   csbench/cmd_check.cpp
+  csbench/cmd_compare.cpp
   csbench/cmd_hugoniot.cpp
   csbench/cmd_materials.cpp
   csbench/cmd_run.cpp
   csbench/cmd_sweep.cpp
+  csbench/compare.cpp
   csbench/mpi_context.cpp
   csbench/solver_dispatch.cpp
   csbench/sweep.cpp
 )
-target_link_libraries(csbench PRIVATE cs_common CLI11::CLI11 MPI::MPI_CXX cs_warnings)
+target_include_directories(cs_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/csbench)
+target_link_libraries(cs_harness PUBLIC cs_common CLI11::CLI11 MPI::MPI_CXX PRIVATE cs_warnings)
+target_compile_definitions(cs_harness PRIVATE CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(solver sph fem)
   if(TARGET cs_${solver})
     string(TOUPPER ${solver} SOLVER)
-    target_link_libraries(csbench PRIVATE cs_${solver})
-    target_compile_definitions(csbench PRIVATE CS_HAVE_${SOLVER}=1)
+    target_link_libraries(cs_harness PUBLIC cs_${solver})
+    target_compile_definitions(cs_harness PRIVATE CS_HAVE_${SOLVER}=1)
   endif()
 endforeach()
+
+add_executable(csbench csbench/main.cpp)
+target_link_libraries(csbench PRIVATE cs_harness cs_warnings)
 
 add_executable(bench_material_update micro/bench_material_update.cpp)
 target_link_libraries(bench_material_update PRIVATE cs_common benchmark::benchmark cs_warnings)

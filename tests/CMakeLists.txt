@@ -22,6 +22,10 @@ cs_add_gtest(test_decks
   SOURCES unit/test_deck_parsing.cpp unit/test_quantities.cpp unit/test_result_record.cpp
   LIBS cs_common LABELS unit)
 
+cs_add_gtest(test_harness
+  SOURCES unit/test_compare.cpp
+  LIBS cs_harness LABELS unit)
+
 foreach(solver sph fem)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake AND TARGET cs_${solver})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake)

@@ -14,5 +14,6 @@ void add_hugoniot_command(CLI::App& app);
 void add_materials_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app, const MpiContext& mpi);
+void add_compare_command(CLI::App& app);
 
 }  // namespace cs::bench

@@ -1,0 +1,220 @@
+#!/usr/bin/python3
+"""Comparison figures of ColdSprayBench runs (called by `csbench compare`).
+
+Reads the same directories as the tables (run directories with summary.json,
+series.csv and frames.h5, or directories of them) and writes into --out:
+
+  cor_vs_velocity.png   COR against impact velocity, per method and cohesion,
+                        with the seed's SPH window and the experimental window
+  histories_<v>.png     particle centre-of-mass velocity and kinetic energy
+                        of every method at the same velocity (seed Fig. 2 style)
+  shapes_<v>.png        deformed shapes of every method at the same times
+  cost_vs_resolution.png  wall time and point-steps/s against resolution
+
+Debian's python3-matplotlib, python3-numpy and python3-h5py only.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+# External data of the seed paper (Figs. 3 and 6), drawn as such.
+SEED_WINDOW = (650.0, 900.0)        # SPH with cohesion: COR = 0 inside
+SEED_COR_MINIMUM = 780.0            # SPH without cohesion
+EXPERIMENT_WINDOW = (680.0, 880.0)  # bond ratio > 0
+
+# The shared series columns (time [s], particle centre-of-mass velocity
+# normal to the substrate [m/s], particle kinetic energy [J/m or J]).
+COL_TIME, COL_VY, COL_KE = "time", "particle_com_vy", "particle_kinetic"
+
+STYLE = {"sph": dict(color="tab:blue", marker="o"), "fem": dict(color="tab:red", marker="s")}
+
+
+def find_runs(paths):
+    runs = []
+    for p in paths:
+        if os.path.isfile(os.path.join(p, "summary.json")):
+            candidates = [p]
+        else:
+            candidates = sorted(os.path.join(p, d) for d in os.listdir(p)
+                                if os.path.isfile(os.path.join(p, d, "summary.json")))
+        for d in candidates:
+            try:
+                with open(os.path.join(d, "summary.json")) as f:
+                    rec = json.load(f)
+            except (OSError, ValueError) as e:
+                print(f"compare_plots: skipping {d}: {e}", file=sys.stderr)
+                continue
+            runs.append((d, rec))
+    return runs
+
+
+def read_series(run_dir):
+    path = os.path.join(run_dir, "series.csv")
+    if not os.path.isfile(path):
+        return None
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows or COL_TIME not in rows[0]:
+        return None
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def plot_cor(runs, out):
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.axvspan(*EXPERIMENT_WINDOW, color="0.88", label="experimental window (seed Fig. 6)")
+    for v in SEED_WINDOW:
+        ax.axvline(v, color="0.35", ls="--", lw=1)
+    ax.plot([], [], color="0.35", ls="--", lw=1, label="seed SPH window 650–900 m/s")
+    ax.axvline(SEED_COR_MINIMUM, color="0.35", ls=":", lw=1, label="seed COR minimum, 780 m/s")
+    series = {}
+    for d, r in runs:
+        key = (r["method"], r["cohesion"], r["resolution"])
+        series.setdefault(key, []).append(r)
+    for (method, coh, res), rs in sorted(series.items()):
+        ok = sorted((x for x in rs if x["status"] == "ok"), key=lambda x: x["velocity_m_s"])
+        failed = [x for x in rs if x["status"] != "ok"]
+        st = STYLE.get(method, dict(color="k", marker="^"))
+        ls = "-" if coh else "--"
+        label = f"{method.upper()} r={res}, cohesion {'on' if coh else 'off'}"
+        ax.plot([x["velocity_m_s"] for x in ok], [x["cor"] for x in ok], ls=ls,
+                mfc="white" if not coh else st["color"], label=label, **st)
+        if failed:
+            ax.plot([x["velocity_m_s"] for x in failed], [0.0] * len(failed), "x",
+                    color=st["color"], ms=9, label=f"{method.upper()} r={res}: failed run")
+    ax.set_xlabel("impact velocity [m/s]")
+    ax.set_ylabel("coefficient of restitution")
+    ax.set_ylim(bottom=-0.01)
+    ax.legend(fontsize=7, loc="best")
+    ax.set_title("COR vs impact velocity (seed Fig. 3 style)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "cor_vs_velocity.png"), dpi=150)
+    plt.close(fig)
+
+
+def pick_common_velocity(runs):
+    by_v = {}
+    for d, r in runs:
+        if r["status"] == "ok" and not r["cohesion"] and read_series(d) is not None:
+            by_v.setdefault(r["velocity_m_s"], {})[r["method"]] = d
+    if not by_v:
+        return None, {}
+    both = [v for v, m in by_v.items() if len(m) >= 2]
+    pool = both or list(by_v)
+    v = min(pool, key=lambda x: abs(x - 780.0))
+    return v, by_v[v]
+
+
+def plot_histories(runs, out):
+    v, dirs = pick_common_velocity(runs)
+    if v is None:
+        return
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
+    for method, d in sorted(dirs.items()):
+        s = read_series(d)
+        st = STYLE.get(method, dict(color="k"))
+        a1.plot(s[COL_TIME] * 1e9, s[COL_VY], color=st["color"], label=method.upper())
+        a2.plot(s[COL_TIME] * 1e9, s[COL_KE], color=st["color"], label=method.upper())
+    a1.axhline(0.0, color="0.5", lw=0.8)
+    a1.set_xlabel("time [ns]")
+    a1.set_ylabel("particle velocity (normal) [m/s]")
+    a2.set_xlabel("time [ns]")
+    a2.set_ylabel("particle kinetic energy [J/m]")
+    a1.legend()
+    fig.suptitle(f"Particle velocity and kinetic energy at {v:g} m/s, no cohesion (seed Fig. 2 style)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, f"histories_{v:g}.png"), dpi=150)
+    plt.close(fig)
+
+
+def particle_points(run_dir, time):
+    """Points of the particle body nearest `time` (SPH particles or FEM nodes)."""
+    path = os.path.join(run_dir, "frames.h5")
+    if not os.path.isfile(path):
+        return None
+    import h5py
+    with h5py.File(path, "r") as f:
+        groups = [g for g in f if g.startswith("frame_")]
+        if not groups:
+            return None
+        g = min(groups, key=lambda g: abs(float(f[g].attrs["time"]) - time))
+        pos = f[g]["position"][...]
+        body = f[g]["body"][...].ravel()
+        return pos[body == 0], float(f[g].attrs["time"])
+
+
+def plot_shapes(runs, out):
+    v, dirs = pick_common_velocity(runs)
+    if v is None:
+        return
+    times = [25e-9, 50e-9, 150e-9]
+    fig, axes = plt.subplots(1, len(times), figsize=(11, 3.8), sharey=True)
+    for ax, t in zip(axes, times):
+        for method, d in sorted(dirs.items()):
+            pts = particle_points(d, t)
+            if pts is None:
+                continue
+            p, tf = pts
+            st = STYLE.get(method, dict(color="k"))
+            ax.plot(p[:, 0] * 1e6, p[:, 1] * 1e6, ".", ms=1.5, color=st["color"],
+                    label=f"{method.upper()} t={tf * 1e9:.0f} ns")
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [um]")
+        ax.legend(fontsize=7, markerscale=6)
+    axes[0].set_ylabel("y [um]")
+    fig.suptitle(f"Particle shape at {v:g} m/s, no cohesion")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, f"shapes_{v:g}.png"), dpi=150)
+    plt.close(fig)
+
+
+def plot_cost(runs, out):
+    data = {}
+    for d, r in runs:
+        if r["status"] == "ok":
+            data.setdefault(r["method"], []).append((r["resolution"], r["wall_s"], r["point_steps_per_s"]))
+    if not data:
+        return
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.6))
+    for method, rows in sorted(data.items()):
+        rows.sort()
+        res = sorted({x[0] for x in rows})
+        wall = [np.mean([x[1] for x in rows if x[0] == q]) for q in res]
+        rate = [np.mean([x[2] for x in rows if x[0] == q]) for q in res]
+        st = STYLE.get(method, dict(color="k", marker="^"))
+        a1.loglog(res, wall, label=method.upper(), **st)
+        a2.semilogx(res, rate, label=method.upper(), **st)
+    a1.set_xlabel("resolution [points per diameter]")
+    a1.set_ylabel("mean wall time per run [s]")
+    a2.set_xlabel("resolution [points per diameter]")
+    a2.set_ylabel("point-steps per second")
+    a1.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "cost_vs_resolution.png"), dpi=150)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--out", default="results")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    runs = find_runs(a.dirs)
+    plot_cor(runs, a.out)
+    plot_histories(runs, a.out)
+    plot_shapes(runs, a.out)
+    plot_cost(runs, a.out)
+    print(f"compare_plots: {len(runs)} runs -> {a.out}/*.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,15 @@
+# FEM reference solver (fem_reference/, issue 5): unit and verification suites.
+# Included by tests/CMakeLists.txt when the cs_fem target exists. The test
+# sources include only deal.II-free headers of cs_fem; deal.II's link
+# interface and flags come through cs_fem.
+cs_add_gtest(test_fem_unit
+  SOURCES unit/fem_options_test.cpp unit/fem_mesh_test.cpp
+  LIBS cs_fem LABELS "unit;fem")
+cs_add_gtest(test_fem_verification
+  SOURCES verification/fem_wave_speed_test.cpp verification/fem_planar_impact_test.cpp
+          verification/fem_hertz_test.cpp verification/fem_energy_test.cpp
+          verification/fem_seed_case_test.cpp
+  LIBS cs_fem LABELS "verification;fem")
+foreach(t test_fem_unit test_fem_verification)
+  target_compile_options(${t} PRIVATE -Wno-missing-braces)
+endforeach()

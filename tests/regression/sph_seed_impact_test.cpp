@@ -1,0 +1,68 @@
+// The seed case through cs::sph::run at a coarse resolution: at 780 m/s
+// without cohesion the particle flattens, craters the substrate and rebounds
+// (seed Fig. 3: COR > 0 at every velocity without cohesion). Also checks the
+// run directory (summary, series, frames) and the failure path.
+#include "cs/io/result_record.hpp"
+#include "cs/sph/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+cs::deck::Case seed_case(const std::string& sph_section = "") {
+  auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
+                               "benchmarks/cases/al_on_al_seed.toml");
+  if (!sph_section.empty()) {
+    c.sph = toml::parse(sph_section);
+  }
+  return c;
+}
+
+cs::io::RunRequest request(int resolution, const std::filesystem::path& out = {}) {
+  cs::io::RunRequest r;
+  r.velocity = 780.0;
+  r.resolution = resolution;
+  r.cohesion = false;
+  r.progress = false;
+  r.out_dir = out;
+  return r;
+}
+
+TEST(SphSeedImpact, FlattensCratersAndReboundsAt780) {
+  const auto c = seed_case();
+  const auto out = std::filesystem::temp_directory_path() / "cs_sph_seed_780";
+  std::filesystem::remove_all(out);
+  const cs::io::ResultRecord r = cs::sph::run(c, request(12, out));
+  std::cout << cs::io::to_json(r).dump(2) << "\n";
+  ASSERT_TRUE(r.ok()) << r.status;
+  EXPECT_EQ(r.method, "sph");
+  EXPECT_GT(r.flattening_ratio, 1.15);        // the disc spreads laterally
+  EXPECT_GT(r.crater_depth_m, 0.05 * 25e-6);  // a crater of a few µm
+  EXPECT_FALSE(r.bonded);
+  EXPECT_GT(r.cor, 0.0);
+  EXPECT_LT(r.cor, 0.5);
+  EXPECT_GT(r.max_eqps, 0.5);
+  EXPECT_GT(r.max_temperature_K, 350.0);
+  EXPECT_LT(r.energy.total_error_rel, 0.02);
+  EXPECT_GT(r.n_steps, 100);
+  EXPECT_GT(r.point_steps_per_s, 0.0);
+  for (const char* f : {"summary.json", "series.h5", "series.csv", "frames.h5", "frames.xdmf"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto back = cs::io::read_result(out / "summary.json");
+  EXPECT_EQ(back.status, "ok");
+
+  // A failing run into the same directory keeps the complete summary.
+  const auto bad = seed_case("min_dt_ratio = 0.999\n");
+  const cs::io::ResultRecord f = cs::sph::run(bad, request(8, out));
+  EXPECT_FALSE(f.ok());
+  EXPECT_NE(f.status.find("time step collapsed"), std::string::npos) << f.status;
+  EXPECT_NE(f.status.find("step "), std::string::npos) << f.status;
+  EXPECT_EQ(cs::io::read_result(out / "summary.json").status, "ok");
+  EXPECT_TRUE(std::filesystem::exists(out / "summary_failed.json"));
+}
+
+}  // namespace

@@ -1,0 +1,16 @@
+# SPH solver tests (issue 3): unit (one component), verification (analytic
+# answers: conservation, wave speed, Hugoniot, elastic rebound), regression
+# (whole seed-case runs through cs::sph::run). Coarse resolutions keep the
+# whole suite well under four minutes in Release on two cores.
+cs_add_gtest(test_sph_unit
+  SOURCES unit/sph_kernel_test.cpp unit/sph_options_test.cpp unit/sph_lattice_test.cpp
+          unit/sph_contact_test.cpp
+  LIBS cs_sph LABELS unit sph)
+cs_add_gtest(test_sph_verification
+  SOURCES verification/sph_conservation_test.cpp verification/sph_wave_speed_test.cpp
+          verification/sph_planar_impact_test.cpp verification/sph_elastic_rebound_test.cpp
+
+  LIBS cs_sph LABELS verification sph)
+cs_add_gtest(test_sph_regression
+  SOURCES regression/sph_seed_impact_test.cpp
+  LIBS cs_sph LABELS regression sph)

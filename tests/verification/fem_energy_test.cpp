@@ -1,0 +1,50 @@
+// Energy conservation in an impact without cohesion, damage degradation or
+// erosion: the seed particle at 600 m/s, plane strain, coarse. The budget
+// E = kinetic + internal (elastic, EOS, plastic and viscous heat) + the
+// penalty springs' energy must stay within 1 % of the initial kinetic energy
+// (the fixed base does no work), and its parts must be consistent.
+#include "cs/deck/case_deck.hpp"
+#include "cs/fem/explicit_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace cs;
+
+TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
+  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  io::RunRequest req;
+  req.velocity = 600.0;
+  req.resolution = 12;
+  req.cohesion = false;
+  fem::Problem p = fem::make_problem(c, req);
+  p.substrate_width = p.substrate_depth = 4.0 * p.particle_diameter;  // coarse and quick
+  fem::ExplicitSolver s(p);
+  const double E0 = s.energies().total();
+  const double KE0 = 0.5 * s.body_mass(0) * 600.0 * 600.0;
+  EXPECT_NEAR(E0 / KE0, 1.0, 1e-12);
+  double worst = 0.0;
+  while (s.time() < 40.0e-9) {
+    ASSERT_TRUE(s.step()) << s.failure();
+    if (s.n_steps() % 20 == 0) {
+      const fem::Energies E = s.energies();
+      worst = std::max(worst, std::abs(E.total() - E0) / E0);
+    }
+  }
+  const fem::Energies E = s.energies();
+  std::printf("energy: KE %.3g, internal %.3g (plastic %.3g, viscous %.3g), contact %.3g; "
+              "worst |dE|/E0 = %.3g %% over %lld steps\n",
+              E.kinetic / E0, E.internal / E0, E.plastic / E0, E.viscous / E0, E.contact / E0,
+              100.0 * worst, s.n_steps());
+  EXPECT_LT(worst, 0.01);
+  EXPECT_GT(E.plastic, 0.3 * E0);  // most of the kinetic energy goes into plastic work
+  EXPECT_LT(E.plastic, E.internal);
+  EXPECT_GE(E.viscous, 0.0);
+  EXPECT_DOUBLE_EQ(s.external_work(), 0.0);
+}
+
+}  // namespace

@@ -1,0 +1,51 @@
+// The seed case (benchmarks/cases/al_on_al_seed.toml) at 780 m/s without
+// cohesion, plane strain, coarse (12 elements across the diameter), through
+// cs::fem::run() with a run directory: the particle flattens, the substrate
+// is cratered, and the run is valid to the end or stops with the distortion
+// diagnosis; the run directory holds the record, series and frames.
+#include "cs/deck/case_deck.hpp"
+#include "cs/fem/run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+
+using namespace cs;
+
+TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
+  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  io::RunRequest req;
+  req.velocity = 780.0;
+  req.resolution = 12;
+  req.cohesion = false;
+  req.progress = false;
+  req.out_dir = std::filesystem::temp_directory_path() / "cs_fem_seed_case_test";
+  std::filesystem::remove_all(req.out_dir);
+  const io::ResultRecord r = fem::run(c, req);
+  std::printf("seed 780 m/s: %s; flattening %.3f, crater %.2f um, penetration %.2f um, COR %.3f, "
+              "bonded %d, max T %.0f K, max eqps %.2f, energy error %.3g, %lld elements, "
+              "%lld steps, %.1f s, %.3g element-steps/s\n",
+              r.status.c_str(), r.flattening_ratio, r.crater_depth_m * 1e6,
+              r.penetration_depth_m * 1e6, r.cor, r.bonded, r.max_temperature_K, r.max_eqps,
+              r.energy.total_error_rel, r.n_points, r.n_steps, r.wall_s, r.point_steps_per_s);
+  ASSERT_TRUE(r.status == "ok" || r.status.rfind("failed: element distortion at t = ", 0) == 0)
+      << r.status;
+  EXPECT_EQ(r.method, "fem");
+  EXPECT_GT(r.flattening_ratio, 1.2);              // the disc has spread sideways
+  EXPECT_GT(r.crater_depth_m, 0.1 * 25e-6);        // a crater deeper than D/10
+  EXPECT_GT(r.max_eqps, 1.0);                      // heavy plastic flow at the interface
+  EXPECT_GT(r.max_temperature_K, 350.0);           // adiabatic heating
+  const double E0 = r.energy.kinetic + r.energy.internal + r.energy.plastic + r.energy.viscous +
+                    r.energy.contact;
+  EXPECT_GT(r.energy.plastic, 0.5 * E0);
+  EXPECT_LT(r.energy.total_error_rel, 0.05);
+  EXPECT_GE(r.cor, 0.0);
+  EXPECT_LT(r.cor, 0.5);
+  for (const char* f : {"summary.json", "series.h5", "series.csv", "frames.xdmf", "frame_0000.h5"})
+    EXPECT_TRUE(std::filesystem::exists(req.out_dir / f)) << f;
+}
+
+}  // namespace

@@ -1,0 +1,85 @@
+// Conservation in an impact without cohesion and damage: linear momentum of
+// an isolated two-body impact (no fixed particles) to round-off, and the total
+// energy budget (kinetic + internal + contact) within 1 % of the initial
+// kinetic energy over the impact.
+#include "cs/sph/impact_setup.hpp"
+#include "cs/sph/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+cs::deck::Case seed_case(bool fix_base) {
+  auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
+                               "benchmarks/cases/al_on_al_seed.toml");
+  c.substrate.fix_base = fix_base;
+  c.substrate.width = 4.0 * c.particle.diameter;
+  c.substrate.depth = 2.0 * c.particle.diameter;
+  return c;
+}
+
+struct Conservation {
+  double max_momentum_drift = 0.0;  ///< |P(t) − P(0)| / |P(0)|
+  double max_energy_error = 0.0;    ///< |E(t) − E(0)| / E(0)
+  double final_plastic_fraction = 0.0;
+  long long steps = 0;
+};
+
+Conservation run_impact(const cs::deck::Case& c, const cs::sph::SphOptions& o, double velocity,
+                        int resolution, double end_time) {
+  auto setup = cs::sph::build_impact(c, o, velocity, resolution, false);
+  cs::sph::Solver s(std::move(setup.system), o, setup.contact, setup.domain);
+  const auto p0 = s.momentum();
+  const double p0_norm = std::hypot(p0[0], p0[1]);
+  const double e0 = s.energy().total();
+  Conservation r;
+  while (s.time() < end_time) {
+    if (!s.step()) {
+      ADD_FAILURE() << s.failure();
+      break;
+    }
+    const auto p = s.momentum();
+    r.max_momentum_drift =
+        std::max(r.max_momentum_drift, std::hypot(p[0] - p0[0], p[1] - p0[1]) / p0_norm);
+    r.max_energy_error = std::max(r.max_energy_error, std::abs(s.energy().total() - e0) / e0);
+  }
+  r.final_plastic_fraction = s.energy().plastic / e0;
+  r.steps = s.steps();
+  return r;
+}
+
+// Isolated two-body impact (substrate free, no fixed particle): every pair
+// force is antisymmetric, so Σ m v may change by round-off only.
+TEST(SphConservation, MomentumOfIsolatedImpactToRoundOff) {
+  const auto c = seed_case(false);
+  const cs::sph::SphOptions o;  // defaults: correction, viscosity, artificial stress on
+  const auto r = run_impact(c, o, 780.0, 10, 40e-9);
+  std::cout << "momentum drift " << r.max_momentum_drift << " over " << r.steps << " steps\n";
+  EXPECT_GT(r.steps, 300);
+  EXPECT_LT(r.max_momentum_drift, 1e-11);
+}
+
+// Seed material, 780 m/s, plasticity on, fixed base: kinetic energy goes into
+// plastic work, stored elastic/EOS energy and artificial-viscosity heat; the
+// sum is conserved to within 1 % of the impact energy at every step.
+TEST(SphConservation, TotalEnergyWithinOnePercent) {
+  const auto c = seed_case(true);
+  for (bool correction : {true, false}) {
+    cs::sph::SphOptions o;
+    o.kernel_correction = correction;
+    const auto r = run_impact(c, o, 780.0, 10, 60e-9);
+    std::cout << "kernel correction " << correction << ": max energy error "
+              << r.max_energy_error << ", plastic work " << r.final_plastic_fraction
+              << " of the impact energy, " << r.steps << " steps\n";
+    EXPECT_LT(r.max_energy_error, 0.01);
+    EXPECT_GT(r.final_plastic_fraction, 0.3);  // a real, dissipative impact
+  }
+}
+
+}  // namespace
