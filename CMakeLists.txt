@@ -13,6 +13,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug or Release" FORCE)
 endif()
 
+option(CS_WITH_SPH "Build the SPH solver (sph/)" ON)
 option(CS_WITH_FEM "Build the deal.II FEM reference solver (fem_reference/)" ON)
 option(CS_WERROR "Treat compiler warnings as errors" OFF)
 
@@ -44,7 +45,7 @@ enable_testing()
 
 add_subdirectory(common)
 # Each solver directory joins the build once it has its CMakeLists.txt.
-if(EXISTS ${PROJECT_SOURCE_DIR}/sph/CMakeLists.txt)
+if(CS_WITH_SPH AND EXISTS ${PROJECT_SOURCE_DIR}/sph/CMakeLists.txt)
   add_subdirectory(sph)
 endif()
 if(CS_WITH_FEM AND EXISTS ${PROJECT_SOURCE_DIR}/fem_reference/CMakeLists.txt)

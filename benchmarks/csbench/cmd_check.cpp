@@ -31,10 +31,12 @@ void print_material(const char* role, const mat::MaterialParams& m, double T0) {
 
 void add_check_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
+  auto overrides = std::make_shared<std::vector<std::string>>();
   CLI::App* cmd = app.add_subcommand("check", "Validate a case deck and print what it describes");
   cmd->add_option("CASE", *file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->callback([file] {
-    const deck::Case c = deck::load_case(*file);
+  add_set_option(cmd, *overrides);
+  cmd->callback([file, overrides] {
+    const deck::Case c = deck::load_case(*file, *overrides);
     validate_solver_sections(c);
     const auto& p = c.particle;
     const auto& s = c.substrate;

@@ -29,6 +29,7 @@ struct RunArgs {
   std::string out;
   bool json = false;
   int threads = 0;
+  std::vector<std::string> overrides;
 };
 
 /// runs/<case>/<method>_v<V>_r<N>_coh-<on|off>: one directory per combination.
@@ -55,8 +56,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out,-o", a->out, "run directory (default runs/<case>/<method>_v…_r…_coh-…)");
   cmd->add_flag("--json", a->json, "print the result record as JSON on stdout");
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)");
+  add_set_option(cmd, a->overrides);
   cmd->callback([a] {
-    const deck::Case c = deck::load_case(a->file);
+    const deck::Case c = deck::load_case(a->file, a->overrides);
     io::RunRequest req;
     req.velocity = a->velocity.empty()
                        ? c.impact.velocity

@@ -35,6 +35,7 @@ struct SweepArgs {
   double bracket = 10.0;
   std::string out;
   int threads = 0;
+  std::vector<std::string> overrides;
 };
 
 }  // namespace
@@ -56,8 +57,9 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out,-o", a->out, "sweep directory (default runs/<case>/sweep)");
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)");
+  add_set_option(cmd, a->overrides);
   cmd->callback([a, &mpi] {
-    const deck::Case c = deck::load_case(a->file);
+    const deck::Case c = deck::load_case(a->file, a->overrides);
     validate_solver_sections(c);
     SweepOptions opt;
     opt.methods = split(a->methods);

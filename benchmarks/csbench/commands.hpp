@@ -5,9 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+#include <vector>
+
 #include "mpi_context.hpp"
 
 namespace cs::bench {
+
+/// --set section.key=value (repeatable): deck overrides, validated like the deck.
+inline void add_set_option(CLI::App* cmd, std::vector<std::string>& overrides) {
+  cmd->add_option("--set", overrides, "override a deck value, e.g. --set cohesion.traction=\"10 MPa\" (repeatable)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
 
 void add_check_command(CLI::App& app);
 void add_hugoniot_command(CLI::App& app);

@@ -51,23 +51,54 @@ DeckReader section(const DeckReader& root, const std::string& name) {
   return *t;
 }
 
+/// Applies one "section.key=value" override to the parsed deck.
+void apply_override(toml::table& root, const std::string& assignment,
+                    const std::filesystem::path& file) {
+  const auto eq = assignment.find('=');
+  const std::string path = assignment.substr(0, eq);
+  if (eq == std::string::npos || path.empty())
+    throw DeckError(file, "--set " + assignment, "expected section.key=value");
+  std::string value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed.insert_or_assign("v", value);  // a bare word or "10 MPa": a string
+  }
+  toml::table* t = &root;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) {
+    const std::string part = path.substr(start, dot - start);
+    if (!t->contains(part)) t->insert(part, toml::table{});
+    t = (*t)[part].as_table();
+    if (!t) throw DeckError(file, "--set " + path, "'" + part + "' is not a section");
+  }
+  t->insert_or_assign(path.substr(start), *parsed.get("v"));
+}
+
 }  // namespace
 
 const char* to_string(Geometry g) {
   return g == Geometry::plane_strain ? "plane_strain" : "axisymmetric";
 }
 
-Case parse_case(std::string_view text, const std::filesystem::path& file) {
+Case parse_case(std::string_view text, const std::filesystem::path& file,
+                const std::vector<std::string>& overrides) {
   toml::table root_table;
   try {
     root_table = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw DeckError(file, e.source(), "(syntax)", std::string(e.description()));
   }
+  std::string hashed(text);
+  for (const auto& o : overrides) {
+    apply_override(root_table, o, file);
+    hashed += "\n# --set " + o;
+  }
   const DeckReader root(root_table, file, "");
   Case c;
   c.file = file;
-  c.sha256 = sha256_hex(text);
+  c.sha256 = sha256_hex(hashed);
 
   {
     const DeckReader r = section(root, "case");
@@ -147,12 +178,12 @@ Case parse_case(std::string_view text, const std::filesystem::path& file) {
   return c;
 }
 
-Case load_case(const std::filesystem::path& file) {
+Case load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DeckError(file, "(file)", "cannot open the deck");
   std::ostringstream buf;
   buf << in.rdbuf();
-  return parse_case(buf.str(), file);
+  return parse_case(buf.str(), file, overrides);
 }
 
 namespace {

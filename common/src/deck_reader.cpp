@@ -64,6 +64,7 @@ std::string trim(const std::string& s) {
 }
 
 std::string location(const std::filesystem::path& file, const toml::source_region& where) {
+  if (where.begin.line == 0) return file.string() + " (--set)";  // a value from the command line
   std::ostringstream os;
   os << file.string() << ':' << where.begin.line << ':' << where.begin.column;
   return os.str();

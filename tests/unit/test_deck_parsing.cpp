@@ -182,3 +182,22 @@ TEST(DeckParsing, ErrorsAreOneLine) {
 TEST(DeckParsing, MissingFileIsAnError) {
   EXPECT_THROW(load_case("/nonexistent/deck.toml"), DeckError);
 }
+
+TEST(DeckParsing, OverridesAreAppliedAndValidated) {
+  const Case c = load_case(kSeedDeck, {"cohesion.traction=20 MPa", "cohesion.enabled=true",
+                                       "impact.velocity=650"});
+  EXPECT_DOUBLE_EQ(c.cohesion.traction, 20e6);
+  EXPECT_TRUE(c.cohesion.enabled);
+  EXPECT_DOUBLE_EQ(c.impact.velocity, 650.0);
+  EXPECT_NE(c.sha256, load_case(kSeedDeck).sha256);  // provenance records the overrides
+  try {
+    load_case(kSeedDeck, {"cohesion.critical_opening=-1 um"});
+    FAIL() << "expected a DeckError";
+  } catch (const DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("(--set): cohesion.critical_opening: critical opening"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(load_case(kSeedDeck, {"particle.diametre=1"}), DeckError);
+  EXPECT_THROW(load_case(kSeedDeck, {"no_equals_sign"}), DeckError);
+}

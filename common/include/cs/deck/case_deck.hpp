@@ -82,10 +82,14 @@ struct Case {
 };
 
 /// Loads and validates a deck; throws DeckError ("file:line:col: key: message").
-Case load_case(const std::filesystem::path& file);
+/// `overrides` are "section.key=value" assignments (csbench --set) applied
+/// before validation; the value is TOML ("10 MPa" may go without quotes) and
+/// is checked as strictly as the deck's own. They enter the deck's sha256.
+Case load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 /// Parses a deck from text (tests); `file` names it in error messages.
-Case parse_case(std::string_view text, const std::filesystem::path& file);
+Case parse_case(std::string_view text, const std::filesystem::path& file,
+                const std::vector<std::string>& overrides = {});
 
 /// The material parameters a body of the case uses, with the deck's
 /// Taylor–Quinney coefficient applied.
