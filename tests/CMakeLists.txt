@@ -26,6 +26,10 @@ cs_add_gtest(test_harness
   SOURCES unit/test_compare.cpp
   LIBS cs_harness LABELS unit)
 
+if(TARGET cs_sph)
+  cs_add_gtest(test_sweep SOURCES regression/test_sweep.cpp LIBS cs_harness LABELS regression)
+endif()
+
 foreach(solver sph fem)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake AND TARGET cs_${solver})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake)

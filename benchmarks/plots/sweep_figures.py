@@ -1,0 +1,250 @@
+#!/usr/bin/python3
+"""Figures and tables of velocity sweeps in the style of the seed paper.
+
+  sweep_figures.py cor SWEEP_DIR... --out DIR
+      COR against impact velocity with and without cohesion (seed Fig. 3):
+      cor_vs_velocity.{md,csv,png}
+  sweep_figures.py histories RUN_DIR --out DIR
+      particle velocity and kinetic energy against time (seed Fig. 2)
+  sweep_figures.py snapshots RUN_DIR... --out DIR [--name NAME]
+      deformation with damage D >= 1 marked, and temperature (seed Fig. 4)
+  sweep_figures.py convergence SWEEP_DIR... --out DIR
+      critical and maximum velocities per resolution with a Richardson
+      extrapolation and the observed order: convergence.md
+  sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
+      deposition window against the cohesive traction: sensitivity.md
+
+Debian's python3-matplotlib, python3-numpy and python3-h5py only.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SEED = "seed SPH: rebound at every velocity without cohesion, COR minimum at 780 m/s; " \
+       "with cohesion COR = 0 from 650 to 900 m/s; experiment 680-880 m/s"
+
+
+def load_sweep(d):
+    with open(os.path.join(d, "sweep.json")) as f:
+        return json.load(f)
+
+
+def records(dirs):
+    out = []
+    for d in dirs:
+        out += load_sweep(d)["records"]
+    return out
+
+
+def write(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def cmd_cor(a):
+    recs = records(a.dirs)
+    by = {}
+    for r in recs:
+        by.setdefault((r["method"], r["resolution"]), {}).setdefault(r["velocity_m_s"], {})[r["cohesion"]] = r
+    lines = ["| method | resolution | velocity [m/s] | COR, no cohesion | COR, cohesion | bonded (cohesion) |",
+             "|---|---|---|---|---|---|"]
+    rows = [["method", "resolution", "velocity_m_s", "cor_no_cohesion", "cor_cohesion", "bonded_cohesion",
+             "status_no_cohesion", "status_cohesion"]]
+
+    def cell(r, key="cor"):
+        if r is None:
+            return "missing"
+        if r["status"] != "ok":
+            return r["status"]
+        return f"{r[key]:.3f}" if key == "cor" else ("yes" if r[key] else "no")
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    ax.axvspan(680, 880, color="0.9", label="experimental window 680-880 m/s")
+    for (m, res), vs in sorted(by.items()):
+        for v in sorted(vs):
+            off, on = vs[v].get(False), vs[v].get(True)
+            lines.append(f"| {m} | {res} | {v:g} | {cell(off)} | {cell(on)} | {cell(on, 'bonded')} |")
+            rows.append([m, res, v, off and off["cor"], on and on["cor"], on and on["bonded"],
+                         off and off["status"], on and on["status"]])
+        for coh, color in ((False, "tab:blue"), (True, "tab:red")):
+            pts = [(v, vs[v][coh]["cor"]) for v in sorted(vs) if coh in vs[v] and vs[v][coh]["status"] == "ok"]
+            if pts:
+                ax.plot(*zip(*pts), "o-" if res == max(r for _, r in by) else "o--", color=color,
+                        label=f"{m.upper()} r={res}, {'with' if coh else 'without'} cohesion")
+    for v in (650, 900):
+        ax.axvline(v, color="0.4", ls="--", lw=1)
+    ax.axvline(780, color="0.4", ls=":", lw=1)
+    ax.set_xlabel("impact velocity [m/s]")
+    ax.set_ylabel("coefficient of restitution")
+    ax.set_title("COR vs impact velocity (seed Fig. 3 style)")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "cor_vs_velocity.png"), dpi=150)
+    write(os.path.join(a.out, "cor_vs_velocity.md"),
+          "COR against impact velocity (dashed lines: seed SPH window 650/900 m/s; dotted: seed COR "
+          "minimum 780 m/s).\n\n" + "\n".join(lines) + "\n\nSeed: " + SEED + "\n")
+    with open(os.path.join(a.out, "cor_vs_velocity.csv"), "w", newline="") as f:
+        csv.writer(f).writerows(rows)
+
+
+def read_series(d):
+    with open(os.path.join(d, "series.csv")) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def cmd_histories(a):
+    d = a.dirs[0]
+    s = read_series(d)
+    with open(os.path.join(d, "summary.json")) as f:
+        rec = json.load(f)
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
+    t = s["time"] * 1e9
+    a1.plot(t, s["particle_com_vy"], color="tab:blue")
+    a1.axhline(0, color="0.5", lw=0.8)
+    a1.set_xlabel("time [ns]")
+    a1.set_ylabel("particle velocity [m/s] (negative: towards the substrate)")
+    a2.plot(t, s["particle_kinetic"] * 1e3, color="tab:red")
+    a2.set_xlabel("time [ns]")
+    a2.set_ylabel("particle kinetic energy [mJ/m]")
+    fig.suptitle(f"{rec['method'].upper()} {rec['velocity_m_s']:g} m/s, cohesion "
+                 f"{'on' if rec['cohesion'] else 'off'}, r={rec['resolution']}: COR {rec['cor']:.3f} "
+                 f"(seed Fig. 2 style)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, a.name or f"histories_{rec['method']}_{rec['velocity_m_s']:g}.png"), dpi=150)
+
+
+def last_frame(d):
+    import h5py
+    with h5py.File(os.path.join(d, "frames.h5"), "r") as f:
+        g = sorted(k for k in f if k.startswith("frame_"))[-1]
+        grp = f[g]
+        return {k: grp[k][...] for k in ("position", "damage", "temperature", "body")}, float(grp.attrs["time"])
+
+
+def cmd_snapshots(a):
+    n = len(a.dirs)
+    fig, axes = plt.subplots(2, n, figsize=(3.6 * n, 6.4), squeeze=False)
+    for j, d in enumerate(a.dirs):
+        with open(os.path.join(d, "summary.json")) as f:
+            rec = json.load(f)
+        fr, t = last_frame(d)
+        p = fr["position"] * 1e6
+        D = fr["damage"].ravel()
+        T = fr["temperature"].ravel()
+        # Window around the impact: 1.5 D either side, from 1 D deep to 1.2 D high.
+        body = fr["body"].ravel()
+        cx = np.mean(p[body == 0, 0])
+        keep = (np.abs(p[:, 0] - cx) < 40) & (p[:, 1] > -25) & (p[:, 1] < 32)
+        ax = axes[0, j]
+        colors = np.where(D[keep] >= 1.0, "red", "tab:blue")
+        ax.scatter(p[keep, 0], p[keep, 1], c=colors, s=1.2, linewidths=0)
+        ax.set_title(f"{rec['velocity_m_s']:g} m/s, t = {t * 1e9:.0f} ns\nred: D >= 1", fontsize=9)
+        ax.set_aspect("equal")
+        ax2 = axes[1, j]
+        sc = ax2.scatter(p[keep, 0], p[keep, 1], c=T[keep], s=1.2, linewidths=0, cmap="inferno",
+                         vmin=300, vmax=max(400, float(T.max())))
+        ax2.set_aspect("equal")
+        fig.colorbar(sc, ax=ax2, shrink=0.7, label="T [K]")
+        for x in (ax, ax2):
+            x.set_xlabel("x [um]")
+    axes[0, 0].set_ylabel("y [um]")
+    axes[1, 0].set_ylabel("y [um]")
+    fig.suptitle("Deformation (damage) and temperature, with cohesion (seed Fig. 4 style)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, a.name or "snapshots.png"), dpi=150)
+
+
+def transitions(d):
+    sw = load_sweep(d)
+    return sw["transitions"]
+
+
+def richardson(h, f):
+    """Observed order p and extrapolated f* from f_i = f* + C h_i^p at three
+    spacings (any ratios; Roache 1998, generalised Richardson extrapolation).
+    Returns (None, None) when the three values are not monotone in h."""
+    (h1, f1), (h2, f2), (h3, f3) = sorted(zip(h, f), reverse=True)  # coarsest first
+    if (f1 - f2) * (f2 - f3) <= 0:
+        return None, None
+    ratio = (f1 - f2) / (f2 - f3)
+
+    def g(p):
+        return (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p) - ratio
+
+    lo, hi = 0.05, 8.0
+    if g(lo) * g(hi) > 0:
+        return None, None
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if g(lo) * g(mid) <= 0:
+            hi = mid
+        else:
+            lo = mid
+    p = 0.5 * (lo + hi)
+    C = (f2 - f3) / (h2 ** p - h3 ** p)
+    return p, f3 - C * h3 ** p
+
+
+def cmd_convergence(a):
+    table = {}
+    for d in a.dirs:
+        for t in transitions(d):
+            if t["cohesion"]:
+                table.setdefault((t["method"], t["kind"]), {})[t["resolution"]] = t
+    lines = ["| method | velocity | " + " | ".join(["resolution", "estimate [m/s]", "bracket [m/s]"]) + " |",
+             "|---|---|---|---|---|"]
+    summary = ["", "| method | velocity | observed order p | Richardson extrapolation [m/s] |", "|---|---|---|---|"]
+    for (m, kind), byres in sorted(table.items()):
+        for res in sorted(byres):
+            t = byres[res]
+            lines.append(f"| {m} | {kind} | {res} | {t['estimate_m_s']:.1f} | [{t['lo_m_s']:g}, {t['hi_m_s']:g}] |")
+        if len(byres) >= 3:
+            res = sorted(byres)[-3:]
+            p, fx = richardson([1.0 / r for r in res], [byres[r]["estimate_m_s"] for r in res])
+            summary.append(f"| {m} | {kind} | {'n/a (non-monotone)' if p is None else f'{p:.2f}'} | "
+                           f"{'n/a' if fx is None else f'{fx:.1f}'} |")
+    write(os.path.join(a.out, "convergence.md"),
+          "Critical and maximum deposition velocities with cohesion, by `csbench sweep --refine`, "
+          "per resolution (points per diameter); h = D/resolution.\n\n" + "\n".join(lines + summary) + "\n")
+
+
+def cmd_sensitivity(a):
+    lines = ["| traction | method | resolution | critical [m/s] | maximum [m/s] |", "|---|---|---|---|---|"]
+    for item in a.dirs:
+        label, d = item.split("=", 1)
+        ts = [t for t in transitions(d) if t["cohesion"]]
+        keys = sorted({(t["method"], t["resolution"]) for t in ts}) or [("-", "-")]
+        for m, res in keys:
+            crit = [t for t in ts if t["method"] == m and t["resolution"] == res and t["kind"] == "critical"]
+            mx = [t for t in ts if t["method"] == m and t["resolution"] == res and t["kind"] == "maximum"]
+            fmt = lambda tt: "; ".join(f"{t['estimate_m_s']:.0f} [{t['lo_m_s']:g}, {t['hi_m_s']:g}]" for t in tt) or "none"
+            lines.append(f"| {label} | {m} | {res} | {fmt(crit)} | {fmt(mx)} |")
+    write(os.path.join(a.out, "sensitivity.md"),
+          "Deposition window against the Dugdale-Barenblatt traction (seed: 650-900 m/s; "
+          "experiment 680-880 m/s).\n\n" + "\n".join(lines) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("what", choices=["cor", "histories", "snapshots", "convergence", "sensitivity"])
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--out", default="results")
+    ap.add_argument("--name", default=None, help="output file name (histories, snapshots)")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    globals()["cmd_" + a.what](a)
+
+
+if __name__ == "__main__":
+    main()

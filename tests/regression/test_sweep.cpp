@@ -1,0 +1,101 @@
+// The sweep machinery on a coarse seed case with the SPH solver: a record for
+// every run, a run forced to fail (an impossible velocity) recorded as failed
+// while the others succeed, sweep.csv/json written, and a restart that skips
+// the complete runs and redoes only the failed one.
+#include "cs/deck/case_deck.hpp"
+#include "cs/io/result_record.hpp"
+#include "mpi_context.hpp"
+#include "sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace cs;
+
+namespace {
+
+deck::Case coarse_seed_case() {
+  // Resolution 8 and a 3 D × 2 D substrate keep each run to about a second;
+  // 40 ns covers the first contact and the rebound onset.
+  return deck::load_case(std::string(CS_SOURCE_DIR) + "/benchmarks/cases/al_on_al_seed.toml",
+                         {"simulation.resolution=8", "simulation.end_time=40 ns",
+                          "substrate.width=75 um", "substrate.depth=50 um", "output.frames=2"});
+}
+
+}  // namespace
+
+TEST(Sweep, RecordsEveryRunKeepsGoingAfterAFailureAndRestarts) {
+  const deck::Case c = coarse_seed_case();
+  bench::SweepOptions opt;
+  opt.methods = {"sph"};
+  // 3e5 m/s is far beyond the EOS fit and the domain: the run must fail with a
+  // diagnosis, the other two must not be affected.
+  opt.velocities = {600.0, 3.0e5, 800.0};
+  opt.cohesion = {false};
+  opt.out_dir = fs::temp_directory_path() / "cs_test_sweep";
+  opt.threads = 1;
+  fs::remove_all(opt.out_dir);
+  const bench::MpiContext mpi;
+
+  const bench::SweepOutcome first = bench::run_sweep(c, opt, mpi);
+  bench::write_sweep_tables(c, opt, first);
+  ASSERT_EQ(first.records.size(), 3u);
+  EXPECT_EQ(first.runs_executed, 3);
+  EXPECT_EQ(first.runs_skipped, 0);
+  int ok = 0;
+  for (const auto& r : first.records) {
+    if (r.velocity_m_s == 3.0e5) {
+      EXPECT_EQ(r.status.rfind("failed: ", 0), 0u) << r.status;
+    } else {
+      EXPECT_TRUE(r.ok()) << r.velocity_m_s << ": " << r.status;
+      ok += r.ok();
+    }
+  }
+  EXPECT_EQ(ok, 2);
+  EXPECT_TRUE(fs::exists(opt.out_dir / "sweep.csv"));
+  EXPECT_TRUE(fs::exists(opt.out_dir / "sweep.json"));
+  std::ifstream csv(opt.out_dir / "sweep.csv");
+  int lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  EXPECT_EQ(lines, 4);  // header + 3 runs, the failed one included
+
+  // Restart with the same directory: the two complete runs are skipped.
+  const auto stamp = fs::last_write_time(opt.out_dir / "sph_v600_r8_coh-off" / "summary.json");
+  const bench::SweepOutcome second = bench::run_sweep(c, opt, mpi);
+  EXPECT_EQ(second.runs_skipped, 2);
+  EXPECT_EQ(second.runs_executed, 1);
+  EXPECT_EQ(fs::last_write_time(opt.out_dir / "sph_v600_r8_coh-off" / "summary.json"), stamp);
+  fs::remove_all(opt.out_dir);
+}
+
+TEST(Sweep, TransitionsFromRecords) {
+  std::vector<io::ResultRecord> rs(4);
+  const double v[] = {600, 700, 800, 900};
+  const bool bonded[] = {false, true, true, false};
+  for (int i = 0; i < 4; ++i) {
+    rs[i].method = "sph";
+    rs[i].resolution = 20;
+    rs[i].cohesion = true;
+    rs[i].velocity_m_s = v[i];
+    rs[i].bonded = bonded[i];
+  }
+  rs[2].status = "failed: test";  // ignored: 700 and 900 bracket the maximum
+  const auto ts = bench::find_transitions(rs);
+  ASSERT_EQ(ts.size(), 2u);
+  EXPECT_EQ(ts[0].kind, "critical");
+  EXPECT_DOUBLE_EQ(ts[0].lo, 600);
+  EXPECT_DOUBLE_EQ(ts[0].hi, 700);
+  EXPECT_EQ(ts[1].kind, "maximum");
+  EXPECT_DOUBLE_EQ(ts[1].lo, 700);
+  EXPECT_DOUBLE_EQ(ts[1].hi, 900);
+}
+
+TEST(Sweep, VelocityLists) {
+  EXPECT_EQ(bench::parse_velocity_list("500:1000:250"), (std::vector<double>{500, 750, 1000}));
+  EXPECT_EQ(bench::parse_velocity_list("0.6 km/s,700"), (std::vector<double>{600, 700}));
+  EXPECT_THROW(bench::parse_velocity_list("500:400:50"), std::invalid_argument);
+  EXPECT_THROW(bench::parse_velocity_list("-5"), std::invalid_argument);
+}
