@@ -28,6 +28,20 @@ cs_add_gtest(test_harness
 
 if(TARGET cs_sph)
   cs_add_gtest(test_sweep SOURCES regression/test_sweep.cpp LIBS cs_harness LABELS regression)
+  # Two MPI ranks share a two-run sweep; each run is written by one rank only.
+  set(sweep_mpi_dir ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi)
+  add_test(NAME csbench.sweep_mpi_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${sweep_mpi_dir})
+  set_tests_properties(csbench.sweep_mpi_clean PROPERTIES FIXTURES_SETUP sweep_mpi)
+  add_test(NAME csbench.sweep_mpi_two_ranks
+    COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
+            $<TARGET_FILE:csbench> sweep ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml
+            --velocities 600,800 --threads 1 --out ${sweep_mpi_dir}
+            --set simulation.resolution=8 --set "simulation.end_time=20 ns"
+            --set "substrate.width=75 um" --set "substrate.depth=50 um" --set output.frames=0)
+  set_tests_properties(csbench.sweep_mpi_two_ranks PROPERTIES
+    FIXTURES_REQUIRED sweep_mpi LABELS regression
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    PASS_REGULAR_EXPRESSION "2 runs \\(2 run now, 0 already complete, 0 failed\\)")
 endif()
 
 foreach(solver sph fem)

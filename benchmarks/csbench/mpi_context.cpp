@@ -32,4 +32,11 @@ void MpiContext::barrier() const {
   if (active_) MPI_Barrier(MPI_COMM_WORLD);
 }
 
+int MpiContext::sum(int value) const {
+  if (!active_) return value;
+  int total = 0;
+  MPI_Allreduce(&value, &total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  return total;
+}
+
 }  // namespace cs::bench

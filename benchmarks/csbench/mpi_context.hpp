@@ -16,6 +16,8 @@ public:
   int size() const { return size_; }
   bool active() const { return active_; }
   void barrier() const;
+  /// Sum of `value` over all ranks (the value itself without MPI).
+  int sum(int value) const;
 
 private:
   bool active_ = false;

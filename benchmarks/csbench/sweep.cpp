@@ -234,6 +234,7 @@ SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiCo
     all.insert(all.end(), midpoints.begin(), midpoints.end());
   }
 
+  out.runs_executed = mpi.sum(out.runs_executed);
   out.records = collect(all);
   std::sort(out.records.begin(), out.records.end(), [](const auto& a, const auto& b) {
     return std::make_tuple(a.method, a.cohesion, a.resolution, a.velocity_m_s) <

@@ -46,7 +46,7 @@ struct SweepOptions {
 struct SweepOutcome {
   std::vector<io::ResultRecord> records;  ///< sorted by method, cohesion, resolution, velocity
   std::vector<Transition> transitions;
-  int runs_executed = 0;                  ///< by this rank in this invocation
+  int runs_executed = 0;                  ///< by all ranks in this invocation
   int runs_skipped = 0;                   ///< already complete on disk
 };
 
