@@ -18,6 +18,7 @@ packages=(
   libssl-dev                  # SHA-256 of decks (provenance)
   libomp-dev
   python3-matplotlib python3-h5py-mpi python3-numpy
+  texlive-latex-base texlive-latex-recommended   # compiles the LaTeX tables (booktabs) in tests
 )
 
 missing=()
