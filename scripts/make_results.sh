@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# The long validation runs behind results/ (results/README.md lists what each
+# step writes). Every step is a sweep into runs/, which restarts where it
+# stopped, followed by the tables and figures it feeds. Usage:
+#   scripts/make_results.sh [main|cor|figures|convergence|sensitivity|all]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+B=build/release/benchmarks/csbench
+F=benchmarks/plots/sweep_figures.py
+DECK=benchmarks/cases/al_on_al_seed.toml
+RES=${CS_RESULTS_RESOLUTION:-20}
+step=${1:-all}
+
+run_main() {        # the README's main job: both methods, coarse, compared
+  $B sweep "$DECK" --methods "${CS_METHODS:-sph,fem}" --velocities 500:1000:100 \
+     --cohesion off,on --out runs/main
+  $B compare runs/main --out results/main
+}
+run_cor() {         # seed Fig. 3: COR vs velocity with and without cohesion (SPH)
+  $B sweep "$DECK" --methods sph --velocities 500:1000:50 --cohesion off,on \
+     --resolutions "$RES" --out runs/cor_r$RES
+  /usr/bin/python3 $F cor runs/cor_r$RES --out results
+}
+run_figures() {     # seed Fig. 2 (780 m/s, no cohesion) and Fig. 4 (650/780/900, cohesion)
+  /usr/bin/python3 $F histories runs/cor_r$RES/sph_v780_r${RES}_coh-off --out results \
+     --name histories_sph_780_no_cohesion.png
+  /usr/bin/python3 $F snapshots runs/cor_r$RES/sph_v650_r${RES}_coh-on \
+     runs/cor_r$RES/sph_v780_r${RES}_coh-on runs/cor_r$RES/sph_v900_r${RES}_coh-on \
+     --out results --name snapshots_cohesion_650_780_900.png
+}
+run_convergence() { # critical/maximum velocities by bisection at three resolutions
+  for r in ${CS_CONVERGENCE_RESOLUTIONS:-10 14 20}; do
+    $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion on \
+       --resolutions "$r" --refine --out runs/refine_r$r
+  done
+  /usr/bin/python3 $F convergence runs/refine_r* --out results
+}
+run_sensitivity() { # deposition window vs cohesive traction (mappings of F = 3 mN)
+  args=()
+  for t in ${CS_TRACTIONS:-1.5 6.1 60 300}; do
+    $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion on \
+       --resolutions "${CS_SENSITIVITY_RESOLUTION:-10}" --refine \
+       --set "cohesion.traction=$t MPa" --out runs/traction_${t}MPa
+    args+=("${t} MPa=runs/traction_${t}MPa")
+  done
+  /usr/bin/python3 $F sensitivity "${args[@]}" --out results
+}
+
+case "$step" in
+  main) run_main ;;
+  cor) run_cor ;;
+  figures) run_figures ;;
+  convergence) run_convergence ;;
+  sensitivity) run_sensitivity ;;
+  all) run_main; run_cor; run_figures; run_convergence; run_sensitivity ;;
+  *) echo "usage: $0 [main|cor|figures|convergence|sensitivity|all]" >&2; exit 2 ;;
+esac
