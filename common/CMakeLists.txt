@@ -18,13 +18,16 @@ target_link_libraries(cs_common
          OpenMP::OpenMP_CXX
   PRIVATE cs_warnings hdf5::hdf5 MPI::MPI_C OpenSSL::Crypto)
 
-# Provenance baked in at configure time (result record, DESIGN.md).
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE CS_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CS_GIT_COMMIT)
-  set(CS_GIT_COMMIT "unknown")
-endif()
+# Provenance (result record, DESIGN.md): the git commit is refreshed at every
+# build by cmake/git_version.cmake; build type and compiler at configure time.
+set(cs_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(cs_git_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${cs_generated}/cs_git_version.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${cs_generated}/cs_git_version.hpp
+  COMMENT "git commit for provenance")
+add_dependencies(cs_common cs_git_version)
+target_include_directories(cs_common PRIVATE ${cs_generated})
 target_compile_definitions(cs_common PRIVATE
-  CS_GIT_COMMIT="${CS_GIT_COMMIT}" CS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  CS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   CS_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

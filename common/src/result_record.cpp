@@ -1,6 +1,8 @@
 // JSON form of the result record (DESIGN.md) and its atomic writing.
 #include "cs/io/result_record.hpp"
 
+#include "cs_git_version.hpp"  // generated at build time: CS_GIT_COMMIT
+
 #include <omp.h>
 
 #include <chrono>
@@ -8,9 +10,6 @@
 #include <fstream>
 #include <stdexcept>
 
-#ifndef CS_GIT_COMMIT
-#define CS_GIT_COMMIT "unknown"
-#endif
 #ifndef CS_BUILD_TYPE
 #define CS_BUILD_TYPE "unknown"
 #endif
