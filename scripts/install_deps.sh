@@ -19,6 +19,7 @@ packages=(
   libomp-dev
   python3-matplotlib python3-h5py-mpi python3-numpy
   texlive-latex-base texlive-latex-recommended   # compiles the LaTeX tables (booktabs) in tests
+  python3-pysph               # peer comparison (benchmarks/peer/pysph_taylor_bar)
 )
 
 missing=()

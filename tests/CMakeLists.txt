@@ -10,7 +10,9 @@ function(cs_add_gtest name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cs_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # A list value must reach set_tests_properties as one argument.
+  string(REPLACE ";" "\\;" labels "${ARG_LABELS}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()
 
 cs_add_gtest(test_materials

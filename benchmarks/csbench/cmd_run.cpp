@@ -13,7 +13,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <unistd.h>
 
 #include "solver_dispatch.hpp"
 
@@ -67,7 +66,7 @@ void add_run_command(CLI::App& app) {
     req.resolution = a->resolution > 0 ? a->resolution : c.simulation.resolution;
     req.cohesion = a->cohesion.empty() ? c.cohesion.enabled : a->cohesion == "on";
     req.out_dir = a->out.empty() ? default_run_dir(c, a->method, req) : std::filesystem::path(a->out);
-    req.progress = !a->json && isatty(STDERR_FILENO);
+    req.progress = !a->json;  // the solver picks a live line (terminal) or log lines itself
     req.threads = a->threads;
     const io::ResultRecord r = run_method(a->method, c, req);
     if (a->json) std::cout << io::to_json(r).dump(2) << '\n';

@@ -3,13 +3,18 @@
 // (seed Fig. 3: COR > 0 at every velocity without cohesion). Also checks the
 // run directory (summary, series, frames) and the failure path.
 #include "cs/io/result_record.hpp"
+#include "cs/sph/impact_setup.hpp"
 #include "cs/sph/run.hpp"
+#include "cs/sph/solver.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <vector>
+
+#include <omp.h>
 
 namespace {
 
@@ -63,6 +68,34 @@ TEST(SphSeedImpact, FlattensCratersAndReboundsAt780) {
   EXPECT_NE(f.status.find("step "), std::string::npos) << f.status;
   EXPECT_EQ(cs::io::read_result(out / "summary.json").status, "ok");
   EXPECT_TRUE(std::filesystem::exists(out / "summary_failed.json"));
+}
+
+}  // namespace
+
+namespace {
+
+// Every particle loop gathers in a fixed neighbour order and reduces only with
+// min/max, so the state after N steps is bitwise the same for any thread count.
+TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
+  const auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
+                                     "benchmarks/cases/al_on_al_seed.toml");
+  const auto o = cs::sph::parse_sph_options(c);
+  std::vector<double> x[2], vy[2], p[2];
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    auto setup = cs::sph::build_impact(c, o, 780.0, 10, false);
+    ASSERT_GE(setup.system.size(), 1024u);  // large enough for the loops to go parallel
+    cs::sph::Solver s(std::move(setup.system), o, setup.contact, setup.domain);
+    for (int k = 0; k < 150; ++k) ASSERT_TRUE(s.step()) << s.failure();
+    const auto& d = s.system().particles;
+    x[threads - 1] = d.x;
+    vy[threads - 1] = d.vy;
+    for (const auto& st : d.state) p[threads - 1].push_back(st.p);
+  }
+  omp_set_num_threads(2);
+  EXPECT_TRUE(x[0] == x[1]);
+  EXPECT_TRUE(vy[0] == vy[1]);
+  EXPECT_TRUE(p[0] == p[1]);
 }
 
 }  // namespace

@@ -1,0 +1,77 @@
+// Penalty contact between two bodies: compressive only, force k (d0 − r),
+// equal and opposite on the pair, stored energy ½ k (d0 − r)²; the cohesive
+// bond pulls with σc ℓ once formed and breaks for good at δc.
+#include "cs/mat/material_library.hpp"
+#include "cs/sph/contact.hpp"
+#include "cs/sph/lattice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+
+namespace {
+
+using namespace cs::sph;
+
+struct TwoParticles {
+  ParticleSystem s{1e-6};
+  NeighborSearch nbr;
+  ContactInterface contact;
+
+  TwoParticles(double distance, std::optional<cs::mat::DugdaleBarenblatt> cohesion) {
+    const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+    s.add_body("a", m, 300.0);
+    s.add_particle(0.0, distance, 0.0, 0.0);
+    s.add_body("b", m, 300.0);
+    s.add_particle(0.0, 0.0, 0.0, 0.0);
+    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), cohesion, 1e-6);
+    nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
+    contact.rebuild(nbr, s);
+  }
+  void move_a_to(double y) {
+    s.particles.y[0] = y;
+    contact.compute_forces(s.particles);
+  }
+  void force_on(std::size_t i, double& fx, double& fy) const {
+    fx = fy = 0.0;
+    contact.gather(i, s.particles.body[i], fx, fy);
+  }
+};
+
+TEST(SphContact, PenaltyIsCompressiveOnlyAndEqualOpposite) {
+  TwoParticles t(0.9e-6, std::nullopt);
+  t.move_a_to(0.9e-6);  // overlap 0.1 µm
+  double fxa, fya, fxb, fyb;
+  t.force_on(0, fxa, fya);
+  t.force_on(1, fxb, fyb);
+  EXPECT_NEAR(fya, 1e10 * 0.1e-6, 1e-6);  // pushes a up
+  EXPECT_EQ(fya, -fyb);
+  EXPECT_EQ(fxa, 0.0);
+  EXPECT_NEAR(t.contact.penalty_energy(), 0.5 * 1e10 * 0.1e-6 * 0.1e-6, 1e-12);
+  EXPECT_EQ(t.contact.touching_pairs(), 1u);
+  t.move_a_to(1.1e-6);  // apart: no tension
+  t.force_on(0, fxa, fya);
+  EXPECT_EQ(fya, 0.0);
+  EXPECT_EQ(t.contact.touching_pairs(), 0u);
+}
+
+TEST(SphContact, CohesiveBondPullsUntilCriticalOpening) {
+  const cs::mat::DugdaleBarenblatt law(6.1e6, 0.2e-6);
+  TwoParticles t(0.95e-6, law);
+  double fx, fy;
+  t.move_a_to(0.95e-6);  // contact forms the bond
+  t.move_a_to(1.1e-6);   // opening 0.1 µm < δc: pulled back with σc ℓ
+  t.force_on(0, fx, fy);
+  EXPECT_NEAR(fy, -6.1e6 * 1e-6, 1e-9);
+  EXPECT_EQ(t.contact.intact_bonds(), 1u);
+  t.move_a_to(1.25e-6);  // beyond δc: broken for good
+  t.force_on(0, fx, fy);
+  EXPECT_EQ(fy, 0.0);
+  t.move_a_to(1.1e-6);
+  t.force_on(0, fx, fy);
+  EXPECT_EQ(fy, 0.0);
+  EXPECT_EQ(t.contact.intact_bonds(), 0u);
+  EXPECT_NEAR(t.contact.cohesive_energy(), law.fracture_energy() * 1e-6, 1e-15);
+}
+
+}  // namespace

@@ -1,0 +1,132 @@
+// The deck's [sph] section: documented defaults when absent, values read when
+// present, and strict errors (unknown keys, impossible values) naming the key.
+#include "cs/deck/deck_reader.hpp"
+#include "cs/sph/sph_options.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+std::string seed_text() {
+  return R"(
+[case]
+name = "t"
+[particle]
+material = "aluminium-seed"
+diameter = "25 um"
+[substrate]
+material = "aluminium-seed"
+[impact]
+velocity = "780 m/s"
+[simulation]
+end_time = "150 ns"
+resolution = 20
+)";
+}
+
+cs::deck::Case with_sph(const std::string& sph) {
+  return cs::deck::parse_case(seed_text() + "[sph]\n" + sph, "test.toml");
+}
+
+TEST(SphOptions, DefaultsWithoutSection) {
+  const auto c = cs::deck::parse_case(seed_text(), "test.toml");
+  const cs::sph::SphOptions o = cs::sph::parse_sph_options(c);
+  EXPECT_DOUBLE_EQ(o.h_over_dx, 1.3);
+  EXPECT_DOUBLE_EQ(o.cfl, 0.3);
+  EXPECT_DOUBLE_EQ(o.av_alpha, 1.0);
+  EXPECT_DOUBLE_EQ(o.av_beta, 2.0);
+  EXPECT_DOUBLE_EQ(o.av_eta, 0.1);
+  EXPECT_DOUBLE_EQ(o.as_epsilon, 0.3);
+  EXPECT_DOUBLE_EQ(o.as_exponent, 4.0);
+  EXPECT_TRUE(o.kernel_correction);
+  EXPECT_EQ(o.density, cs::sph::DensityMode::continuity);
+  EXPECT_DOUBLE_EQ(o.xsph_epsilon, 0.0);
+  EXPECT_DOUBLE_EQ(o.absorbing_width, 0.0);
+  EXPECT_TRUE(o.ring_disc);
+}
+
+// benchmarks/cases/sph_seed_options.toml documents every key at its default:
+// it must parse (no unknown key) to exactly the compiled-in defaults.
+TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
+  const auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
+                                     "benchmarks/cases/sph_seed_options.toml");
+  ASSERT_TRUE(c.sph.has_value());
+  const auto o = cs::sph::parse_sph_options(c);
+  const cs::sph::SphOptions d;
+  EXPECT_EQ(o.h_over_dx, d.h_over_dx);
+  EXPECT_EQ(o.neighbor_skin, d.neighbor_skin);
+  EXPECT_EQ(o.cfl, d.cfl);
+  EXPECT_EQ(o.min_dt_ratio, d.min_dt_ratio);
+  EXPECT_EQ(o.fixed_time_step, d.fixed_time_step);
+  EXPECT_EQ(o.artificial_viscosity, d.artificial_viscosity);
+  EXPECT_EQ(o.av_alpha, d.av_alpha);
+  EXPECT_EQ(o.av_beta, d.av_beta);
+  EXPECT_EQ(o.av_eta, d.av_eta);
+  EXPECT_EQ(o.av_balsara, d.av_balsara);
+  EXPECT_EQ(o.artificial_stress, d.artificial_stress);
+  EXPECT_EQ(o.as_epsilon, d.as_epsilon);
+  EXPECT_EQ(o.as_exponent, d.as_exponent);
+  EXPECT_EQ(o.kernel_correction, d.kernel_correction);
+  EXPECT_EQ(o.density, d.density);
+  EXPECT_EQ(o.xsph_epsilon, d.xsph_epsilon);
+  EXPECT_EQ(o.ring_disc, d.ring_disc);
+  EXPECT_EQ(o.contact_stiffness, d.contact_stiffness);
+  EXPECT_EQ(o.contact_distance, d.contact_distance);
+  EXPECT_EQ(o.fixed_layers, d.fixed_layers);
+  EXPECT_EQ(o.absorbing_width, d.absorbing_width);
+  EXPECT_EQ(o.absorbing_strength, d.absorbing_strength);
+  EXPECT_EQ(o.stop_when_separated, d.stop_when_separated);
+  EXPECT_DOUBLE_EQ(o.settle_time, d.settle_time);
+}
+
+TEST(SphOptions, ReadsEverySwitch) {
+  const auto c = with_sph(R"(
+h_over_dx = 1.2
+cfl = 0.25
+av_alpha = 0.5
+av_beta = 1.0
+artificial_stress = false
+kernel_correction = false
+density = "summation"
+xsph_epsilon = 0.5
+contact_stiffness = 2.0
+absorbing_width = "10 um"
+disc_lattice = "square"
+settle_time = "2 ns"
+)");
+  const auto o = cs::sph::parse_sph_options(c);
+  EXPECT_DOUBLE_EQ(o.h_over_dx, 1.2);
+  EXPECT_DOUBLE_EQ(o.cfl, 0.25);
+  EXPECT_DOUBLE_EQ(o.av_alpha, 0.5);
+  EXPECT_DOUBLE_EQ(o.av_beta, 1.0);
+  EXPECT_FALSE(o.artificial_stress);
+  EXPECT_FALSE(o.kernel_correction);
+  EXPECT_EQ(o.density, cs::sph::DensityMode::summation);
+  EXPECT_DOUBLE_EQ(o.xsph_epsilon, 0.5);
+  EXPECT_DOUBLE_EQ(o.contact_stiffness, 2.0);
+  EXPECT_DOUBLE_EQ(o.absorbing_width, 10e-6);
+  EXPECT_FALSE(o.ring_disc);
+  EXPECT_DOUBLE_EQ(o.settle_time, 2e-9);
+}
+
+TEST(SphOptions, UnknownKeyIsAnError) {
+  const auto c = with_sph("h_over_dxx = 1.2\n");
+  try {
+    cs::sph::parse_sph_options(c);
+    FAIL() << "no error for a misspelt key";
+  } catch (const cs::deck::DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("h_over_dxx"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SphOptions, ImpossibleValuesAreErrors) {
+  EXPECT_THROW(cs::sph::parse_sph_options(with_sph("cfl = 1.5\n")), cs::deck::DeckError);
+  EXPECT_THROW(cs::sph::parse_sph_options(with_sph("h_over_dx = 0.5\n")), cs::deck::DeckError);
+  EXPECT_THROW(cs::sph::parse_sph_options(with_sph("density = \"magic\"\n")),
+               cs::deck::DeckError);
+}
+
+}  // namespace

@@ -28,13 +28,16 @@ struct Conservation {
   double max_momentum_drift = 0.0;  ///< |P(t) − P(0)| / |P(0)|
   double max_energy_error = 0.0;    ///< |E(t) − E(0)| / E(0)
   double final_plastic_fraction = 0.0;
+  double final_absorbed_fraction = 0.0;
+  double final_cohesive_fraction = 0.0;
   long long steps = 0;
 };
 
 Conservation run_impact(const cs::deck::Case& c, const cs::sph::SphOptions& o, double velocity,
-                        int resolution, double end_time) {
-  auto setup = cs::sph::build_impact(c, o, velocity, resolution, false);
+                        int resolution, double end_time, bool cohesion = false) {
+  auto setup = cs::sph::build_impact(c, o, velocity, resolution, cohesion);
   cs::sph::Solver s(std::move(setup.system), o, setup.contact, setup.domain);
+  if (o.absorbing_width > 0.0) s.set_absorbing_layer(setup.damping_rate);
   const auto p0 = s.momentum();
   const double p0_norm = std::hypot(p0[0], p0[1]);
   const double e0 = s.energy().total();
@@ -47,9 +50,12 @@ Conservation run_impact(const cs::deck::Case& c, const cs::sph::SphOptions& o, d
     const auto p = s.momentum();
     r.max_momentum_drift =
         std::max(r.max_momentum_drift, std::hypot(p[0] - p0[0], p[1] - p0[1]) / p0_norm);
-    r.max_energy_error = std::max(r.max_energy_error, std::abs(s.energy().total() - e0) / e0);
+    const auto e = s.energy();  // the absorbing layer's work is external
+    r.max_energy_error = std::max(r.max_energy_error, std::abs(e.total() + e.absorbed - e0) / e0);
   }
   r.final_plastic_fraction = s.energy().plastic / e0;
+  r.final_absorbed_fraction = s.energy().absorbed / e0;
+  r.final_cohesive_fraction = s.energy().cohesive / e0;
   r.steps = s.steps();
   return r;
 }
@@ -80,6 +86,21 @@ TEST(SphConservation, TotalEnergyWithinOnePercent) {
     EXPECT_LT(r.max_energy_error, 0.01);
     EXPECT_GT(r.final_plastic_fraction, 0.3);  // a real, dissipative impact
   }
+}
+
+// The budget also closes with the cohesive bonds (their work counted) and
+// with an absorbing layer (its damping counted as external work).
+TEST(SphConservation, EnergyBudgetClosesWithCohesionAndAbsorbingLayer) {
+  const auto c = seed_case(true);
+  cs::sph::SphOptions o;
+  o.absorbing_width = 0.5 * c.particle.diameter;
+  const auto r = run_impact(c, o, 780.0, 10, 60e-9, true);
+  std::cout << "cohesion + absorbing layer: max energy error " << r.max_energy_error
+            << ", absorbed " << r.final_absorbed_fraction << ", cohesive "
+            << r.final_cohesive_fraction << " of the impact energy\n";
+  EXPECT_LT(r.max_energy_error, 0.01);
+  EXPECT_GT(r.final_absorbed_fraction, 1e-4);  // the layer did work
+  EXPECT_GT(r.final_cohesive_fraction, 0.0);   // bonds formed and opened
 }
 
 }  // namespace

@@ -1,0 +1,101 @@
+// Particle–substrate contact: an explicit interaction law on pairs of
+// particles of two different bodies, instead of the SPH interaction across the
+// bodies (which would glue them and hide rebound; DESIGN.md).
+//
+// Penalty law (compressive only), per unit depth:
+//   f_n = k (d0 − r)  for r < d0,   k = κ K,   stored energy ½ k (d0 − r)²,
+// with d0 the contact distance (one spacing: the particles' surfaces touch)
+// and K = ρ0 c0² the bulk modulus, so a column of particles pressed through
+// the contact layer responds like a layer of modulus κK and thickness dx.
+//
+// The pairs carry a Dugdale–Barenblatt bond slot (cs/mat/cohesive_law.hpp):
+// a bond forms when a pair first comes into contact; while intact it pulls
+// with σc ℓ (ℓ = dx, the pair's tributary length per unit depth) for openings
+// 0 < r − d0 < δc, and breaks for good beyond δc. Each pair is evaluated once
+// (one thread), forces are gathered per particle in list order (deterministic).
+#pragma once
+
+#include "cs/mat/cohesive_law.hpp"
+#include "cs/sph/neighbor_search.hpp"
+#include "cs/sph/particle_system.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace cs::sph {
+
+class PenaltyContact {
+public:
+  PenaltyContact() = default;
+  PenaltyContact(double stiffness, double distance) : k_(stiffness), d0_(distance) {}
+  /// Repulsive normal force per unit depth at centre distance r [N/m].
+  double force(double r) const { return r < d0_ ? k_ * (d0_ - r) : 0.0; }
+  /// Stored penalty energy per unit depth [J/m].
+  double energy(double r) const { return r < d0_ ? 0.5 * k_ * (d0_ - r) * (d0_ - r) : 0.0; }
+  double stiffness() const { return k_; }
+  double distance() const { return d0_; }
+
+private:
+  double k_ = 0.0, d0_ = 0.0;
+};
+
+/// The interaction pairs between body A (the powder particle) and body B (the
+/// substrate), rebuilt with the neighbour lists; bond states persist.
+struct ContactPairs {
+  std::vector<int> a, b;             ///< particle of body A, particle of body B
+  std::vector<double> fx, fy;        ///< force on a; b gets −(fx, fy) [N/m]
+  std::vector<double> energy;        ///< stored penalty energy of the pair [J/m]
+  std::vector<double> cohesive;      ///< work of the pair's cohesive traction so far [J/m]
+  std::vector<std::uint8_t> touching;///< pair in compression this step
+  std::vector<std::uint8_t> bonded;  ///< a cohesive bond formed on this pair
+  std::vector<mat::CohesiveBond> bond;
+  std::vector<int> a_offset;         ///< pairs of A-particle i: [a_offset[i−A.begin], a_offset[i−A.begin+1])
+  std::vector<int> b_offset, b_pairs;///< pairs of B-particle j: b_pairs[b_offset[j−B.begin] …]
+  double dissipated_cohesive = 0.0;  ///< σc ℓ δc of broken bonds that left the list [J/m]
+
+  std::size_t size() const { return a.size(); }
+};
+
+class ContactInterface {
+public:
+  ContactInterface() = default;
+  ContactInterface(int body_a, int body_b, PenaltyContact penalty,
+                   std::optional<mat::DugdaleBarenblatt> cohesion, double bond_length)
+      : body_a_(body_a), body_b_(body_b), penalty_(penalty), cohesion_(cohesion),
+        bond_length_(bond_length) {}
+
+  /// Re-collects the pairs from fresh neighbour lists, carrying bond states over.
+  void rebuild(const NeighborSearch& nbr, const ParticleSystem& s);
+  /// Pair forces and energies at the current positions (updates bonds).
+  void compute_forces(const ParticleData& p);
+  /// Adds particle i's contact force to (fx, fy).
+  void gather(std::size_t i, int body, double& fx, double& fy) const;
+
+  /// Largest distance at which a pair can still interact [m].
+  double reach() const {
+    return penalty_.distance() + (cohesion_ ? cohesion_->critical_opening() : 0.0);
+  }
+  int body_a() const { return body_a_; }
+  int body_b() const { return body_b_; }
+  const ContactPairs& pairs() const { return pairs_; }
+  const PenaltyContact& penalty() const { return penalty_; }
+  bool cohesive() const { return cohesion_.has_value(); }
+
+  std::size_t touching_pairs() const;
+  std::size_t intact_bonds() const;
+  /// Stored penalty energy [J/m].
+  double penalty_energy() const;
+  /// Work of the cohesive tractions: stored in intact bonds + dissipated by broken ones [J/m].
+  double cohesive_energy() const;
+
+private:
+  int body_a_ = 0, body_b_ = 1;
+  PenaltyContact penalty_;
+  std::optional<mat::DugdaleBarenblatt> cohesion_;
+  double bond_length_ = 0.0;
+  ContactPairs pairs_;
+  std::size_t a_begin_ = 0, b_begin_ = 0;
+};
+
+}  // namespace cs::sph

@@ -1,0 +1,57 @@
+// Cell-linked-list neighbour search with Verlet lists (Hockney & Eastwood
+// 1988; Verlet 1967). Cells of size r_list = 2h + skin; each particle keeps
+// the list of same-body particles within r_list (SPH interactions stay inside
+// a body) and, for the contact pair of bodies, the other-body particles within
+// the pair radius. Lists are gathered per particle in cell order, so they are
+// identical for any thread count. They stay valid until some particle has
+// moved by half the skin since the build.
+#pragma once
+
+#include "cs/sph/particle_system.hpp"
+
+#include <cstddef>
+#include <vector>
+
+namespace cs::sph {
+
+class NeighborSearch {
+public:
+  /// Rebuilds the lists. `pair_radius` ≤ `list_radius`; contact pairs are
+  /// collected for particles of `body_a` against `body_b` (−1: none).
+  void build(const ParticleData& p, double list_radius, double pair_radius, int body_a,
+             int body_b);
+
+  /// Same-body neighbours of particle i.
+  int count(std::size_t i) const { return count_[i]; }
+  /// Slots per particle in the same-body lists (≥ every count).
+  int stride() const { return stride_; }
+  const int* neighbors(std::size_t i) const { return &list_[i * stride_]; }
+
+  /// Other-body (contact candidate) particles of particle i of body_a.
+  int pair_count(std::size_t i) const { return pair_count_[i]; }
+  const int* pair_neighbors(std::size_t i) const { return &pair_list_[i * pair_stride_]; }
+
+  /// Squared displacement of particle i since the last build.
+  double displacement_sq(const ParticleData& p, std::size_t i) const {
+    const double dx = p.x[i] - x_build_[i], dy = p.y[i] - y_build_[i];
+    return dx * dx + dy * dy;
+  }
+  long long builds() const { return builds_; }
+  /// Mean same-body neighbour count of the last build.
+  double mean_count() const { return mean_count_; }
+
+private:
+  bool fill(const ParticleData& p, double r2_list, double r2_pair, int body_a, int body_b);
+
+  int stride_ = 40, pair_stride_ = 8;
+  std::vector<int> count_, list_, pair_count_, pair_list_;
+  // cell grid
+  double x_min_ = 0.0, y_min_ = 0.0, cell_ = 1.0;
+  int ncx_ = 0, ncy_ = 0;
+  std::vector<int> cell_of_, cell_start_, cell_particles_;
+  std::vector<double> x_build_, y_build_;
+  double mean_count_ = 0.0;
+  long long builds_ = 0;
+};
+
+}  // namespace cs::sph

@@ -1,0 +1,74 @@
+// Particle data in structure-of-arrays layout (one array per field, index =
+// particle, Cabana-like) and the bodies that own contiguous index ranges
+// (SPHinXsys-like: a body = particles + its material).
+#pragma once
+
+#include "cs/mat/material_model.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cs::sph {
+
+/// Kinematic constraint of one particle.
+enum class Constraint : std::uint8_t {
+  free = 0,
+  fixed = 1,     ///< v = 0 (substrate base)
+  roller_x = 2,  ///< vx = 0 (substrate sides; uniaxial-strain verification)
+};
+
+/// Plane-strain particles; masses and energies are per unit depth [kg/m, J/m].
+struct ParticleData {
+  std::vector<double> x, y;               ///< position [m]
+  std::vector<double> vx, vy;             ///< velocity [m/s]
+  std::vector<double> ax, ay;             ///< acceleration [m/s²]
+  std::vector<double> x0, y0;             ///< initial position [m]
+  std::vector<double> mass;               ///< [kg/m]
+  std::vector<double> rho;                ///< density [kg/m³]
+  std::vector<double> sound_speed;        ///< longitudinal sound speed [m/s]
+  std::vector<double> sxx, sxy, syy, szz; ///< Cauchy stress σ = s − pI [Pa]
+  std::vector<double> plastic_work;       ///< cumulative plastic work [J/m]
+  std::vector<double> viscous_work;       ///< cumulative artificial viscosity + stress heating [J/m]
+  std::vector<std::uint8_t> body;         ///< owning body index
+  std::vector<Constraint> constraint;
+  std::vector<mat::PointState> state;     ///< material state (deviatoric stress, p, εp, T, D, e)
+
+  std::size_t size() const { return x.size(); }
+};
+
+/// A body: a contiguous range of particles made of one material.
+struct Body {
+  std::string name;
+  std::size_t begin = 0, end = 0;  ///< particle index range [begin, end)
+  mat::MaterialModel model;
+  double initial_temperature = 300.0;
+
+  std::size_t size() const { return end - begin; }
+};
+
+/// All particles of a simulation on one lattice spacing.
+class ParticleSystem {
+public:
+  explicit ParticleSystem(double spacing) : spacing_(spacing) {}
+
+  /// Opens a new body; particles added afterwards belong to it. Returns its index.
+  int add_body(std::string name, const mat::MaterialModel& model, double temperature);
+
+  /// Adds one particle of `area` (default dx²) at reference density to the last body.
+  void add_particle(double x, double y, double vx, double vy,
+                    Constraint constraint = Constraint::free, double area = 0.0);
+
+  double spacing() const { return spacing_; }
+  std::size_t size() const { return particles.size(); }
+  int body_count() const { return static_cast<int>(bodies.size()); }
+
+  ParticleData particles;
+  std::vector<Body> bodies;
+
+private:
+  double spacing_;
+};
+
+}  // namespace cs::sph

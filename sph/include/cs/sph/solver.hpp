@@ -1,0 +1,140 @@
+// The SPH solid solver: 2D plane strain, updated Lagrangian, explicit.
+//
+// Per step (kick–drift–kick leapfrog, second order; Verlet 1967):
+//   v^{n+½} = v^n + ½Δt a^n;   x^{n+1} = x^n + Δt v^{n+½}  (+ XSPH)
+//   L_i = [Σ_j (m_j/ρ_i)(v_j − v_i) ⊗ ∇_i W_ij] B_i                (stress_update.cpp)
+//       B_i = [−Σ_j (m_j/ρ_i) r_ij ⊗ ∇_i W_ij]⁻¹ (Randles & Libersky 1996;
+//       Bonet & Lok 1999), or I when switched off or ill-conditioned
+//   ρ_i ← ρ_i exp(−tr L_i Δt)  (continuity)  or  Σ_j m_j W_ij  (seed Eq. 4)
+//   σ_i ← MaterialModel::update(ΔD = sym L Δt, ΔW = skew L Δt, ρ_i)   plane strain: ΔD_zz = 0
+//   a_i = Σ_j m_j (σ_iB_i/ρ_i² + σ_jB_j/ρ_j² − Π_ij I + (R_i + R_j) f_ij^n) ∇_i W_ij + f_contact/m_i
+//                                                                   (momentum_update.cpp)
+//   v^{n+1} = v^{n+½} + ½Δt a^{n+1}
+// Signs of seed Eqs. 5–6: with σ = −pI the momentum equation reduces to
+// Monaghan's −Σ m_j (p_i/ρ_i² + p_j/ρ_j² + Π_ij)∇W, so Π enters like a
+// pressure (−Π I in the stress form). Every pair term is antisymmetric in
+// (i, j), so linear momentum is conserved to round-off; the correction B
+// enters the momentum equation exactly as it enters L, so the stress power
+// Σ m_i σ_i:L_i/ρ_i equals minus the kinetic-energy rate (energy conserved;
+// a corrected L with an uncorrected momentum equation loses ~10 % of the
+// impact energy budget). The work of the
+// artificial terms S_ij = −Π_ij I + (R_i + R_j) f^n goes into the internal
+// energy, de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij, which closes the energy
+// budget exactly in the semi-discrete equations (Monaghan 1992 Eq. 4.3).
+#pragma once
+
+#include "cs/sph/contact.hpp"
+#include "cs/sph/kernel.hpp"
+#include "cs/sph/neighbor_search.hpp"
+#include "cs/sph/particle_system.hpp"
+#include "cs/sph/sph_options.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cs::sph {
+
+/// Energies per unit depth [J/m].
+struct EnergyState {
+  double kinetic = 0.0;
+  double internal_total = 0.0;  ///< Σ m e_int: stored + plastic + artificial heating
+  double stored = 0.0;          ///< elastic + volumetric: internal_total − plastic − viscous
+  double plastic = 0.0;         ///< cumulative plastic work
+  double thermal = 0.0;         ///< Taylor–Quinney share of the plastic work
+  double viscous = 0.0;         ///< cumulative artificial viscosity + artificial stress work
+  double contact = 0.0;         ///< stored penalty energy
+  double cohesive = 0.0;        ///< cohesive work (stored + dissipated)
+  double absorbed = 0.0;        ///< removed by the absorbing layer (external work)
+  double total() const { return kinetic + internal_total + contact + cohesive; }
+};
+
+/// Particles outside this box mean a blow-up.
+struct DomainBox {
+  double x_min, x_max, y_min, y_max;
+};
+
+/// The contact between two bodies (−1: none).
+struct ContactSetup {
+  int body_a = -1, body_b = -1;
+  std::optional<mat::DugdaleBarenblatt> cohesion;
+};
+
+class Solver {
+public:
+  Solver(ParticleSystem system, const SphOptions& options, const ContactSetup& contact,
+         const DomainBox& domain);
+
+  /// Advances one step. Returns false on a blow-up; failure() then says what
+  /// happened (step, time, particle, field); the state is that of the failing step.
+  bool step();
+  const std::string& failure() const { return failure_; }
+
+  double time() const { return t_; }
+  double dt() const { return dt_; }
+  long long steps() const { return steps_; }
+  const ParticleSystem& system() const { return sys_; }
+  const ContactInterface& contact() const { return contact_; }
+  const SphOptions& options() const { return opt_; }
+  double smoothing_length() const { return h_; }
+  long long neighbor_builds() const { return nbr_.builds(); }
+  double mean_neighbors() const { return nbr_.mean_count(); }
+
+  /// Damping rate [1/s] per particle of an absorbing layer (0 outside it).
+  void set_absorbing_layer(std::vector<double> damping_rate);
+
+  EnergyState energy() const;
+  /// Σ m v over all particles (fixed ones included, at rest) [kg m/s per m].
+  std::array<double, 2> momentum() const;
+  /// Centre-of-mass velocity of one body.
+  std::array<double, 2> com_velocity(int body) const;
+  /// Kinetic energy of one body [J/m].
+  double kinetic_energy(int body) const;
+
+private:
+  void rebuild_neighbors();
+  void store_stress(std::size_t i, const mat::Mat3& sigma, double rho);
+  void compute_xsph();
+  void kick(double half_dt);
+  bool drift(double dt);
+  bool update_stress(double dt);     // stress_update.cpp
+  bool update_acceleration(double dt);  // momentum_update.cpp
+  void absorb(double dt);
+  double stable_time_step() const;
+  std::string where(std::size_t i) const;
+  bool fail(const std::string& what);
+
+  ParticleSystem sys_;
+  SphOptions opt_;
+  DomainBox domain_;
+  double dx_, h_;
+  CubicSplineKernel2D kernel_;
+  double list_radius_, skin_;
+  NeighborSearch nbr_;
+  ContactInterface contact_;
+  bool has_contact_ = false;
+  double contact_dt_limit_ = 0.0;
+
+  // Work arrays (per particle).
+  std::vector<double> rho_next_;
+  // Interacting pairs of the step (r < 2h), found in update_stress and reused
+  // by update_acceleration at the same positions: neighbour j, (dW/dr)/r, W.
+  std::vector<int> pair_count_, pair_j_;
+  std::vector<double> pair_f_, pair_w_;
+  std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
+  std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
+  std::vector<double> rxx_, rxy_, ryy_;  // artificial stress R
+  std::vector<double> mu_max_;           // largest approach μ_ij of the step
+  std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
+  std::vector<double> xsph_vx_, xsph_vy_;
+  std::vector<double> damping_rate_;     // absorbing layer [1/s]
+  std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]
+  std::vector<double> beta_;             // Taylor–Quinney per particle
+
+  double t_ = 0.0, dt_ = 0.0, dt_first_ = 0.0;
+  long long steps_ = 0;
+  std::string failure_;
+};
+
+}  // namespace cs::sph

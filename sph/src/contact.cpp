@@ -1,0 +1,141 @@
+#include "cs/sph/contact.hpp"
+#include "cs/sph/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace cs::sph {
+
+void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& s) {
+  const Body& A = s.bodies[static_cast<std::size_t>(body_a_)];
+  const Body& B = s.bodies[static_cast<std::size_t>(body_b_)];
+  a_begin_ = A.begin;
+  b_begin_ = B.begin;
+  ContactPairs next;
+  next.dissipated_cohesive = pairs_.dissipated_cohesive;
+  next.a_offset.assign(A.size() + 1, 0);
+  std::vector<int> partners;
+  for (std::size_t i = A.begin; i < A.end; ++i) {
+    const int* list = nbr.pair_neighbors(i);
+    partners.assign(list, list + nbr.pair_count(i));
+    std::sort(partners.begin(), partners.end());
+    for (int j : partners) {
+      next.a.push_back(static_cast<int>(i));
+      next.b.push_back(j);
+    }
+    next.a_offset[i - A.begin + 1] = static_cast<int>(next.a.size());
+  }
+  const std::size_t m = next.a.size();
+  next.fx.assign(m, 0.0);
+  next.fy.assign(m, 0.0);
+  next.energy.assign(m, 0.0);
+  next.cohesive.assign(m, 0.0);
+  next.touching.assign(m, 0);
+  next.bonded.assign(m, 0);
+  next.bond.assign(m, mat::CohesiveBond{});
+
+  // Carry bond states over: both lists are sorted by (a, b).
+  std::size_t k = 0;
+  for (std::size_t old = 0; old < pairs_.size(); ++old) {
+    if (!pairs_.bonded[old]) continue;
+    const int ia = pairs_.a[old], jb = pairs_.b[old];
+    while (k < m && (next.a[k] < ia || (next.a[k] == ia && next.b[k] < jb))) ++k;
+    if (k < m && next.a[k] == ia && next.b[k] == jb) {
+      next.bonded[k] = 1;
+      next.bond[k] = pairs_.bond[old];
+    } else if (cohesion_) {
+      // Left the list: beyond reach, so broken; its work of separation is spent.
+      next.dissipated_cohesive += cohesion_->fracture_energy() * bond_length_;
+    }
+  }
+
+  // Reverse index: pairs of each B particle, in pair order.
+  next.b_offset.assign(B.size() + 1, 0);
+  for (std::size_t q = 0; q < m; ++q) ++next.b_offset[static_cast<std::size_t>(next.b[q]) - B.begin + 1];
+  std::partial_sum(next.b_offset.begin(), next.b_offset.end(), next.b_offset.begin());
+  next.b_pairs.resize(m);
+  std::vector<int> fillpos(next.b_offset.begin(), next.b_offset.end() - 1);
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t jb = static_cast<std::size_t>(next.b[q]) - B.begin;
+    next.b_pairs[static_cast<std::size_t>(fillpos[jb]++)] = static_cast<int>(q);
+  }
+  pairs_ = std::move(next);
+}
+
+void ContactInterface::compute_forces(const ParticleData& p) {
+  ContactPairs& c = pairs_;
+  const long long m = static_cast<long long>(c.size());
+  const double d0 = penalty_.distance();
+#pragma omp parallel for schedule(static) if (worth_parallel(m))
+  for (long long qq = 0; qq < m; ++qq) {
+    const std::size_t q = static_cast<std::size_t>(qq);
+    const std::size_t i = static_cast<std::size_t>(c.a[q]), j = static_cast<std::size_t>(c.b[q]);
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+    const double r = std::sqrt(dx * dx + dy * dy);
+    double f = penalty_.force(r);  // repulsive > 0
+    const double e = penalty_.energy(r);
+    double w = 0.0;
+    c.touching[q] = r < d0 ? 1 : 0;
+    if (cohesion_) {
+      if (c.touching[q] && !c.bonded[q]) c.bonded[q] = 1;
+      if (c.bonded[q]) {
+        const double opening = r - d0;
+        f -= cohesion_->traction(opening, c.bond[q]) * bond_length_;
+        // Constant traction: stored work σc ℓ max(δ, 0) while intact, σc ℓ δc once broken.
+        w = bond_length_ * (c.bond[q].broken ? cohesion_->fracture_energy()
+                                              : cohesion_->traction_strength() *
+                                                    std::max(opening, 0.0));
+      }
+    }
+    const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+    c.fx[q] = f * dx * inv_r;
+    c.fy[q] = f * dy * inv_r;
+    c.energy[q] = e;
+    c.cohesive[q] = w;
+  }
+}
+
+void ContactInterface::gather(std::size_t i, int body, double& fx, double& fy) const {
+  const ContactPairs& c = pairs_;
+  if (body == body_a_) {
+    const std::size_t k = i - a_begin_;
+    for (int q = c.a_offset[k]; q < c.a_offset[k + 1]; ++q) {
+      fx += c.fx[static_cast<std::size_t>(q)];
+      fy += c.fy[static_cast<std::size_t>(q)];
+    }
+  } else if (body == body_b_) {
+    const std::size_t k = i - b_begin_;
+    for (int t = c.b_offset[k]; t < c.b_offset[k + 1]; ++t) {
+      const std::size_t q = static_cast<std::size_t>(c.b_pairs[static_cast<std::size_t>(t)]);
+      fx -= c.fx[q];
+      fy -= c.fy[q];
+    }
+  }
+}
+
+std::size_t ContactInterface::touching_pairs() const {
+  return static_cast<std::size_t>(
+      std::count(pairs_.touching.begin(), pairs_.touching.end(), std::uint8_t{1}));
+}
+
+std::size_t ContactInterface::intact_bonds() const {
+  std::size_t n = 0;
+  for (std::size_t q = 0; q < pairs_.size(); ++q)
+    if (pairs_.bonded[q] && !pairs_.bond[q].broken) ++n;
+  return n;
+}
+
+double ContactInterface::penalty_energy() const {
+  double e = 0.0;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) e += pairs_.energy[q];
+  return e;
+}
+
+double ContactInterface::cohesive_energy() const {
+  double e = pairs_.dissipated_cohesive;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) e += pairs_.cohesive[q];
+  return e;
+}
+
+}  // namespace cs::sph

@@ -1,0 +1,91 @@
+#include "cs/sph/impact_setup.hpp"
+
+#include "cs/sph/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cs::sph {
+
+namespace {
+
+mat::ModelOptions model_options(const deck::Case& c) {
+  mat::ModelOptions m;
+  m.plasticity = c.simulation.plasticity;
+  m.damage_mode =
+      c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
+  return m;
+}
+
+}  // namespace
+
+ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double velocity,
+                         int resolution, bool cohesion) {
+  if (resolution < 2) throw std::invalid_argument("resolution must be at least 2");
+  const double D = c.particle.diameter;
+  const double dx = D / resolution;
+  ImpactSetup s;
+  s.system = ParticleSystem(dx);
+  s.diameter = D;
+  s.velocity = velocity;
+  const mat::ModelOptions mo = model_options(c);
+
+  // Particle: lowest row dx/2 above y = gap, so the surfaces are `gap` apart.
+  s.particle_body = s.system.add_body(
+      "particle", mat::MaterialModel(deck::particle_material(c), mo), c.particle.temperature);
+  if (o.ring_disc)
+    add_ring_disc(s.system, 0.0, c.impact.gap + 0.5 * D, D, 0.0, -velocity);
+  else
+    add_disc(s.system, 0.0, c.impact.gap + 0.5 * D, D, 0.0, -velocity);
+
+  // Substrate: nx × ny dynamic points under y = 0, fixed rows below, rollers beside.
+  s.substrate_body = s.system.add_body(
+      "substrate", mat::MaterialModel(deck::substrate_material(c), mo), c.substrate.temperature);
+  const int nx = std::max(1, static_cast<int>(std::lround(c.substrate.width / dx)));
+  const int ny = std::max(1, static_cast<int>(std::lround(c.substrate.depth / dx)));
+  const int base = c.substrate.fix_base ? o.fixed_layers : 0;
+  const int side = c.substrate.fix_sides ? o.fixed_layers : 0;
+  const double x_left = -0.5 * nx * dx;
+  for (int j = -base; j < ny; ++j) {
+    for (int i = -side; i < nx + side; ++i) {
+      Constraint k = Constraint::free;
+      if (j < 0)
+        k = Constraint::fixed;
+      else if (i < 0 || i >= nx)
+        k = Constraint::roller_x;
+      s.system.add_particle(x_left + (i + 0.5) * dx, -ny * dx + (j + 0.5) * dx, 0.0, 0.0, k);
+    }
+  }
+
+  s.contact.body_a = s.particle_body;
+  s.contact.body_b = s.substrate_body;
+  if (cohesion)
+    s.contact.cohesion = mat::DugdaleBarenblatt(c.cohesion.traction, c.cohesion.critical_opening);
+
+  // Anything beyond twice the impact speed over the whole run is a blow-up.
+  const double margin = std::max(2.0 * D, 2.0 * velocity * c.simulation.end_time);
+  const double half_w = 0.5 * nx * dx + side * dx;
+  s.domain = DomainBox{-half_w - margin, half_w + margin, -(ny + base) * dx - margin,
+                       c.impact.gap + D + margin};
+
+  // Absorbing layer inside the substrate along its base and sides: damping rate
+  // strength · c_L/width · (penetration into the layer / width)².
+  s.damping_rate.assign(s.system.size(), 0.0);
+  if (o.absorbing_width > 0.0) {
+    const ParticleData& p = s.system.particles;
+    const Body& sub = s.system.bodies[static_cast<std::size_t>(s.substrate_body)];
+    const double w = o.absorbing_width;
+    const double rate = o.absorbing_strength * sub.model.params().longitudinal_wave_speed() / w;
+    const double bottom = -ny * dx, left = x_left, right = -x_left;
+    for (std::size_t i = sub.begin; i < sub.end; ++i) {
+      if (p.constraint[i] != Constraint::free) continue;
+      const double to_edge = std::min({p.y[i] - bottom, p.x[i] - left, right - p.x[i]});
+      const double depth = w - to_edge;
+      if (depth > 0.0) s.damping_rate[i] = rate * (depth / w) * (depth / w);
+    }
+  }
+  return s;
+}
+
+}  // namespace cs::sph

@@ -1,0 +1,68 @@
+#include "cs/sph/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cs::sph {
+
+std::size_t add_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
+                     double vy) {
+  const double dx = s.spacing();
+  const double radius = 0.5 * diameter;
+  // N = D/dx points across: half-integer offsets for even N, integer ones for odd N.
+  const long across = std::lround(diameter / dx);
+  const double shift = across % 2 == 0 ? 0.5 : 0.0;
+  const int half = static_cast<int>(std::ceil(radius / dx)) + 1;
+  std::size_t added = 0;
+  for (int j = -half; j <= half; ++j) {
+    for (int i = -half; i <= half; ++i) {
+      const double px = (i + shift) * dx, py = (j + shift) * dx;
+      // Cell-centre test with a tolerance, so that N = D/dx points span the diameter.
+      if (px * px + py * py <= radius * radius * (1.0 + 1e-12)) {
+        s.add_particle(cx + px, cy + py, vx, vy);
+        ++added;
+      }
+    }
+  }
+  return added;
+}
+
+std::size_t add_ring_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
+                          double vy) {
+  const double dx = s.spacing();
+  const long across = std::max(1L, std::lround(diameter / dx));
+  const bool even = across % 2 == 0;
+  std::size_t added = 0;
+  if (!even) {
+    s.add_particle(cx, cy, vx, vy, Constraint::free, M_PI * 0.25 * dx * dx);
+    ++added;
+  }
+  const long rings = even ? across / 2 : (across - 1) / 2;
+  for (long k = even ? 0 : 1; k < (even ? rings : rings + 1); ++k) {
+    const double r = (static_cast<double>(k) + (even ? 0.5 : 0.0)) * dx;
+    const long n = std::max(1L, std::lround(2.0 * M_PI * r / dx));
+    const double annulus = 2.0 * M_PI * r * dx;  // π((r + dx/2)² − (r − dx/2)²)
+    // Alternate rings start half a pitch apart so the points do not line up
+    // radially; the outermost ring has a point at the bottom (lowest point R − dx/2 below cy).
+    const long from_outer = (even ? rings - 1 : rings) - k;
+    const double phase = (from_outer % 2 == 0 ? 0.0 : 0.5) * 2.0 * M_PI / static_cast<double>(n);
+    for (long q = 0; q < n; ++q) {
+      const double a = -0.5 * M_PI + phase + 2.0 * M_PI * static_cast<double>(q) / static_cast<double>(n);
+      s.add_particle(cx + r * std::cos(a), cy + r * std::sin(a), vx, vy, Constraint::free,
+                     annulus / static_cast<double>(n));
+      ++added;
+    }
+  }
+  return added;
+}
+
+std::size_t add_rectangle(ParticleSystem& s, double x_min, double y_min, int nx, int ny,
+                          double vx, double vy, Constraint constraint) {
+  const double dx = s.spacing();
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      s.add_particle(x_min + (i + 0.5) * dx, y_min + (j + 0.5) * dx, vx, vy, constraint);
+  return static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+}
+
+}  // namespace cs::sph

@@ -1,0 +1,122 @@
+#include "cs/sph/neighbor_search.hpp"
+#include "cs/sph/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace cs::sph {
+
+void NeighborSearch::build(const ParticleData& p, double list_radius, double pair_radius,
+                           int body_a, int body_b) {
+  const std::size_t n = p.size();
+  if (pair_radius > list_radius) throw std::invalid_argument("pair radius above list radius");
+  double x_lo = p.x[0], x_hi = p.x[0], y_lo = p.y[0], y_hi = p.y[0];
+  for (std::size_t i = 1; i < n; ++i) {
+    x_lo = std::min(x_lo, p.x[i]);
+    x_hi = std::max(x_hi, p.x[i]);
+    y_lo = std::min(y_lo, p.y[i]);
+    y_hi = std::max(y_hi, p.y[i]);
+  }
+  cell_ = list_radius;
+  // One and a half cells of margin: every particle's cell has all eight
+  // neighbours inside the grid, whatever the round-off of the divisions.
+  x_min_ = x_lo - 1.5 * cell_;
+  y_min_ = y_lo - 1.5 * cell_;
+  ncx_ = static_cast<int>((x_hi - x_min_) / cell_) + 3;
+  ncy_ = static_cast<int>((y_hi - y_min_) / cell_) + 3;
+  const double cells = static_cast<double>(ncx_) * static_cast<double>(ncy_);
+  if (!(cells < 6.4e7)) throw std::runtime_error("neighbour grid too large (particles spread out)");
+
+  // Counting sort of particles into cells, in index order (deterministic).
+  const std::size_t nc = static_cast<std::size_t>(ncx_) * static_cast<std::size_t>(ncy_);
+  cell_of_.resize(n);
+  cell_start_.assign(nc + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = static_cast<int>((p.x[i] - x_min_) / cell_);
+    const int cy = static_cast<int>((p.y[i] - y_min_) / cell_);
+    cell_of_[i] = cy * ncx_ + cx;
+    ++cell_start_[static_cast<std::size_t>(cell_of_[i]) + 1];
+  }
+  for (std::size_t c = 0; c < nc; ++c) cell_start_[c + 1] += cell_start_[c];
+  cell_particles_.resize(n);
+  {
+    std::vector<int> next(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      cell_particles_[static_cast<std::size_t>(next[static_cast<std::size_t>(cell_of_[i])]++)] =
+          static_cast<int>(i);
+  }
+
+  count_.resize(n);
+  pair_count_.resize(n);
+  const double r2_list = list_radius * list_radius, r2_pair = pair_radius * pair_radius;
+  while (!fill(p, r2_list, r2_pair, body_a, body_b)) {
+  }
+  x_build_ = p.x;
+  y_build_ = p.y;
+  ++builds_;
+  long long total = 0;
+  for (std::size_t i = 0; i < n; ++i) total += count_[i];
+  mean_count_ = n ? static_cast<double>(total) / static_cast<double>(n) : 0.0;
+}
+
+// Fills the lists; returns false (after growing the strides) when one overflowed.
+bool NeighborSearch::fill(const ParticleData& p, double r2_list, double r2_pair, int body_a,
+                          int body_b) {
+  const std::size_t n = p.size();
+  const std::size_t stride = static_cast<std::size_t>(stride_);
+  const std::size_t pstride = static_cast<std::size_t>(pair_stride_);
+  list_.resize(n * stride);
+  pair_list_.resize(n * pstride);
+  int max_count = 0, max_pairs = 0;
+  const long long nn = static_cast<long long>(n);
+#pragma omp parallel for schedule(static) if (worth_parallel(nn)) reduction(max : max_count, max_pairs)
+  for (long long ii = 0; ii < nn; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double xi = p.x[i], yi = p.y[i];
+    const int bi = p.body[i];
+    const bool collect_pairs = bi == body_a && body_b >= 0;
+    const int cx = cell_of_[i] % ncx_, cy = cell_of_[i] / ncx_;
+    int c = 0, pc = 0;
+    int* out = &list_[i * stride];
+    int* pout = &pair_list_[i * pstride];
+    for (int oy = -1; oy <= 1; ++oy) {
+      const int row = (cy + oy) * ncx_;
+      for (int ox = -1; ox <= 1; ++ox) {
+        const std::size_t cell = static_cast<std::size_t>(row + cx + ox);
+        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+          const int j = cell_particles_[static_cast<std::size_t>(k)];
+          if (j == static_cast<int>(i)) continue;
+          const std::size_t ju = static_cast<std::size_t>(j);
+          const double dx = xi - p.x[ju], dy = yi - p.y[ju];
+          const double r2 = dx * dx + dy * dy;
+          if (r2 >= r2_list) continue;
+          const int bj = p.body[ju];
+          if (bj == bi) {
+            if (c < stride_) out[c] = j;
+            ++c;
+          } else if (collect_pairs && bj == body_b && r2 < r2_pair) {
+            if (pc < pair_stride_) pout[pc] = j;
+            ++pc;
+          }
+        }
+      }
+    }
+    count_[i] = c;
+    pair_count_[i] = pc;
+    max_count = std::max(max_count, c);
+    max_pairs = std::max(max_pairs, pc);
+  }
+  bool ok = true;
+  if (max_count > stride_) {
+    stride_ = max_count + 8;
+    ok = false;
+  }
+  if (max_pairs > pair_stride_) {
+    pair_stride_ = max_pairs + 4;
+    ok = false;
+  }
+  return ok;
+}
+
+}  // namespace cs::sph

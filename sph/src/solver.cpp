@@ -1,0 +1,308 @@
+#include "cs/sph/solver.hpp"
+#include "cs/sph/parallel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace cs::sph {
+
+namespace {
+double harmonic_mean(double a, double b) { return 2.0 * a * b / (a + b); }
+}  // namespace
+
+Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSetup& contact,
+               const DomainBox& domain)
+    : sys_(std::move(system)), opt_(options), domain_(domain), dx_(sys_.spacing()),
+      h_(options.h_over_dx * sys_.spacing()), kernel_(h_),
+      list_radius_(kernel_.support() + options.neighbor_skin * sys_.spacing()),
+      skin_(options.neighbor_skin * sys_.spacing()) {
+  const std::size_t n = sys_.size();
+  rho_next_.assign(n, 0.0);
+  axx_.assign(n, 0.0);
+  axy_.assign(n, 0.0);
+  ayx_.assign(n, 0.0);
+  ayy_.assign(n, 0.0);
+  corr00_.assign(n, 1.0);
+  corr01_.assign(n, 0.0);
+  corr11_.assign(n, 1.0);
+  rxx_.assign(n, 0.0);
+  rxy_.assign(n, 0.0);
+  ryy_.assign(n, 0.0);
+  mu_max_.assign(n, 0.0);
+  balsara_.assign(n, 1.0);
+  xsph_vx_.assign(n, 0.0);
+  xsph_vy_.assign(n, 0.0);
+  damping_rate_.assign(n, 0.0);
+  absorbed_.assign(n, 0.0);
+  beta_.resize(n);
+  for (const Body& b : sys_.bodies)
+    for (std::size_t i = b.begin; i < b.end; ++i) beta_[i] = b.model.params().taylor_quinney;
+
+  if (contact.body_a >= 0 && contact.body_b >= 0) {
+    has_contact_ = true;
+    const auto& pa = sys_.bodies[static_cast<std::size_t>(contact.body_a)].model.params();
+    const auto& pb = sys_.bodies[static_cast<std::size_t>(contact.body_b)].model.params();
+    const double K = harmonic_mean(pa.bulk_modulus(), pb.bulk_modulus());
+    const double k = opt_.contact_stiffness * K;
+    contact_ = ContactInterface(contact.body_a, contact.body_b,
+                                PenaltyContact(k, opt_.contact_distance * dx_), contact.cohesion,
+                                dx_);
+    // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
+    // leapfrog is stable for Δt < 2/ω; keep the same Courant margin.
+    const double m_min = std::min(pa.rho0, pb.rho0) * dx_ * dx_;
+    contact_dt_limit_ = opt_.cfl * 2.0 / std::sqrt(4.0 * k / m_min);
+  }
+
+  rebuild_neighbors();
+  // A zero-length step: stresses of the initial states, the interacting pairs
+  // and the initial accelerations.
+  if (update_stress(0.0)) {
+    if (has_contact_) contact_.compute_forces(sys_.particles);
+    update_acceleration(0.0);
+  }
+  dt_ = stable_time_step();
+  dt_first_ = dt_;
+}
+
+void Solver::set_absorbing_layer(std::vector<double> damping_rate) {
+  if (damping_rate.size() != sys_.size()) throw std::invalid_argument("one damping rate per particle");
+  damping_rate_ = std::move(damping_rate);
+}
+
+void Solver::rebuild_neighbors() {
+  const double pair_radius =
+      has_contact_ ? std::min(contact_.reach() + skin_, list_radius_) : 0.0;
+  nbr_.build(sys_.particles, list_radius_, pair_radius, has_contact_ ? contact_.body_a() : -1,
+             has_contact_ ? contact_.body_b() : -1);
+  if (has_contact_) contact_.rebuild(nbr_, sys_);
+}
+
+// σ B/ρ² for the momentum equation (B: the particle's kernel-gradient
+// correction, I when off) and the artificial stress of Gray, Monaghan & Swift
+// (2001) Eq. 4.4: in the principal frame R^a = −ε σ^a/ρ² where σ^a > 0.
+void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho) {
+  ParticleData& p = sys_.particles;
+  p.sxx[i] = sigma(0, 0);
+  p.sxy[i] = sigma(0, 1);
+  p.syy[i] = sigma(1, 1);
+  p.szz[i] = sigma(2, 2);
+  const double inv_rho2 = 1.0 / (rho * rho);
+  const double b00 = corr00_[i], b01 = corr01_[i], b11 = corr11_[i];
+  axx_[i] = (p.sxx[i] * b00 + p.sxy[i] * b01) * inv_rho2;
+  axy_[i] = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
+  ayx_[i] = (p.sxy[i] * b00 + p.syy[i] * b01) * inv_rho2;
+  ayy_[i] = (p.sxy[i] * b01 + p.syy[i] * b11) * inv_rho2;
+  if (!opt_.artificial_stress) return;
+  const double mean = 0.5 * (p.sxx[i] + p.syy[i]);
+  const double half_diff = 0.5 * (p.sxx[i] - p.syy[i]);
+  const double radius = std::sqrt(half_diff * half_diff + p.sxy[i] * p.sxy[i]);
+  const double s1 = mean + radius, s2 = mean - radius;
+  const double r1 = s1 > 0.0 ? -opt_.as_epsilon * s1 * inv_rho2 : 0.0;
+  const double r2 = s2 > 0.0 ? -opt_.as_epsilon * s2 * inv_rho2 : 0.0;
+  const double theta = 0.5 * std::atan2(2.0 * p.sxy[i], p.sxx[i] - p.syy[i]);
+  const double c = std::cos(theta), s = std::sin(theta);
+  rxx_[i] = r1 * c * c + r2 * s * s;
+  ryy_[i] = r1 * s * s + r2 * c * c;
+  rxy_[i] = (r1 - r2) * c * s;
+}
+
+void Solver::kick(double half_dt) {
+  ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    switch (p.constraint[i]) {
+      case Constraint::fixed:
+        break;
+      case Constraint::roller_x:
+        p.vy[i] += half_dt * p.ay[i];
+        break;
+      case Constraint::free:
+        p.vx[i] += half_dt * p.ax[i];
+        p.vy[i] += half_dt * p.ay[i];
+        break;
+    }
+  }
+}
+
+// XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij.
+void Solver::compute_xsph() {
+  const ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+  const double eps = opt_.xsph_epsilon, r2_max = kernel_.support() * kernel_.support();
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    double sx = 0.0, sy = 0.0;
+    const int* nb = nbr_.neighbors(i);
+    for (int k = 0; k < nbr_.count(i); ++k) {
+      const std::size_t j = static_cast<std::size_t>(nb[k]);
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= r2_max) continue;
+      const double w = p.mass[j] * kernel_.value(std::sqrt(r2)) / (0.5 * (p.rho[i] + p.rho[j]));
+      sx += w * (p.vx[j] - p.vx[i]);
+      sy += w * (p.vy[j] - p.vy[i]);
+    }
+    const bool moves_x = p.constraint[i] == Constraint::free;
+    const bool moves_y = p.constraint[i] != Constraint::fixed;
+    xsph_vx_[i] = moves_x ? eps * sx : 0.0;
+    xsph_vy_[i] = moves_y ? eps * sy : 0.0;
+  }
+}
+
+bool Solver::drift(double dt) {
+  ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+  long long bad = n;
+  double max_disp_sq = 0.0;
+  const DomainBox box = domain_;
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad) reduction(max : max_disp_sq)
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    p.x[i] += dt * (p.vx[i] + xsph_vx_[i]);
+    p.y[i] += dt * (p.vy[i] + xsph_vy_[i]);
+    const double x = p.x[i], y = p.y[i];
+    if (!(x >= box.x_min && x <= box.x_max && y >= box.y_min && y <= box.y_max)) bad = std::min(bad, ii);
+    max_disp_sq = std::max(max_disp_sq, nbr_.displacement_sq(p, i));
+  }
+  if (bad < n) {
+    const std::size_t i = static_cast<std::size_t>(bad);
+    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]);
+    std::ostringstream m;
+    m << where(i) << ": " << (finite ? "left the domain" : "non-finite position")
+      << " (v = " << p.vx[i] << ", " << p.vy[i] << " m/s)";
+    return fail(m.str());
+  }
+  if (4.0 * max_disp_sq > skin_ * skin_) rebuild_neighbors();
+  return true;
+}
+
+void Solver::absorb(double dt) {
+  ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    if (damping_rate_[i] <= 0.0) continue;
+    const double before = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    const double f = std::exp(-damping_rate_[i] * dt);
+    p.vx[i] *= f;
+    p.vy[i] *= f;
+    absorbed_[i] += 0.5 * p.mass[i] * before * (1.0 - f * f);
+  }
+}
+
+// Δt = CFL min_i min(h/(c_i + |v_i|), h/(c_i + 0.6(α c_i + β max_j μ_ij)))
+// (Monaghan 1992 Eq. 4.12 with the particle speed of the brief), and the
+// contact-spring limit.
+double Solver::stable_time_step() const {
+  if (opt_.fixed_time_step > 0.0) return opt_.fixed_time_step;
+  const ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+  const double alpha = opt_.artificial_viscosity ? opt_.av_alpha : 0.0;
+  const double beta = opt_.artificial_viscosity ? opt_.av_beta : 0.0;
+  double inv_dt = 0.0;  // max of the inverse steps
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(max : inv_dt)
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double c = p.sound_speed[i];
+    const double speed = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    const double rate = std::max(c + speed, c + 0.6 * (alpha * c + beta * mu_max_[i]));
+    inv_dt = std::max(inv_dt, rate);
+  }
+  double dt = opt_.cfl * h_ / inv_dt;
+  if (has_contact_) dt = std::min(dt, contact_dt_limit_);
+  return dt;
+}
+
+bool Solver::step() {
+  if (!failure_.empty()) return false;
+  const double dt = dt_;
+  kick(0.5 * dt);
+  if (opt_.xsph_epsilon > 0.0) compute_xsph();
+  if (!drift(dt)) return false;
+  if (!update_stress(dt)) return false;
+  if (has_contact_) contact_.compute_forces(sys_.particles);
+  if (!update_acceleration(dt)) return false;
+  kick(0.5 * dt);
+  absorb(dt);
+  t_ += dt;
+  ++steps_;
+  dt_ = stable_time_step();
+  if (!(dt_ >= opt_.min_dt_ratio * dt_first_)) {
+    std::ostringstream m;
+    m << "time step collapsed to " << dt_ << " s (first step " << dt_first_ << " s)";
+    return fail(m.str());
+  }
+  return true;
+}
+
+std::string Solver::where(std::size_t i) const {
+  const ParticleData& p = sys_.particles;
+  std::ostringstream m;
+  m << "particle " << i << " of body '" << sys_.bodies[p.body[i]].name << "' at ("
+    << p.x[i] << ", " << p.y[i] << ") m";
+  return m.str();
+}
+
+bool Solver::fail(const std::string& what) {
+  std::ostringstream m;
+  m << "step " << steps_ + 1 << ", t = " << t_ << " s: " << what;
+  failure_ = m.str();
+  return false;
+}
+
+EnergyState Solver::energy() const {
+  const ParticleData& p = sys_.particles;
+  EnergyState e;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    e.internal_total += p.mass[i] * p.state[i].e_int;
+    e.plastic += p.plastic_work[i];
+    e.thermal += beta_[i] * p.plastic_work[i];
+    e.viscous += p.viscous_work[i];
+    e.absorbed += absorbed_[i];
+  }
+  e.stored = e.internal_total - e.plastic - e.viscous;
+  if (has_contact_) {
+    e.contact = contact_.penalty_energy();
+    e.cohesive = contact_.cohesive_energy();
+  }
+  return e;
+}
+
+std::array<double, 2> Solver::momentum() const {
+  const ParticleData& p = sys_.particles;
+  std::array<double, 2> m{0.0, 0.0};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    m[0] += p.mass[i] * p.vx[i];
+    m[1] += p.mass[i] * p.vy[i];
+  }
+  return m;
+}
+
+std::array<double, 2> Solver::com_velocity(int body) const {
+  const ParticleData& p = sys_.particles;
+  const Body& b = sys_.bodies[static_cast<std::size_t>(body)];
+  double m = 0.0, px = 0.0, py = 0.0;
+  for (std::size_t i = b.begin; i < b.end; ++i) {
+    m += p.mass[i];
+    px += p.mass[i] * p.vx[i];
+    py += p.mass[i] * p.vy[i];
+  }
+  return {px / m, py / m};
+}
+
+double Solver::kinetic_energy(int body) const {
+  const ParticleData& p = sys_.particles;
+  const Body& b = sys_.bodies[static_cast<std::size_t>(body)];
+  double e = 0.0;
+  for (std::size_t i = b.begin; i < b.end; ++i)
+    e += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+  return e;
+}
+
+}  // namespace cs::sph

@@ -1,0 +1,121 @@
+// Velocity gradient, density and the material update of every particle
+// (the first half of the particle dynamics of one step).
+#include "cs/sph/solver.hpp"
+#include "cs/sph/parallel.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace cs::sph {
+
+bool Solver::update_stress(double dt) {
+  ParticleData& p = sys_.particles;
+  const long long n = static_cast<long long>(p.size());
+  const double r2_max = kernel_.support() * kernel_.support();
+  const bool correct = opt_.kernel_correction;
+  const bool summation = opt_.density == DensityMode::summation;
+  const double w0 = kernel_.value(0.0);
+  const bool need_w = summation || opt_.artificial_stress;
+  const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
+  if (pair_j_.size() < p.size() * stride) {
+    pair_count_.resize(p.size());
+    pair_j_.resize(p.size() * stride);
+    pair_f_.resize(p.size() * stride);
+    pair_w_.resize(p.size() * stride);
+  }
+  long long bad = n;
+
+#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad)
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
+    // G = Σ_j (m_j/ρ_i)(v_j − v_i) ⊗ ∇W,  M = −Σ_j (m_j/ρ_i) r_ij ⊗ ∇W (symmetric: ∇W ∥ r_ij).
+    // The weights m_j/ρ_i make L_i the exact power conjugate of the momentum
+    // equation's σ_i B_i/ρ_i² term (energy conserved in the semi-discrete
+    // equations); with the correction on, 1/ρ_i cancels in L = G M⁻¹.
+    double g00 = 0.0, g01 = 0.0, g10 = 0.0, g11 = 0.0;
+    double m00 = 0.0, m01 = 0.0, m11 = 0.0;
+    double rho_sum = p.mass[i] * w0;
+    const double inv_rho_i = 1.0 / p.rho[i];
+    const int* nb = nbr_.neighbors(i);
+    const int count = nbr_.count(i);
+    int* close_j = &pair_j_[i * stride];
+    double* close_f = &pair_f_[i * stride];
+    double* close_w = &pair_w_[i * stride];
+    int close = 0;
+    for (int k = 0; k < count; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nb[k]);
+      const double dx = xi - p.x[j], dy = yi - p.y[j];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= r2_max) continue;
+      const double r = std::sqrt(r2);
+      const double F = kernel_.gradient_factor(r);
+      const double w = need_w ? kernel_.value(r) : 0.0;
+      close_j[close] = nb[k];
+      close_f[close] = F;
+      close_w[close] = w;
+      ++close;
+      const double vf = p.mass[j] * inv_rho_i * F;  // (m_j/ρ_i)(dW/dr)/r
+      const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
+      g00 += vf * dvx * dx;
+      g01 += vf * dvx * dy;
+      g10 += vf * dvy * dx;
+      g11 += vf * dvy * dy;
+      m00 -= vf * dx * dx;
+      m01 -= vf * dx * dy;
+      m11 -= vf * dy * dy;
+      if (summation) rho_sum += p.mass[j] * w;
+    }
+    pair_count_[i] = close;
+    // L = G B, B = M⁻¹ where M is well conditioned (else the plain gradient).
+    double b00 = 1.0, b01 = 0.0, b11 = 1.0;
+    if (correct) {
+      const double det = m00 * m11 - m01 * m01;
+      if (det > 0.1) {
+        b00 = m11 / det;
+        b01 = -m01 / det;
+        b11 = m00 / det;
+      }
+    }
+    corr00_[i] = b00;
+    corr01_[i] = b01;
+    corr11_[i] = b11;
+    const double l00 = g00 * b00 + g01 * b01, l01 = g00 * b01 + g01 * b11;
+    const double l10 = g10 * b00 + g11 * b01, l11 = g10 * b01 + g11 * b11;
+    if (opt_.av_balsara) {
+      const double div = std::abs(l00 + l11), curl = std::abs(l10 - l01);
+      balsara_[i] = div / (div + curl + 1e-4 * p.sound_speed[i] / h_ + 1e-300);
+    }
+    const double rho_new = summation ? rho_sum : p.rho[i] * std::exp(-(l00 + l11) * dt);
+    rho_next_[i] = rho_new;
+
+    mat::PointIncrement inc;
+    inc.dD(0, 0) = l00 * dt;
+    inc.dD(1, 1) = l11 * dt;
+    inc.dD(0, 1) = inc.dD(1, 0) = 0.5 * (l01 + l10) * dt;  // plane strain: dD_zz = 0
+    inc.dW(0, 1) = 0.5 * (l01 - l10) * dt;
+    inc.dW(1, 0) = -inc.dW(0, 1);
+    inc.dt = dt;
+    inc.rho = rho_new;
+    const Body& b = sys_.bodies[p.body[i]];
+    const mat::PointResponse res = b.model.update(inc, p.state[i]);
+    p.sound_speed[i] = res.sound_speed;
+    p.plastic_work[i] += p.mass[i] * res.plastic_work;
+    const double sig_check = res.sigma(0, 0) + res.sigma(0, 1) + res.sigma(1, 1) + res.sigma(2, 2);
+    if (!std::isfinite(sig_check) || !std::isfinite(res.sound_speed) || !(rho_new > 0.0) ||
+        !std::isfinite(rho_new))
+      bad = std::min(bad, ii);
+    store_stress(i, res.sigma, rho_new);
+  }
+  p.rho.swap(rho_next_);  // neighbours read the old densities throughout the loop
+  if (bad < n) {
+    const std::size_t i = static_cast<std::size_t>(bad);
+    std::ostringstream m;
+    m << where(i) << ": non-finite stress or density (rho = " << p.rho[i]
+      << " kg/m3, p = " << p.state[i].p << " Pa, T = " << p.state[i].T << " K)";
+    return fail(m.str());
+  }
+  return true;
+}
+
+}  // namespace cs::sph
