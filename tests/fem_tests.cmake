@@ -4,12 +4,12 @@
 # interface and flags come through cs_fem.
 cs_add_gtest(test_fem_unit
   SOURCES unit/fem_options_test.cpp unit/fem_mesh_test.cpp
-  LIBS cs_fem LABELS "unit;fem")
+  LIBS cs_fem LABELS unit)
 cs_add_gtest(test_fem_verification
   SOURCES verification/fem_wave_speed_test.cpp verification/fem_planar_impact_test.cpp
           verification/fem_hertz_test.cpp verification/fem_energy_test.cpp
-          verification/fem_seed_case_test.cpp
-  LIBS cs_fem LABELS "verification;fem")
+          verification/fem_seed_case_test.cpp verification/fem_cohesion_test.cpp
+  LIBS cs_fem LABELS verification)
 foreach(t test_fem_unit test_fem_verification)
   target_compile_options(${t} PRIVATE -Wno-missing-braces)
 endforeach()

@@ -33,6 +33,7 @@ TEST(FemHertz, ElasticSphereContactTimeAndRestitution) {
   req.velocity = c.impact.velocity;
   req.resolution = c.simulation.resolution;
   req.progress = false;
+  req.threads = 1;  // a loaded 2-core CI box: barriers of 2 threads cost more than they gain
   const io::ResultRecord r = fem::run(c, req);
   std::printf("Hertz: status %s, contact time %.2f ns (Hertz 39.0 ns, %+.2f %%), COR %.4f, "
               "energy error %.3g, %lld elements, %lld steps, %.3g element-steps/s\n",

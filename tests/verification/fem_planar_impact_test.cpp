@@ -30,6 +30,7 @@ double shocked_pressure(double v) {
   p.blocks = {fem::Block{-L - gap, 0.0, -gap, h, 200, 1, 0, v, 0.0},
               fem::Block{0.0, 0.0, L, h, 200, 1, 1, 0.0, 0.0}};
   p.uniaxial_x = true;
+  p.threads = 1;
   fem::ExplicitSolver s(p);
   const double Us = mat::linear_us_up_shock(al, v).shock_velocity;
   // The shock has run 0.6 L into the target; sample 0.15 L … 0.45 L.

@@ -28,6 +28,7 @@ TEST(FemWaveSpeed, LongitudinalSpeedInUniaxialStrainWithinTwoPercent) {
   p.uniaxial_x = true;
   p.drive_left = true;
   p.drive_velocity = 1.0;
+  p.threads = 1;
   fem::ExplicitSolver s(p);
 
   const double x1 = 0.25 * L, x2 = 0.75 * L;

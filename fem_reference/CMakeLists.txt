@@ -1,0 +1,32 @@
+# cs_fem: the explicit updated-Lagrangian FEM reference solver on deal.II
+# (issue 5). deal.II appears only here, and only in src/mesh_io.cpp: every
+# public header is deal.II-free, so the CLI, the tests and the benchmarks
+# compile without deal.II's headers.
+find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+
+add_library(cs_fem STATIC
+  src/fem_options.cpp
+  src/explicit_solver.cpp
+  src/mesh_io.cpp
+  src/run.cpp
+)
+add_library(cs::fem ALIAS cs_fem)
+target_include_directories(cs_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# deal_ii_setup_target() links deal.II with the plain target_link_libraries()
+# signature, which CMake refuses to mix with any keyword form on one target.
+# So cs_common is linked plainly too (for a library that is the transitive,
+# PUBLIC link), and the project's warning set is applied PRIVATE as compile
+# options read from cs_warnings, so it does not leak into consumers.
+# deal_ii_setup_target() adds deal.II's include directories as SYSTEM (the
+# project's -Wconversion/-Wshadow stay silent inside deal.II headers) and
+# deal.II's flags as PUBLIC compile options (-std=c++17, the project's
+# standard, and -O2, raised again to -O3 below for the element loop).
+target_link_libraries(cs_fem cs_common)
+target_compile_options(cs_fem PRIVATE $<TARGET_PROPERTY:cs_warnings,INTERFACE_COMPILE_OPTIONS>)
+deal_ii_setup_target(cs_fem)
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(cs_fem PRIVATE -O3)
+endif()
+# deal.II adds -Wmissing-braces, which flags std::array brace elision.
+target_compile_options(cs_fem PRIVATE -Wno-missing-braces)

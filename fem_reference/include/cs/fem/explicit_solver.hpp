@@ -1,0 +1,153 @@
+// The explicit updated-Lagrangian FEM reference solver (issue 5).
+//
+// A Problem describes one run: two bodies (0 = particle or flyer, 1 =
+// substrate or target) with their materials, the mesh (either the deck's
+// particle-on-substrate impact or a set of rectangular blocks for the
+// verification problems), boundary conditions and the [fem] switches.
+// ExplicitSolver advances it step by step. Like run.hpp this header carries no
+// deal.II include: deal.II (mesh generation, topology, DoF numbering and
+// DataOut frames) lives behind a pimpl in src/, so tests and benchmarks
+// compile quickly.
+#pragma once
+
+#include "cs/deck/case_deck.hpp"
+#include "cs/fem/fem_options.hpp"
+#include "cs/io/run_request.hpp"
+#include "cs/mat/material_model.hpp"
+#include "cs/mat/material_params.hpp"
+
+#include <array>
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace cs::fem {
+
+/// A structured rectangle [x0, x1] × [y0, y1] of nx × ny elements belonging
+/// to `body`, moving initially with (vx, vy). Used by the verification tests.
+struct Block {
+  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+  int nx = 1, ny = 1;
+  int body = 0;
+  double vx = 0.0, vy = 0.0;
+};
+
+struct BodySpec {
+  mat::MaterialParams material;
+  double temperature = 300.0;  ///< initial temperature [K]
+};
+
+struct Problem {
+  deck::Geometry geometry = deck::Geometry::plane_strain;  ///< axisymmetric: x = r, y = z
+  std::array<BodySpec, 2> bodies;  ///< 0: particle / flyer, 1: substrate / target
+  mat::ModelOptions model;         ///< plasticity on/off, damage mode
+  FemOptions options;
+
+  // --- the impact mesh (blocks empty): particle disc above a substrate block
+  double particle_diameter = 25.0e-6;  ///< [m]
+  double gap = 0.25e-6;                ///< initial particle–substrate gap [m]
+  double impact_velocity = 0.0;        ///< particle moves with −v along y [m/s]
+  int resolution = 20;                 ///< elements across the particle diameter
+  double substrate_width = 175.0e-6;   ///< [m]; the substrate's top is y = 0
+  double substrate_depth = 175.0e-6;   ///< [m]
+  bool fix_base = true;                ///< substrate base held fixed
+  bool fix_sides = false;              ///< substrate sides: no normal motion
+
+  // --- the block mesh (verification problems) when not empty
+  std::vector<Block> blocks;
+  bool uniaxial_x = false;       ///< v_y = 0 on every node (uniaxial strain along x)
+  bool drive_left = false;       ///< nodes at the smallest x move with v_x = drive_velocity
+  double drive_velocity = 0.0;   ///< [m/s]
+
+  // --- interface
+  bool cohesion = false;             ///< Dugdale–Barenblatt bonds on the contact pairs
+  double cohesive_traction = 0.0;    ///< σc [Pa]
+  double critical_opening = 0.2e-6;  ///< δc [m]
+
+  double end_time = 150.0e-9;  ///< [s]
+  int threads = 0;             ///< OpenMP threads, 0 = default
+};
+
+/// The deck's impact as asked by the request (velocity, resolution, cohesion
+/// and threads from the request when set, the rest from the deck and [fem]).
+Problem make_problem(const deck::Case& c, const io::RunRequest& request);
+
+/// Energies [J per metre of depth in plane strain, J in axisymmetry].
+struct Energies {
+  double kinetic = 0.0;
+  double internal = 0.0;  ///< Σ m e_int: stored elastic/EOS energy + heat of plastic work and viscosity
+  double plastic = 0.0;   ///< plastic work, cumulative
+  double viscous = 0.0;   ///< bulk-viscosity dissipation, cumulative
+  double contact = 0.0;   ///< elastic energy held in the penalty springs now
+  double cohesive = 0.0;  ///< work done against the cohesive tractions, cumulative
+  /// The conserved sum. Eroded elements keep their (frozen) internal energy
+  /// in `internal` and their nodes' kinetic energy in `kinetic`.
+  double total() const { return kinetic + internal + contact + cohesive; }
+};
+
+class ExplicitSolver {
+public:
+  explicit ExplicitSolver(const Problem& problem);
+  ~ExplicitSolver();
+  ExplicitSolver(const ExplicitSolver&) = delete;
+  ExplicitSolver& operator=(const ExplicitSolver&) = delete;
+
+  /// Advances one explicit step, retrying with smaller Δt when an element
+  /// would invert. Returns false once the run has failed (see failure()).
+  bool step();
+  /// Steps until `t_end` or failure; false on failure.
+  bool advance_to(double t_end);
+
+  bool failed() const;
+  const std::string& failure() const;  ///< "element distortion at t = … ns in …", or ""
+
+  double time() const;
+  double time_step() const;  ///< Δt of the next step [s]
+  long long n_steps() const;
+  std::size_t n_elements() const;
+  std::size_t n_nodes() const;
+  std::size_t n_eroded() const;
+  double eroded_mass() const;
+
+  Energies energies() const;
+  /// Work done on the model by prescribed velocities, cumulative [J(/m)].
+  double external_work() const;
+  /// Mass [kg/m or kg], centre of mass and its velocity of one body.
+  double body_mass(int body) const;
+  std::array<double, 2> body_com_position(int body) const;
+  std::array<double, 2> body_com_velocity(int body) const;
+  /// Bounding box {xmin, ymin, xmax, ymax} of one body's nodes now.
+  std::array<double, 4> body_bounds(int body) const;
+  /// Lowest point of the substrate's (body 1) original top surface now.
+  double substrate_surface_min_y() const;
+
+  /// True when a penalty or cohesive force acted between the bodies in the last step.
+  bool in_contact() const;
+  /// Number of intact cohesive bonds (created and not broken).
+  std::size_t intact_bonds() const;
+  /// Largest contact penetration seen so far [m].
+  double max_penetration() const;
+
+  double max_temperature() const;
+  double max_eqps() const;
+
+  // --- probes for tests
+  std::size_t nearest_node(double x, double y) const;
+  std::array<double, 2> node_position(std::size_t node) const;
+  std::array<double, 2> node_velocity(std::size_t node) const;
+  std::array<double, 2> element_centroid(std::size_t element) const;
+  int element_body(std::size_t element) const;
+  double element_pressure(std::size_t element) const;     ///< mean EOS pressure of its points [Pa]
+  double element_stress(std::size_t element, int i, int j) const;  ///< mean Cauchy σ_ij [Pa]
+
+  /// Writes one field frame (HDF5 + the XDMF index that ParaView opens) into dir.
+  void write_frame(const std::filesystem::path& dir);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cs::fem

@@ -1,0 +1,46 @@
+// Strict parsing of the [fem] section (see fem_options.hpp for the keys).
+#include "cs/fem/fem_options.hpp"
+
+#include "cs/deck/deck_reader.hpp"
+
+namespace cs::fem {
+
+FemOptions parse_fem_options(const deck::Case& c) {
+  FemOptions o;
+  const double D = c.particle.diameter;
+  o.fine_zone_half_width = 0.8 * D;
+  o.fine_zone_depth = 0.5 * D;
+  if (!c.fem) return o;
+
+  using deck::Dimension;
+  deck::DeckReader r(*c.fem, c.file, "fem");
+  o.cfl = r.quantity_or("cfl", Dimension::dimensionless, o.cfl);
+  r.require("cfl", o.cfl > 0.0 && o.cfl <= 0.8,
+            "the Courant number must lie in (0, 0.8] for the explicit step to be stable");
+  o.q_quadratic = r.quantity_or("q_quadratic", Dimension::dimensionless, o.q_quadratic);
+  r.require("q_quadratic", o.q_quadratic >= 0.0, "a viscosity coefficient cannot be negative");
+  o.q_linear = r.quantity_or("q_linear", Dimension::dimensionless, o.q_linear);
+  r.require("q_linear", o.q_linear >= 0.0, "a viscosity coefficient cannot be negative");
+  o.contact_penalty = r.quantity_or("contact_penalty", Dimension::dimensionless, o.contact_penalty);
+  r.require("contact_penalty", o.contact_penalty > 0.0 && o.contact_penalty <= 10.0,
+            "the penalty factor must lie in (0, 10]; larger values destabilise the explicit step");
+  o.two_pass = r.boolean_or("two_pass", o.two_pass);
+  o.erosion = r.boolean_or("erosion", o.erosion);
+  o.fine_zone_half_width =
+      r.quantity_or("fine_zone_half_width", Dimension::length, o.fine_zone_half_width);
+  r.require("fine_zone_half_width", o.fine_zone_half_width > 0.0, "must be positive");
+  o.fine_zone_depth = r.quantity_or("fine_zone_depth", Dimension::length, o.fine_zone_depth);
+  r.require("fine_zone_depth", o.fine_zone_depth > 0.0, "must be positive");
+  o.grading = r.quantity_or("grading", Dimension::dimensionless, o.grading);
+  r.require("grading", o.grading >= 1.0 && o.grading <= 2.0,
+            "the growth ratio of neighbouring elements must lie in [1, 2]");
+  o.max_step_retries = r.integer_or("max_step_retries", o.max_step_retries);
+  r.require("max_step_retries", o.max_step_retries >= 0 && o.max_step_retries <= 20,
+            "must lie in [0, 20]");
+  o.settle_time = r.quantity_or("settle_time", Dimension::time, o.settle_time);
+  r.require("settle_time", o.settle_time >= 0.0, "cannot be negative");
+  r.finish();
+  return o;
+}
+
+}  // namespace cs::fem
