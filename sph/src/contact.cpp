@@ -14,6 +14,7 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
   b_begin_ = B.begin;
   ContactPairs next;
   next.dissipated_cohesive = pairs_.dissipated_cohesive;
+  next.departed_bonds = pairs_.departed_bonds;
   next.a_offset.assign(A.size() + 1, 0);
   std::vector<int> partners;
   for (std::size_t i = A.begin; i < A.end; ++i) {
@@ -47,6 +48,7 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
     } else if (cohesion_) {
       // Left the list: beyond reach, so broken; its work of separation is spent.
       next.dissipated_cohesive += cohesion_->fracture_energy() * bond_length_;
+      ++next.departed_bonds;
     }
   }
 
@@ -65,34 +67,58 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
 
 void ContactInterface::compute_forces(const ParticleData& p) {
   ContactPairs& c = pairs_;
-  const long long m = static_cast<long long>(c.size());
+  const long long n_a = static_cast<long long>(c.a_offset.size()) - 1;
   const double d0 = penalty_.distance();
-#pragma omp parallel for schedule(static) if (worth_parallel(m))
-  for (long long qq = 0; qq < m; ++qq) {
-    const std::size_t q = static_cast<std::size_t>(qq);
-    const std::size_t i = static_cast<std::size_t>(c.a[q]), j = static_cast<std::size_t>(c.b[q]);
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-    const double r = std::sqrt(dx * dx + dy * dy);
-    double f = penalty_.force(r);  // repulsive > 0
-    const double e = penalty_.energy(r);
-    double w = 0.0;
-    c.touching[q] = r < d0 ? 1 : 0;
-    if (cohesion_) {
-      if (c.touching[q] && !c.bonded[q]) c.bonded[q] = 1;
-      if (c.bonded[q]) {
-        const double opening = r - d0;
-        f -= cohesion_->traction(opening, c.bond[q]) * bond_length_;
-        // Constant traction: stored work σc ℓ max(δ, 0) while intact, σc ℓ δc once broken.
-        w = bond_length_ * (c.bond[q].broken ? cohesion_->fracture_energy()
-                                              : cohesion_->traction_strength() *
-                                                    std::max(opening, 0.0));
+  // One A particle at a time (its pairs are contiguous), so that bond
+  // formation can see all of the particle's pairs: each particle of the
+  // powder particle holds at most one intact bond, of tributary length
+  // ℓ = dx per unit depth. The bonded interface is then (intact bonds) × dx
+  // long, however many substrate particles a compressed surface particle
+  // touches. A bond forms on the closest touching pair that never carried
+  // one, when the particle has no intact bond (first contact, or after its
+  // previous bond broke: a fresh contact can weld again).
+#pragma omp parallel for schedule(static) if (worth_parallel(n_a))
+  for (long long kk = 0; kk < n_a; ++kk) {
+    const auto begin = static_cast<std::size_t>(c.a_offset[static_cast<std::size_t>(kk)]);
+    const auto end = static_cast<std::size_t>(c.a_offset[static_cast<std::size_t>(kk) + 1]);
+    if (begin == end) continue;
+    const std::size_t i = static_cast<std::size_t>(c.a[begin]);
+    bool has_intact_bond = false;
+    std::size_t closest = end;
+    double r_closest = d0;
+    for (std::size_t q = begin; q < end; ++q) {
+      const std::size_t j = static_cast<std::size_t>(c.b[q]);
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double r = std::sqrt(dx * dx + dy * dy);
+      c.touching[q] = r < d0 ? 1 : 0;
+      if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
+      if (!c.bonded[q] && r < r_closest) {
+        r_closest = r;
+        closest = q;
       }
     }
-    const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-    c.fx[q] = f * dx * inv_r;
-    c.fy[q] = f * dy * inv_r;
-    c.energy[q] = e;
-    c.cohesive[q] = w;
+    if (cohesion_ && !has_intact_bond && closest < end) c.bonded[closest] = 1;
+
+    for (std::size_t q = begin; q < end; ++q) {
+      const std::size_t j = static_cast<std::size_t>(c.b[q]);
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double r = std::sqrt(dx * dx + dy * dy);
+      double f = penalty_.force(r);  // repulsive > 0
+      double w = 0.0;
+      if (cohesion_ && c.bonded[q]) {
+        const double opening = r - d0;
+        f -= cohesion_->traction(opening, c.bond[q]) * bond_length_;
+        // Constant traction: work σc ℓ max(δ, 0) so far while intact, σc ℓ δc once broken.
+        w = bond_length_ * (c.bond[q].broken
+                                ? cohesion_->fracture_energy()
+                                : cohesion_->traction_strength() * std::max(opening, 0.0));
+      }
+      const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
+      c.fx[q] = f * dx * inv_r;
+      c.fy[q] = f * dy * inv_r;
+      c.energy[q] = penalty_.energy(r);
+      c.cohesive[q] = w;
+    }
   }
 }
 
@@ -123,6 +149,13 @@ std::size_t ContactInterface::intact_bonds() const {
   std::size_t n = 0;
   for (std::size_t q = 0; q < pairs_.size(); ++q)
     if (pairs_.bonded[q] && !pairs_.bond[q].broken) ++n;
+  return n;
+}
+
+std::size_t ContactInterface::broken_bonds() const {
+  std::size_t n = pairs_.departed_bonds;
+  for (std::size_t q = 0; q < pairs_.size(); ++q)
+    if (pairs_.bonded[q] && pairs_.bond[q].broken) ++n;
   return n;
 }
 

@@ -27,9 +27,10 @@ const std::vector<std::string> kColumns = {
     "time",          "particle_com_vx", "particle_com_vy", "particle_kinetic", "kinetic",
     "internal",      "plastic",         "thermal",         "viscous",          "contact",
     "cohesive",      "absorbed",        "total",           "total_error_rel",  "contact_pairs",
-    "dt"};
+    "dt",            "intact_bonds",    "broken_bonds",    "bonded_length"};
 const std::vector<std::string> kUnits = {"s",   "m/s", "m/s", "J/m", "J/m", "J/m", "J/m", "J/m",
-                                         "J/m", "J/m", "J/m", "J/m", "J/m", "1",   "1",   "s"};
+                                         "J/m", "J/m", "J/m", "J/m", "J/m", "1",   "1",   "s",
+                                         "1",   "1",   "m"};
 
 double budget_error(const EnergyState& e, double e0) {
   return e0 > 0.0 ? std::abs(e.total() + e.absorbed - e0) / e0 : 0.0;
@@ -40,7 +41,10 @@ void sample(io::TimeSeries& ts, const Solver& s, int particle_body, double e0) {
   const auto v = s.com_velocity(particle_body);
   ts.append({s.time(), v[0], v[1], s.kinetic_energy(particle_body), e.kinetic, e.stored,
              e.plastic, e.thermal, e.viscous, e.contact, e.cohesive, e.absorbed, e.total(),
-             budget_error(e, e0), static_cast<double>(s.contact().touching_pairs()), s.dt()});
+             budget_error(e, e0), static_cast<double>(s.contact().touching_pairs()), s.dt(),
+             static_cast<double>(s.contact().intact_bonds()),
+             static_cast<double>(s.contact().broken_bonds()),
+             static_cast<double>(s.contact().intact_bonds()) * s.system().spacing()});
 }
 
 void write_outputs(const io::ResultRecord& rec, const io::TimeSeries& ts,

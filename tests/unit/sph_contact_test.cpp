@@ -74,4 +74,64 @@ TEST(SphContact, CohesiveBondPullsUntilCriticalOpening) {
   EXPECT_NEAR(t.contact.cohesive_energy(), law.fracture_energy() * 1e-6, 1e-15);
 }
 
+/// Two rows of five particles (spacing 1 µm), row a above row b.
+struct TwoRows {
+  ParticleSystem s{1e-6};
+  NeighborSearch nbr;
+  ContactInterface contact;
+  static constexpr int kN = 5;
+
+  explicit TwoRows(const cs::mat::DugdaleBarenblatt& law) {
+    const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+    s.add_body("a", m, 300.0);
+    for (int i = 0; i < kN; ++i) s.add_particle(i * 1e-6, 1.5e-6, 0.0, 0.0);
+    s.add_body("b", m, 300.0);
+    for (int i = 0; i < kN; ++i) s.add_particle(i * 1e-6, 0.0, 0.0, 0.0);
+    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6);
+    nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
+    contact.rebuild(nbr, s);
+  }
+  /// Moves row a to height y; returns the work done on row a by the contact
+  /// forces over the move (trapezoid rule on the force before and after).
+  double move_row_a_to(double y) {
+    const double f0 = force_on_a(), y0 = s.particles.y[0];
+    for (int i = 0; i < kN; ++i) s.particles.y[static_cast<std::size_t>(i)] = y;
+    contact.compute_forces(s.particles);
+    return 0.5 * (f0 + force_on_a()) * (y - y0);
+  }
+  double force_on_a() const {
+    double fx = 0.0, fy = 0.0;
+    for (std::size_t i = 0; i < kN; ++i) contact.gather(i, 0, fx, fy);
+    return fy;
+  }
+};
+
+TEST(SphCohesion, PullingApartDissipatesTractionTimesDeltaCPerBondArea) {
+  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  TwoRows t(law);
+  t.move_row_a_to(0.98e-6);  // contact: one bond per particle of row a
+  ASSERT_EQ(t.contact.intact_bonds(), 5u);
+  t.move_row_a_to(1.0e-6);  // penalty released, opening 0
+  // Pull row a up in small steps to 1.3 µm: the bonds resist with σc ℓ each
+  // until the opening reaches δc, then break.
+  double work_against_bonds = 0.0;
+  for (int k = 1; k <= 3000; ++k) work_against_bonds -= t.move_row_a_to(1.0e-6 + k * 1e-10);
+  EXPECT_EQ(t.contact.intact_bonds(), 0u);
+  EXPECT_EQ(t.contact.broken_bonds(), 5u);
+  const double expected = 5 * law.fracture_energy() * 1e-6;  // 5 bonds × σc δc × (ℓ = dx) per unit depth
+  EXPECT_NEAR(t.contact.cohesive_energy(), expected, 1e-12 * expected);
+  // The work the pull did against the bonds equals σc δc per unit bond area,
+  // to the step size.
+  EXPECT_NEAR(work_against_bonds, expected, 2e-3 * expected);
+  EXPECT_EQ(t.force_on_a(), 0.0);  // separated: nothing pulls any more
+}
+
+TEST(SphCohesion, CompressionWithoutPullingLeavesBondsIntact) {
+  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  TwoRows t(law);
+  for (double y : {0.98e-6, 0.9e-6, 0.8e-6, 0.95e-6, 1.0e-6}) t.move_row_a_to(y);
+  EXPECT_EQ(t.contact.intact_bonds(), 5u);  // one per particle of a, however hard pressed
+  EXPECT_EQ(t.contact.broken_bonds(), 0u);
+}
+
 }  // namespace

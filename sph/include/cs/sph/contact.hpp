@@ -8,11 +8,17 @@
 // and K = ρ0 c0² the bulk modulus, so a column of particles pressed through
 // the contact layer responds like a layer of modulus κK and thickness dx.
 //
-// The pairs carry a Dugdale–Barenblatt bond slot (cs/mat/cohesive_law.hpp):
-// a bond forms when a pair first comes into contact; while intact it pulls
-// with σc ℓ (ℓ = dx, the pair's tributary length per unit depth) for openings
-// 0 < r − d0 < δc, and breaks for good beyond δc. Each pair is evaluated once
-// (one thread), forces are gathered per particle in list order (deterministic).
+// The pairs carry a Dugdale–Barenblatt bond slot (cs/mat/cohesive_law.hpp).
+// Each particle of the powder particle holds at most one intact bond: it
+// forms on the particle's closest touching pair (compression) that never
+// carried one, and, while intact, pulls with σc ℓ for openings
+// 0 < r − d0 < δc; ℓ = dx is the particle's tributary interface length per
+// unit depth (plane strain: bond area dx × 1 m), so the bonded interface is
+// (intact bonds) × dx long. Beyond δc the bond is broken for good; the
+// particle may weld again on a fresh contact. The seed's F = 3 mN is a force
+// of unknown area: the deck gives the traction σc (see the seed deck for the
+// mapping and results/README.md for the sensitivity). Pairs are gathered per
+// particle in list order (deterministic).
 #pragma once
 
 #include "cs/mat/cohesive_law.hpp"
@@ -53,6 +59,7 @@ struct ContactPairs {
   std::vector<int> a_offset;         ///< pairs of A-particle i: [a_offset[i−A.begin], a_offset[i−A.begin+1])
   std::vector<int> b_offset, b_pairs;///< pairs of B-particle j: b_pairs[b_offset[j−B.begin] …]
   double dissipated_cohesive = 0.0;  ///< σc ℓ δc of broken bonds that left the list [J/m]
+  std::size_t departed_bonds = 0;    ///< bonds that left the list (broken)
 
   std::size_t size() const { return a.size(); }
 };
@@ -84,6 +91,8 @@ public:
 
   std::size_t touching_pairs() const;
   std::size_t intact_bonds() const;
+  /// Bonds broken so far (still in the pair list, or left it broken).
+  std::size_t broken_bonds() const;
   /// Stored penalty energy [J/m].
   double penalty_energy() const;
   /// Work of the cohesive tractions: stored in intact bonds + dissipated by broken ones [J/m].
