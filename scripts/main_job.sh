@@ -1,14 +1,17 @@
 #!/usr/bin/env bash
-# The README's main job on the seed case (benchmarks/cases/al_on_al_seed.toml).
+# The README's main job: a velocity sweep of the seed case (benchmarks/cases/
+# al_on_al_seed.toml) with both methods, with and without cohesion, at a
+# resolution that finishes in minutes on two cores, then the cross-method
+# comparison (tables and figures) into results/main/. Restartable: a second
+# call skips the runs that are complete in runs/main.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-csbench=build/release/benchmarks/csbench
-deck=benchmarks/cases/al_on_al_seed.toml
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+B=build/release/benchmarks/csbench
+DECK=benchmarks/cases/al_on_al_seed.toml
 
-"$csbench" check "$deck"
-echo
-echo "Symmetric planar impact of the seed aluminium (EOS Hugoniot):"
-for v in 500 650 700 780 900 1000; do
-  "$csbench" hugoniot --material aluminium-seed --velocity "$v" | grep -E "pressure|shock velocity"
-done
+"$B" check "$DECK"
+"$B" sweep "$DECK" --methods sph,fem --velocities 500:1000:100 --cohesion off,on \
+  --resolutions "${CS_MAIN_RESOLUTION:-12}" --out runs/main
+"$B" compare runs/main --out results/main

@@ -9,17 +9,15 @@ bash scripts/build.sh
 B=build/release/benchmarks/csbench
 F=benchmarks/plots/sweep_figures.py
 DECK=benchmarks/cases/al_on_al_seed.toml
-RES=${CS_RESULTS_RESOLUTION:-20}
+RES=${CS_RESULTS_RESOLUTION:-12}
 step=${1:-all}
 
 run_main() {        # the README's main job: both methods, coarse, compared
-  $B sweep "$DECK" --methods "${CS_METHODS:-sph,fem}" --velocities 500:1000:100 \
-     --cohesion off,on --out runs/main
-  $B compare runs/main --out results/main
+  bash scripts/main_job.sh
 }
 run_cor() {         # seed Fig. 3: COR vs velocity with and without cohesion (SPH)
-  $B sweep "$DECK" --methods sph --velocities 500:1000:50 --cohesion off,on \
-     --resolutions "$RES" --out runs/cor_r$RES
+  $B sweep "$DECK" --methods sph --velocities 500,550,600,650,700,750,780,800,850,900,950,1000 \
+     --cohesion off,on --resolutions "$RES" --out runs/cor_r$RES
   /usr/bin/python3 $F cor runs/cor_r$RES --out results
 }
 run_figures() {     # seed Fig. 2 (780 m/s, no cohesion) and Fig. 4 (650/780/900, cohesion)
@@ -36,12 +34,11 @@ run_convergence() { # critical/maximum velocities by bisection at three resoluti
   done
   /usr/bin/python3 $F convergence runs/refine_r* --out results
 }
-run_sensitivity() { # deposition window vs cohesive traction (mappings of F = 3 mN)
-  args=()
-  for t in ${CS_TRACTIONS:-1.5 6.1 60 300}; do
+run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 MPa is the deck's
+  args=("6.1 MPa=runs/cor_r$RES")
+  for t in ${CS_TRACTIONS:-30 60 100 200}; do
     $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion on \
-       --resolutions "${CS_SENSITIVITY_RESOLUTION:-10}" --refine \
-       --set "cohesion.traction=$t MPa" --out runs/traction_${t}MPa
+       --resolutions "$RES" --set "cohesion.traction=$t MPa" --out runs/traction_${t}MPa
     args+=("${t} MPa=runs/traction_${t}MPa")
   done
   /usr/bin/python3 $F sensitivity "${args[@]}" --out results

@@ -220,19 +220,40 @@ def cmd_convergence(a):
 
 
 def cmd_sensitivity(a):
-    lines = ["| traction | method | resolution | critical [m/s] | maximum [m/s] |", "|---|---|---|---|---|"]
+    """Outcome per velocity and the transitions, one row per traction."""
+    sweeps = []
     for item in a.dirs:
         label, d = item.split("=", 1)
-        ts = [t for t in transitions(d) if t["cohesion"]]
-        keys = sorted({(t["method"], t["resolution"]) for t in ts}) or [("-", "-")]
-        for m, res in keys:
-            crit = [t for t in ts if t["method"] == m and t["resolution"] == res and t["kind"] == "critical"]
-            mx = [t for t in ts if t["method"] == m and t["resolution"] == res and t["kind"] == "maximum"]
-            fmt = lambda tt: "; ".join(f"{t['estimate_m_s']:.0f} [{t['lo_m_s']:g}, {t['hi_m_s']:g}]" for t in tt) or "none"
-            lines.append(f"| {label} | {m} | {res} | {fmt(crit)} | {fmt(mx)} |")
+        sw = load_sweep(d)
+        sweeps.append((label, [r for r in sw["records"] if r["cohesion"]],
+                       [t for t in sw["transitions"] if t["cohesion"]]))
+    # Velocities every sweep has (the traction sweeps may share a finer one).
+    velocities = sorted(set.intersection(*({r["velocity_m_s"] for r in rs} for _, rs, _ in sweeps)))
+    head = "| traction | " + " | ".join(f"{v:g}" for v in velocities) + " | critical [m/s] | maximum [m/s] |"
+    lines = [head, "|" + "---|" * (len(velocities) + 3)]
+
+    def outcome(rs, v):
+        r = next((x for x in rs if x["velocity_m_s"] == v), None)
+        if r is None:
+            return "missing"
+        if r["status"] != "ok":
+            return "failed"
+        return "**bonded**" if r["bonded"] else f"COR {r['cor']:.3f}"
+
+    def fmt(ts):
+        return "; ".join(f"{t['estimate_m_s']:.0f} [{t['lo_m_s']:g}, {t['hi_m_s']:g}]" for t in ts) or "none"
+
+    for label, rs, ts in sweeps:
+        cells = [outcome(rs, v) for v in velocities]
+        lines.append(f"| {label} | " + " | ".join(cells) + f" | {fmt([t for t in ts if t['kind'] == 'critical'])} | "
+                     f"{fmt([t for t in ts if t['kind'] == 'maximum'])} |")
+    res = sorted({r["resolution"] for _, rs, _ in sweeps for r in rs})
     write(os.path.join(a.out, "sensitivity.md"),
-          "Deposition window against the Dugdale-Barenblatt traction (seed: 650-900 m/s; "
-          "experiment 680-880 m/s).\n\n" + "\n".join(lines) + "\n")
+          "Outcome with cohesion against the Dugdale-Barenblatt traction sigma_c (delta_c = 0.2 um), "
+          f"SPH, resolution {', '.join(map(str, res))}, impact velocity in m/s across. Seed: deposition "
+          "650-900 m/s; experiment 680-880 m/s. Mappings of the seed's F = 3 mN: over the projected "
+          "area pi D^2/4 -> 6.1 MPa; over the sphere's surface pi D^2 -> 1.5 MPa; over a band "
+          "pi D delta_c -> 190 MPa.\n\n" + "\n".join(lines) + "\n")
 
 
 def main():
