@@ -41,8 +41,8 @@ io::ResultRecord failed_record(const std::string& method, const deck::Case& c,
 }
 }  // namespace
 
-io::ResultRecord run_method(const std::string& method, const deck::Case& c,
-                            const io::RunRequest& req) {
+namespace {
+io::ResultRecord run_in(const std::string& method, const deck::Case& c, const io::RunRequest& req) {
   io::ResultRecord r;
   try {
 #if CS_HAVE_SPH
@@ -55,19 +55,37 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
   } catch (const std::exception& e) {
     r = failed_record(method, c, req, e.what());
   }
-  // The solver never got to write a record: write this one, unless a complete
-  // run already lives there (a failed rerun never overwrites good results).
-  if (!req.out_dir.empty()) {
-    const auto summary = req.out_dir / "summary.json";
-    bool keep_existing = false;
-    if (std::filesystem::exists(summary)) {
-      try {
-        keep_existing = io::read_result(summary).ok();
-      } catch (const std::exception&) {
-      }
-    }
-    if (!keep_existing) io::write_result(r, summary);
+  // The solver never got to write a record: write this one.
+  if (!req.out_dir.empty()) io::write_run_summary(r, req.out_dir);
+  return r;
+}
+
+bool complete_run(const std::filesystem::path& dir) {
+  try {
+    return std::filesystem::exists(dir / "summary.json") && io::read_result(dir / "summary.json").ok();
+  } catch (const std::exception&) {
+    return false;
   }
+}
+}  // namespace
+
+io::ResultRecord run_method(const std::string& method, const deck::Case& c,
+                            const io::RunRequest& req) {
+  if (req.out_dir.empty()) return run_in(method, c, req);
+  // Run into DIR.partial and move it into place only at the end, so that a
+  // failed run never overwrites a complete one (summary, series or frames):
+  // its files then go to DIR.failed instead.
+  namespace fs = std::filesystem;
+  const fs::path target = req.out_dir;
+  const fs::path staging = target.string() + ".partial";
+  fs::remove_all(staging);
+  io::RunRequest staged = req;
+  staged.out_dir = staging;
+  const io::ResultRecord r = run_in(method, c, staged);
+  const fs::path destination =
+      !r.ok() && complete_run(target) ? fs::path(target.string() + ".failed") : target;
+  fs::remove_all(destination);
+  if (fs::exists(staging)) fs::rename(staging, destination);
   return r;
 }
 

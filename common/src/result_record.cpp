@@ -116,6 +116,24 @@ ResultRecord read_result(const std::filesystem::path& file) {
   return result_from_json(json::parse(in));
 }
 
+std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir) {
+  const std::filesystem::path summary = run_dir / "summary.json";
+  if (!r.ok() && std::filesystem::exists(summary)) {
+    bool complete = false;
+    try {
+      complete = read_result(summary).ok();
+    } catch (const std::exception&) {
+      // unreadable: replace it
+    }
+    if (complete) {
+      write_result(r, run_dir / "summary_failed.json");
+      return run_dir / "summary_failed.json";
+    }
+  }
+  write_result(r, summary);
+  return summary;
+}
+
 Provenance current_provenance(const std::string& deck_sha256) {
   Provenance p;
   p.git_commit = CS_GIT_COMMIT;

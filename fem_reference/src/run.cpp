@@ -49,7 +49,7 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
     rec.wall_s = seconds_since(wall0);
     if (!request.out_dir.empty()) {
       std::filesystem::create_directories(request.out_dir);
-      io::write_result(rec, request.out_dir / "summary.json");
+      io::write_run_summary(rec, request.out_dir);
     }
     return rec;
   }
@@ -174,7 +174,7 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
   if (write) {
     series.write_hdf5(request.out_dir / "series.h5");
     series.write_csv(request.out_dir / "series.csv");
-    io::write_result(rec, request.out_dir / "summary.json");  // last: marks a finished run
+    io::write_run_summary(rec, request.out_dir);  // last: marks a finished run
   }
   return rec;
 }

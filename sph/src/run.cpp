@@ -51,19 +51,7 @@ void write_outputs(const io::ResultRecord& rec, const io::TimeSeries& ts,
                    const std::filesystem::path& dir) {
   ts.write_hdf5(dir / "series.h5");
   ts.write_csv(dir / "series.csv");
-  const auto summary = dir / "summary.json";
-  if (!rec.ok() && std::filesystem::exists(summary)) {
-    bool complete = false;
-    try {
-      complete = io::read_result(summary).ok();
-    } catch (const std::exception&) {
-    }
-    if (complete) {
-      io::write_result(rec, dir / "summary_failed.json");
-      return;
-    }
-  }
-  io::write_result(rec, summary);
+  io::write_run_summary(rec, dir);
 }
 
 }  // namespace

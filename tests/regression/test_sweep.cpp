@@ -5,6 +5,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/io/result_record.hpp"
 #include "mpi_context.hpp"
+#include "solver_dispatch.hpp"
 #include "sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -68,6 +69,20 @@ TEST(Sweep, RecordsEveryRunKeepsGoingAfterAFailureAndRestarts) {
   EXPECT_EQ(second.runs_skipped, 2);
   EXPECT_EQ(second.runs_executed, 1);
   EXPECT_EQ(fs::last_write_time(opt.out_dir / "sph_v600_r8_coh-off" / "summary.json"), stamp);
+
+  // A failed run into a complete run's directory leaves every file of the
+  // complete run alone; its own files go to <dir>.failed.
+  io::RunRequest req;
+  req.velocity = 3.0e5;
+  req.resolution = 8;
+  req.out_dir = opt.out_dir / "sph_v600_r8_coh-off";
+  req.threads = 1;
+  const io::ResultRecord bad = bench::run_method("sph", c, req);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_TRUE(io::read_result(req.out_dir / "summary.json").ok());
+  EXPECT_EQ(fs::last_write_time(req.out_dir / "summary.json"), stamp);
+  EXPECT_TRUE(fs::exists(req.out_dir / "series.csv"));
+  EXPECT_FALSE(io::read_result(req.out_dir.string() + ".failed/summary.json").ok());
   fs::remove_all(opt.out_dir);
 }
 

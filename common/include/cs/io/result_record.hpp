@@ -67,6 +67,11 @@ ResultRecord result_from_json(const nlohmann::json& j);
 void write_result(const ResultRecord& r, const std::filesystem::path& file);
 ResultRecord read_result(const std::filesystem::path& file);
 
+/// Writes the record of a run into its directory as summary.json, except that
+/// a failed record never replaces a complete ("ok") one: it then goes to
+/// summary_failed.json beside it. Returns the file written.
+std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir);
+
 /// Provenance of this build and process (git commit baked in at configure time).
 Provenance current_provenance(const std::string& deck_sha256);
 
