@@ -258,7 +258,10 @@ ComparisonTables build_comparison(const ComparisonInput& in) {
       md << md_row(cells);
       tex << tex_row(cells);
     }
+    // The external windows are the seed's aluminium-on-aluminium data.
+    const bool seed_case = cs.rfind("al_on_al", 0) == 0;
     for (const ExternalWindow& e : {kSeedSph, kExperiment}) {
+      if (!seed_case) break;
       const std::vector<std::string> cells = {e.source, "", "on", fmt("%.0f", e.critical),
                                               fmt("%.0f", e.maximum), e.remark};
       md << md_row(cells);

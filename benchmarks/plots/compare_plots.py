@@ -68,13 +68,14 @@ def read_series(run_dir):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
-def plot_cor(runs, out):
+def plot_cor(runs, out, case, suffix):
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    ax.axvspan(*EXPERIMENT_WINDOW, color="0.88", label="experimental window (seed Fig. 6)")
-    for v in SEED_WINDOW:
-        ax.axvline(v, color="0.35", ls="--", lw=1)
-    ax.plot([], [], color="0.35", ls="--", lw=1, label="seed SPH window 650–900 m/s")
-    ax.axvline(SEED_COR_MINIMUM, color="0.35", ls=":", lw=1, label="seed COR minimum, 780 m/s")
+    if case.startswith("al_on_al"):  # the seed's external data are Al on Al
+        ax.axvspan(*EXPERIMENT_WINDOW, color="0.88", label="experimental window (seed Fig. 6)")
+        for v in SEED_WINDOW:
+            ax.axvline(v, color="0.35", ls="--", lw=1)
+        ax.plot([], [], color="0.35", ls="--", lw=1, label="seed SPH window 650–900 m/s")
+        ax.axvline(SEED_COR_MINIMUM, color="0.35", ls=":", lw=1, label="seed COR minimum, 780 m/s")
     series = {}
     for d, r in runs:
         key = (r["method"], r["cohesion"], r["resolution"])
@@ -94,9 +95,9 @@ def plot_cor(runs, out):
     ax.set_ylabel("coefficient of restitution")
     ax.set_ylim(bottom=-0.01)
     ax.legend(fontsize=7, loc="best")
-    ax.set_title("COR vs impact velocity (seed Fig. 3 style)")
+    ax.set_title(f"COR vs impact velocity, {case} (seed Fig. 3 style)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "cor_vs_velocity.png"), dpi=150)
+    fig.savefig(os.path.join(out, f"cor_vs_velocity{suffix}.png"), dpi=150)
     plt.close(fig)
 
 
@@ -113,7 +114,7 @@ def pick_common_velocity(runs):
     return v, by_v[v]
 
 
-def plot_histories(runs, out):
+def plot_histories(runs, out, suffix):
     v, dirs = pick_common_velocity(runs)
     if v is None:
         return
@@ -131,7 +132,7 @@ def plot_histories(runs, out):
     a1.legend()
     fig.suptitle(f"Particle velocity and kinetic energy at {v:g} m/s, no cohesion (seed Fig. 2 style)")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, f"histories_{v:g}.png"), dpi=150)
+    fig.savefig(os.path.join(out, f"histories{suffix}_{v:g}.png"), dpi=150)
     plt.close(fig)
 
 
@@ -151,7 +152,7 @@ def particle_points(run_dir, time):
         return pos[body == 0], float(f[g].attrs["time"])
 
 
-def plot_shapes(runs, out):
+def plot_shapes(runs, out, suffix):
     v, dirs = pick_common_velocity(runs)
     if v is None:
         return
@@ -172,7 +173,7 @@ def plot_shapes(runs, out):
     axes[0].set_ylabel("y [um]")
     fig.suptitle(f"Particle shape at {v:g} m/s, no cohesion")
     fig.tight_layout()
-    fig.savefig(os.path.join(out, f"shapes_{v:g}.png"), dpi=150)
+    fig.savefig(os.path.join(out, f"shapes{suffix}_{v:g}.png"), dpi=150)
     plt.close(fig)
 
 
@@ -209,9 +210,13 @@ def main():
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     runs = find_runs(a.dirs)
-    plot_cor(runs, a.out)
-    plot_histories(runs, a.out)
-    plot_shapes(runs, a.out)
+    cases = sorted({r["case"] for _, r in runs})
+    for case in cases:  # one set of figures per case; no suffix when there is one case
+        mine = [x for x in runs if x[1]["case"] == case]
+        suffix = "" if len(cases) == 1 else f"_{case}"
+        plot_cor(mine, a.out, case, suffix)
+        plot_histories(mine, a.out, suffix)
+        plot_shapes(mine, a.out, suffix)
     plot_cost(runs, a.out)
     print(f"compare_plots: {len(runs)} runs -> {a.out}/*.png")
 
