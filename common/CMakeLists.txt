@@ -10,6 +10,7 @@ add_library(cs_common
   src/case_deck.cpp
   src/result_record.cpp
   src/time_series.cpp
+  src/text_output.cpp
 )
 add_library(cs::common ALIAS cs_common)
 target_include_directories(cs_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

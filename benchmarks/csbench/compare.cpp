@@ -1,6 +1,8 @@
 // Comparison tables: collection of records, grid of rows, three formats.
 #include "compare.hpp"
 
+#include "cs/io/text_output.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,16 +91,9 @@ std::string md_row(const std::vector<std::string>& cells) {
   return s + "\n";
 }
 
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
 std::string csv_row(const std::vector<std::string>& cells) {
   std::string s;
-  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + csv_cell(cells[i]);
+  for (std::size_t i = 0; i < cells.size(); ++i) s += (i ? "," : "") + io::csv_field(cells[i]);
   return s + "\n";
 }
 
@@ -334,13 +329,7 @@ ComparisonTables build_comparison(const ComparisonInput& in) {
 void write_comparison(const ComparisonTables& t, const fs::path& out_dir) {
   fs::create_directories(out_dir);
   auto write = [&](const char* name, const std::string& text) {
-    const fs::path file = out_dir / name, tmp = file.string() + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << text;
-      if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    }
-    fs::rename(tmp, file);
+    io::write_text_atomically(out_dir / name, text);
   };
   write("comparison.md", t.markdown);
   write("comparison.csv", t.csv);

@@ -60,13 +60,6 @@ io::ResultRecord run_in(const std::string& method, const deck::Case& c, const io
   return r;
 }
 
-bool complete_run(const std::filesystem::path& dir) {
-  try {
-    return std::filesystem::exists(dir / "summary.json") && io::read_result(dir / "summary.json").ok();
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 }  // namespace
 
 io::ResultRecord run_method(const std::string& method, const deck::Case& c,
@@ -83,7 +76,7 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
   staged.out_dir = staging;
   const io::ResultRecord r = run_in(method, c, staged);
   const fs::path destination =
-      !r.ok() && complete_run(target) ? fs::path(target.string() + ".failed") : target;
+      !r.ok() && io::is_complete_run(target) ? fs::path(target.string() + ".failed") : target;
   fs::remove_all(destination);
   if (fs::exists(staging)) fs::rename(staging, destination);
   return r;

@@ -2,6 +2,7 @@
 #include "sweep.hpp"
 
 #include "cs/deck/deck_reader.hpp"
+#include "cs/io/text_output.hpp"
 #include "solver_dispatch.hpp"
 
 #include <omp.h>
@@ -41,11 +42,6 @@ bool load_record(const SweepOptions& opt, const SweepPoint& p, io::ResultRecord&
   }
 }
 
-bool complete(const SweepOptions& opt, const SweepPoint& p) {
-  io::ResultRecord r;
-  return load_record(opt, p, r) && r.ok();
-}
-
 std::string describe(const SweepPoint& p) {
   char buf[160];
   std::snprintf(buf, sizeof buf, "%s v=%g m/s r=%d cohesion %s", p.series.method.c_str(),
@@ -71,7 +67,7 @@ public:
   void execute(const std::vector<SweepPoint>& todo, const char* stage) {
     std::vector<SweepPoint> pending;
     for (const auto& p : todo) {
-      if (complete(opt_, p)) ++out_.runs_skipped;
+      if (io::is_complete_run(run_dir(opt_, p))) ++out_.runs_skipped;
       else pending.push_back(p);
     }
     mpi_.barrier();  // every rank has decided what is pending before anyone writes
@@ -125,38 +121,12 @@ std::vector<SweepSeries> plan_series(const deck::Case& c, const SweepOptions& op
   return s;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-void write_atomically(const std::filesystem::path& file, const std::string& text) {
-  const auto tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-  }
-  std::filesystem::rename(tmp, file);
-}
-
 }  // namespace
 
 std::vector<double> parse_velocity_list(const std::string& text) {
   std::vector<double> out;
   if (text.find(':') != std::string::npos) {
-    std::vector<std::string> parts;
-    std::stringstream ss(text);
-    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() != 3) throw std::invalid_argument("velocity range must be start:stop:step");
-    const double a = deck::parse_quantity(parts[0], deck::Dimension::velocity);
-    const double b = deck::parse_quantity(parts[1], deck::Dimension::velocity);
-    const double step = deck::parse_quantity(parts[2], deck::Dimension::velocity);
-    if (!(step > 0.0) || b < a) throw std::invalid_argument("velocity range needs start <= stop, step > 0");
-    const auto n = static_cast<long>(std::floor((b - a) / step + 1e-9));
-    for (long i = 0; i <= n; ++i) out.push_back(a + static_cast<double>(i) * step);
+    out = deck::parse_quantity_range(text, deck::Dimension::velocity);
   } else {
     std::stringstream ss(text);
     for (std::string p; std::getline(ss, p, ',');)
@@ -265,12 +235,12 @@ void write_sweep_tables(const deck::Case& c, const SweepOptions& opt, const Swee
   for (const auto& r : out.records) {
     const SweepPoint p{{r.method, r.resolution, r.cohesion}, r.velocity_m_s};
     csv << r.method << ',' << r.velocity_m_s << ',' << r.resolution << ','
-        << (r.cohesion ? "on" : "off") << ',' << csv_field(r.status) << ',' << r.cor << ','
+        << (r.cohesion ? "on" : "off") << ',' << io::csv_field(r.status) << ',' << r.cor << ','
         << (r.bonded ? 1 : 0) << ',' << r.rebound_velocity_m_s << ',' << r.flattening_ratio << ','
         << r.crater_depth_m << ',' << r.penetration_depth_m << ',' << r.max_temperature_K << ','
         << r.max_eqps << ',' << r.contact_time_s << ',' << r.energy.total_error_rel << ','
         << r.n_points << ',' << r.n_steps << ',' << r.wall_s << ',' << r.point_steps_per_s << ','
-        << csv_field(run_dir(opt, p).filename().string()) << '\n';
+        << io::csv_field(run_dir(opt, p).filename().string()) << '\n';
   }
   nlohmann::json j;
   j["case"] = c.name;
@@ -295,8 +265,8 @@ void write_sweep_tables(const deck::Case& c, const SweepOptions& opt, const Swee
   for (const auto& r : out.records) failed += r.ok() ? 0 : 1;
   j["runs_total"] = out.records.size();
   j["runs_failed"] = failed;
-  write_atomically(opt.out_dir / "sweep.csv", csv.str());
-  write_atomically(opt.out_dir / "sweep.json", j.dump(2) + "\n");
+  io::write_text_atomically(opt.out_dir / "sweep.csv", csv.str());
+  io::write_text_atomically(opt.out_dir / "sweep.json", j.dump(2) + "\n");
 }
 
 }  // namespace cs::bench

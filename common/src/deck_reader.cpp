@@ -121,6 +121,22 @@ double parse_quantity(const std::string& text, Dimension dim) {
                               accepted_units(dim) + ")");
 }
 
+std::vector<double> parse_quantity_range(const std::string& text, Dimension dim) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+  if (parts.size() != 3)
+    throw std::invalid_argument("expected a list or a range \"start:stop:step\", got '" + text + "'");
+  const double a = parse_quantity(parts[0], dim);
+  const double b = parse_quantity(parts[1], dim);
+  const double step = parse_quantity(parts[2], dim);
+  if (!(step > 0.0) || b < a) throw std::invalid_argument("range needs start <= stop and step > 0");
+  const auto count = static_cast<long>(std::floor((b - a) / step + 1e-9));
+  std::vector<double> out;
+  for (long i = 0; i <= count; ++i) out.push_back(a + static_cast<double>(i) * step);
+  return out;
+}
+
 DeckReader::DeckReader(const toml::table& table, std::filesystem::path file, std::string section)
     : table_(&table), file_(std::move(file)), section_(std::move(section)) {}
 
@@ -192,24 +208,12 @@ std::vector<double> DeckReader::quantity_list_or(const std::string& key, Dimensi
     }
     return out;
   }
-  if (n->is_string()) {  // "start:stop:step", inclusive of stop
-    const std::string text = n->as_string()->get();
-    std::vector<std::string> parts;
-    std::stringstream ss(text);
-    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() != 3) fail(key, "expected a list or a range \"start:stop:step\", got '" + text + "'");
-    double a = 0, b = 0, step = 0;
+  if (n->is_string()) {
     try {
-      a = parse_quantity(parts[0], dim);
-      b = parse_quantity(parts[1], dim);
-      step = parse_quantity(parts[2], dim);
+      return parse_quantity_range(n->as_string()->get(), dim);
     } catch (const std::invalid_argument& e) {
       fail(key, e.what());
     }
-    if (!(step > 0.0) || b < a) fail(key, "range needs start <= stop and step > 0");
-    const auto count = static_cast<long>(std::floor((b - a) / step + 1e-9));
-    for (long i = 0; i <= count; ++i) out.push_back(a + static_cast<double>(i) * step);
-    return out;
   }
   fail(key, "expected a list or a range \"start:stop:step\"");
 }

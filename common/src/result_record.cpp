@@ -1,5 +1,6 @@
 // JSON form of the result record (DESIGN.md) and its atomic writing.
 #include "cs/io/result_record.hpp"
+#include "cs/io/text_output.hpp"
 
 #include "cs_git_version.hpp"  // generated at build time: CS_GIT_COMMIT
 
@@ -99,15 +100,7 @@ ResultRecord result_from_json(const json& j) {
 }
 
 void write_result(const ResultRecord& r, const std::filesystem::path& file) {
-  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
-  const std::filesystem::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << to_json(r).dump(2) << '\n';
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, file);  // atomic on POSIX: never a half-written record
+  write_text_atomically(file, to_json(r).dump(2) + "\n");  // never a half-written record
 }
 
 ResultRecord read_result(const std::filesystem::path& file) {
@@ -116,22 +109,20 @@ ResultRecord read_result(const std::filesystem::path& file) {
   return result_from_json(json::parse(in));
 }
 
-std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir) {
+bool is_complete_run(const std::filesystem::path& run_dir) {
   const std::filesystem::path summary = run_dir / "summary.json";
-  if (!r.ok() && std::filesystem::exists(summary)) {
-    bool complete = false;
-    try {
-      complete = read_result(summary).ok();
-    } catch (const std::exception&) {
-      // unreadable: replace it
-    }
-    if (complete) {
-      write_result(r, run_dir / "summary_failed.json");
-      return run_dir / "summary_failed.json";
-    }
+  try {
+    return std::filesystem::exists(summary) && read_result(summary).ok();
+  } catch (const std::exception&) {
+    return false;  // unreadable: not complete
   }
-  write_result(r, summary);
-  return summary;
+}
+
+std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir) {
+  const std::filesystem::path file =
+      !r.ok() && is_complete_run(run_dir) ? run_dir / "summary_failed.json" : run_dir / "summary.json";
+  write_result(r, file);
+  return file;
 }
 
 Provenance current_provenance(const std::string& deck_sha256) {

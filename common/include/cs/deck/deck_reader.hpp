@@ -39,6 +39,10 @@ enum class Dimension { dimensionless, length, velocity, stress, time, temperatur
 /// with the accepted units when the unit does not fit `dim`.
 double parse_quantity(const std::string& text, Dimension dim);
 
+/// Parses a range "start:stop:step" (stop included; units allowed) into SI
+/// values; throws std::invalid_argument when it is not one.
+std::vector<double> parse_quantity_range(const std::string& text, Dimension dim);
+
 /// Human-readable list of the units accepted for `dim`.
 std::string accepted_units(Dimension dim);
 

@@ -67,6 +67,9 @@ ResultRecord result_from_json(const nlohmann::json& j);
 void write_result(const ResultRecord& r, const std::filesystem::path& file);
 ResultRecord read_result(const std::filesystem::path& file);
 
+/// True when run_dir/summary.json exists, parses and says "ok".
+bool is_complete_run(const std::filesystem::path& run_dir);
+
 /// Writes the record of a run into its directory as summary.json, except that
 /// a failed record never replaces a complete ("ok") one: it then goes to
 /// summary_failed.json beside it. Returns the file written.
