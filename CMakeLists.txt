@@ -16,6 +16,7 @@ endif()
 option(CS_WITH_SPH "Build the SPH solver (sph/)" ON)
 option(CS_WITH_FEM "Build the deal.II FEM reference solver (fem_reference/)" ON)
 option(CS_WERROR "Treat compiler warnings as errors" OFF)
+option(CS_NATIVE_ARCH "Compile the SPH pair loops for this machine's CPU (-march=native)" ON)
 
 # --- Dependencies: Debian 12 packages only (scripts/install_deps.sh) ---------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -19,3 +19,11 @@ target_include_directories(cs_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(cs_sph
   PUBLIC cs_common OpenMP::OpenMP_CXX
   PRIVATE cs_warnings hdf5::hdf5 MPI::MPI_C)
+# The pair loops (stress_update.cpp, momentum_update.cpp, XSPH) are written
+# branch-free for SIMD lanes that gather the neighbours. -fno-math-errno lets
+# std::sqrt vectorise (errno is never read). With CS_NATIVE_ARCH the loops use
+# the build machine's AVX2 gathers: on the 2-core development machine (AMD EPYC,
+# AVX-512) 256-bit vectors ran the peer deck 1.32× faster than the previous
+# scalar loops, 512-bit ones no faster, and plain SSE2 0.83× as fast.
+target_compile_options(cs_sph PRIVATE -fno-math-errno
+  $<$<BOOL:${CS_NATIVE_ARCH}>:-march=native -mprefer-vector-width=256>)

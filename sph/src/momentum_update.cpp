@@ -11,63 +11,84 @@
 namespace cs::sph {
 
 bool Solver::update_acceleration(double dt) {
+  // The default n = 4 as f² · f², which the pair loop runs in SIMD lanes; any
+  // other n through std::pow (scalar). Without artificial stress R = 0 and f
+  // does not matter.
+  const bool simd_exponent = !opt_.artificial_stress || opt_.as_exponent == 4.0;
+  return simd_exponent ? accelerate<true>(dt) : accelerate<false>(dt);
+}
+
+template <bool kExponentIs4>
+bool Solver::accelerate(double dt) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
-  const bool av = opt_.artificial_viscosity;
+  // Switched-off artificial viscosity is μ_ij = 0 (h_av = 0), so that the pair
+  // loop has no branches; switched-off artificial stress has R = 0.
+  const double h_av = opt_.artificial_viscosity ? h_ : 0.0;
   const double alpha = opt_.av_alpha, beta = opt_.av_beta;
   const double eta2h2 = opt_.av_eta * opt_.av_eta * h_ * h_;
-  const bool as = opt_.artificial_stress;
   const double inv_w_dp = 1.0 / kernel_.value(dx_);  // f_ij = (W(r)/W(Δp))^n
   const double as_n = opt_.as_exponent;
-  const bool as_n_is_4 = as_n == 4.0;
+  const double r2_max = kernel_.support() * kernel_.support();
+  // Plain pointers: the loop reads them only, and the compiler need not
+  // reload them through `this` after every store.
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict mass = p.mass.data();
+  const double* __restrict rho = p.rho.data();
+  const double* __restrict c = p.sound_speed.data();
+  const double* __restrict bal = balsara_.data();
+  const double* __restrict axx = axx_.data();
+  const double* __restrict axy = axy_.data();
+  const double* __restrict ayx = ayx_.data();
+  const double* __restrict ayy = ayy_.data();
+  const double* __restrict rxx = rxx_.data();
+  const double* __restrict rxy = rxy_.data();
+  const double* __restrict ryy = ryy_.data();
   long long bad = n;
 
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
-    const double axx_i = axx_[i], axy_i = axy_[i], ayx_i = ayx_[i], ayy_i = ayy_[i];
-    const double rxx_i = rxx_[i], rxy_i = rxy_[i], ryy_i = ryy_[i];
-    const double ci = p.sound_speed[i], rhoi = p.rho[i], balsara_i = balsara_[i];
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
+    const double axx_i = axx[i], axy_i = axy[i], ayx_i = ayx[i], ayy_i = ayy[i];
+    const double rxx_i = rxx[i], rxy_i = rxy[i], ryy_i = ryy[i];
+    const double ci = c[i], rhoi = rho[i], bal_i = bal[i];
     double ax = 0.0, ay = 0.0, heat = 0.0, mu_max = 0.0;
-    const std::size_t base = i * stride;
-    const int count = pair_count_[i];
+    const double* __restrict slot_f = &pair_f_[i * stride];
+    const double* __restrict slot_w = &pair_w_[i * stride];
+    const int* __restrict nb = nbr_.neighbors(i);
+    const int count = nbr_.count(i);
+    // Over the whole Verlet list, branch-free (SIMD lanes): entries beyond the
+    // support have ∇W = 0 and add exact zeros, and are kept out of μ_max;
+    // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
+#pragma omp simd reduction(+ : ax, ay, heat) reduction(max : mu_max)
     for (int k = 0; k < count; ++k) {
-      const std::size_t slot = base + static_cast<std::size_t>(k);
-      const std::size_t j = static_cast<std::size_t>(pair_j_[slot]);
-      const double dx = xi - p.x[j], dy = yi - p.y[j];
+      const std::size_t j = static_cast<std::size_t>(nb[k]);
+      const double dx = xi - x[j], dy = yi - y[j];
       const double r2 = dx * dx + dy * dy;
-      const double F = pair_f_[slot];
+      const double F = slot_f[k];
       const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
-      const double vxij = vxi - p.vx[j], vyij = vyi - p.vy[j];
+      const double vxij = vxi - vx[j], vyij = vyi - vy[j];
       // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
-      double sxx = 0.0, sxy = 0.0, syy = 0.0;
-      if (av) {
-        const double vr = vxij * dx + vyij * dy;
-        if (vr < 0.0) {
-          const double mu = h_ * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
-          const double pi = 0.5 * (balsara_i + balsara_[j]) *
-                            (-alpha * 0.5 * (ci + p.sound_speed[j]) * mu + beta * mu * mu) /
-                            (0.5 * (rhoi + p.rho[j]));
-          sxx = syy = -pi;
-          mu_max = std::max(mu_max, -mu);
-        }
-      }
-      if (as) {
-        const double rxx = rxx_i + rxx_[j], rxy = rxy_i + rxy_[j], ryy = ryy_i + ryy_[j];
-        if (rxx != 0.0 || rxy != 0.0 || ryy != 0.0) {  // R = 0 unless a principal stress is tensile
-          const double f1 = pair_w_[slot] * inv_w_dp;
-          const double f2 = f1 * f1;
-          const double f = as_n_is_4 ? f2 * f2 : std::pow(f1, as_n);
-          sxx += rxx * f;
-          sxy += rxy * f;
-          syy += ryy * f;
-        }
-      }
-      const double mj = p.mass[j];
-      const double txx = axx_i + axx_[j] + sxx, txy = axy_i + axy_[j] + sxy;
-      const double tyx = ayx_i + ayx_[j] + sxy, tyy = ayy_i + ayy_[j] + syy;
+      const double vr = std::min(vxij * dx + vyij * dy, 0.0);
+      const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
+      const double pi = 0.5 * (bal_i + bal[j]) *
+                        (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) /
+                        (0.5 * (rhoi + rho[j]));
+      mu_max = std::max(mu_max, r2 < r2_max ? -mu : 0.0);
+      const double f1 = slot_w[k] * inv_w_dp;
+      const double f2 = f1 * f1;
+      const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);
+      const double sxx = -pi + (rxx_i + rxx[j]) * f;
+      const double sxy = (rxy_i + rxy[j]) * f;
+      const double syy = -pi + (ryy_i + ryy[j]) * f;
+      const double mj = mass[j];
+      const double txx = axx_i + axx[j] + sxx, txy = axy_i + axy[j] + sxy;
+      const double tyx = ayx_i + ayx[j] + sxy, tyy = ayy_i + ayy[j] + syy;
       ax += mj * (txx * gx + txy * gy);
       ay += mj * (tyx * gx + tyy * gy);
       // de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij

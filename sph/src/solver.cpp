@@ -129,9 +129,9 @@ void Solver::kick(double half_dt) {
 
 // XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij.
 void Solver::compute_xsph() {
-  // The pairs and kernel values cached by the last update_stress() are those
-  // of the current positions x^n (no drift or rebuild since), so XSPH reuses
-  // them instead of a third pass over the neighbour lists.
+  // The kernel values cached by the last update_stress() are those of the
+  // current positions x^n (no drift or rebuild since), so XSPH reuses them
+  // instead of evaluating the kernel again.
   const ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
   const double eps = opt_.xsph_epsilon;
@@ -140,13 +140,16 @@ void Solver::compute_xsph() {
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     double sx = 0.0, sy = 0.0;
-    const std::size_t base = i * stride;
-    for (int k = 0; k < pair_count_[i]; ++k) {
-      const std::size_t slot = base + static_cast<std::size_t>(k);
-      const std::size_t j = static_cast<std::size_t>(pair_j_[slot]);
-      const double w = p.mass[j] * pair_w_[slot] / (0.5 * (p.rho[i] + p.rho[j]));
-      sx += w * (p.vx[j] - p.vx[i]);
-      sy += w * (p.vy[j] - p.vy[i]);
+    const double* slot_w = &pair_w_[i * stride];
+    const int* nb = nbr_.neighbors(i);
+    const int count = nbr_.count(i);
+    const double rho_i = p.rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
+#pragma omp simd reduction(+ : sx, sy)
+    for (int k = 0; k < count; ++k) {
+      const std::size_t j = static_cast<std::size_t>(nb[k]);
+      const double w = p.mass[j] * slot_w[k] / (0.5 * (rho_i + p.rho[j]));
+      sx += w * (p.vx[j] - vx_i);
+      sy += w * (p.vy[j] - vy_i);
     }
     const bool moves_x = p.constraint[i] == Constraint::free;
     const bool moves_y = p.constraint[i] != Constraint::fixed;

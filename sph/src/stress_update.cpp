@@ -11,15 +11,11 @@ namespace cs::sph {
 bool Solver::update_stress(double dt) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
-  const double r2_max = kernel_.support() * kernel_.support();
   const bool correct = opt_.kernel_correction;
   const bool summation = opt_.density == DensityMode::summation;
   const double w0 = kernel_.value(0.0);
-  const bool need_w = summation || opt_.artificial_stress || opt_.xsph_epsilon > 0.0;  // W cached for XSPH
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
-  if (pair_j_.size() < p.size() * stride) {
-    pair_count_.resize(p.size());
-    pair_j_.resize(p.size() * stride);
+  if (pair_f_.size() < p.size() * stride) {
     pair_f_.resize(p.size() * stride);
     pair_w_.resize(p.size() * stride);
   }
@@ -39,22 +35,21 @@ bool Solver::update_stress(double dt) {
     const double inv_rho_i = 1.0 / p.rho[i];
     const int* nb = nbr_.neighbors(i);
     const int count = nbr_.count(i);
-    int* close_j = &pair_j_[i * stride];
-    double* close_f = &pair_f_[i * stride];
-    double* close_w = &pair_w_[i * stride];
-    int close = 0;
+    double* slot_f = &pair_f_[i * stride];
+    double* slot_w = &pair_w_[i * stride];
+    // Over the whole Verlet list, without branches, so that the loop runs in
+    // SIMD lanes (gathering the neighbours): entries beyond the support (the
+    // skin) have W = ∇W = 0 and add exact zeros. The kernel values are kept
+    // per list slot for the momentum and XSPH passes at the same positions.
+#pragma omp simd reduction(+ : g00, g01, g10, g11, m00, m01, m11, rho_sum)
     for (int k = 0; k < count; ++k) {
       const std::size_t j = static_cast<std::size_t>(nb[k]);
       const double dx = xi - p.x[j], dy = yi - p.y[j];
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= r2_max) continue;
-      const double r = std::sqrt(r2);
-      const double F = kernel_.gradient_factor(r);
-      const double w = need_w ? kernel_.value(r) : 0.0;
-      close_j[close] = nb[k];
-      close_f[close] = F;
-      close_w[close] = w;
-      ++close;
+      const double r = std::sqrt(dx * dx + dy * dy);
+      double w, F;
+      kernel_.evaluate(r, w, F);
+      slot_f[k] = F;
+      slot_w[k] = w;
       const double vf = p.mass[j] * inv_rho_i * F;  // (m_j/ρ_i)(dW/dr)/r
       const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
       g00 += vf * dvx * dx;
@@ -64,9 +59,8 @@ bool Solver::update_stress(double dt) {
       m00 -= vf * dx * dx;
       m01 -= vf * dx * dy;
       m11 -= vf * dy * dy;
-      if (summation) rho_sum += p.mass[j] * w;
+      rho_sum += p.mass[j] * w;
     }
-    pair_count_[i] = close;
     // L = G B, B = M⁻¹ where M is well conditioned (else the plain gradient).
     double b00 = 1.0, b01 = 0.0, b11 = 1.0;
     if (correct) {

@@ -411,9 +411,10 @@ TEST(SphXsph, ThreeParticleCorrectionByHand) {
     EXPECT_GT(dt * std::hypot(c_m[0] - c[0], c_m[1] - c[1]), 1e3 * tol);
     EXPECT_GT(dt * std::hypot(c_rho[0] - c[0], c_rho[1] - c[1]), 1e3 * tol);
     EXPECT_GT(dt * std::hypot(c[0], c[1]), 1e3 * tol);
-    // XSPH moves positions only: the closing kick starts from v½.
-    EXPECT_EQ(p.vx[i], vhx[i] + half * p.ax[i]);
-    EXPECT_EQ(p.vy[i], vhy[i] + half * p.ay[i]);
+    // XSPH moves positions only: the closing kick starts from v½ (to 4 ulps:
+    // the solver may fuse the multiply-add, -march=native).
+    EXPECT_DOUBLE_EQ(p.vx[i], vhx[i] + half * p.ax[i]);
+    EXPECT_DOUBLE_EQ(p.vy[i], vhy[i] + half * p.ay[i]);
   }
 }
 

@@ -6,6 +6,7 @@
 //                          { 0                    q ≥ 2
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace cs::sph {
@@ -21,25 +22,36 @@ public:
 
   /// W(r).
   double value(double r) const {
-    const double q = r * inv_h_;
-    if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return norm_ * 0.25 * t * t * t;
-    }
-    return 0.0;
+    double w, f;
+    evaluate(r, w, f);
+    return w;
   }
 
   /// (dW/dr)/r, so that ∇_i W_ij = (x_i − x_j) · gradient_factor(r_ij); finite at r → 0.
   double gradient_factor(double r) const {
+    double w, f;
+    evaluate(r, w, f);
+    return f;
+  }
+
+  /// W(r) and (dW/dr)/r together, without branches: both polynomial pieces
+  /// are computed and selected, so that the pair loops (where q < 1 and
+  /// 1 ≤ q < 2 alternate at random) do not pay branch mispredictions, and a
+  /// list entry beyond the support (q ≥ 2) gives exact zeros. Same arithmetic
+  /// per piece as the case form in the header comment, so the values are
+  /// bitwise those of it.
+  void evaluate(double r, double& w, double& f) const {
     const double q = r * inv_h_;
+    const double t = std::max(2.0 - q, 0.0);
     const double scale = norm_ * inv_h_ * inv_h_;
-    if (q < 1.0) return scale * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return -scale * 0.75 * t * t / q;
-    }
-    return 0.0;
+    const bool inner = q < 1.0;
+    const double w_inner = norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double w_outer = norm_ * 0.25 * t * t * t;
+    const double f_inner = scale * (-3.0 + 2.25 * q);
+    // q > 0 in the outer piece; the guard only keeps q = 0 from dividing by zero.
+    const double f_outer = -scale * 0.75 * t * t / std::max(q, 1.0);
+    w = inner ? w_inner : w_outer;
+    f = inner ? f_inner : f_outer;
   }
 
 private:

@@ -100,6 +100,8 @@ private:
   bool drift(double dt);
   bool update_stress(double dt);     // stress_update.cpp
   bool update_acceleration(double dt);  // momentum_update.cpp
+  template <bool kExponentIs4>
+  bool accelerate(double dt);           // momentum_update.cpp
   void absorb(double dt);
   double stable_time_step() const;
   std::string where(std::size_t i) const;
@@ -118,9 +120,9 @@ private:
 
   // Work arrays (per particle).
   std::vector<double> rho_next_;
-  // Interacting pairs of the step (r < 2h), found in update_stress and reused
-  // by update_acceleration at the same positions: neighbour j, (dW/dr)/r, W.
-  std::vector<int> pair_count_, pair_j_;
+  // Kernel values per neighbour-list slot, (dW/dr)/r and W, computed in
+  // update_stress and reused by update_acceleration and XSPH at the same
+  // positions (zero for list entries beyond the support).
   std::vector<double> pair_f_, pair_w_;
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
   std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
