@@ -35,6 +35,8 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
   next.cohesive.assign(m, 0.0);
   next.touching.assign(m, 0);
   next.bonded.assign(m, 0);
+  next.proposed.assign(m, 0);
+  next.distance.assign(m, 0.0);
   next.bond.assign(m, mat::CohesiveBond{});
 
   // Carry bond states over: both lists are sorted by (a, b).
@@ -70,14 +72,16 @@ void ContactInterface::compute_forces(const ParticleData& p) {
   ContactPairs& c = pairs_;
   const long long n_a = static_cast<long long>(c.a_offset.size()) - 1;
   const double d0 = penalty_.distance();
-  // One A particle at a time (its pairs are contiguous), so that bond
-  // formation can see all of the particle's pairs: each particle of the
-  // powder particle holds at most one intact bond, of tributary length
-  // ℓ = dx per unit depth. The bonded interface is then (intact bonds) × dx
-  // long, however many substrate particles a compressed surface particle
-  // touches. A bond forms on the closest touching pair that never carried
-  // one, when the particle has no intact bond (first contact, or after its
-  // previous bond broke: a fresh contact can weld again).
+  const bool one_to_one = matching_ == BondMatching::one_to_one;
+  // Distances and bond formation, one A particle at a time (its pairs are
+  // contiguous), so that formation can see all of the particle's pairs: each
+  // particle of the powder particle holds at most one intact bond, of
+  // tributary length ℓ = dx per unit depth. The bonded interface is then
+  // (intact bonds) × dx long, however many substrate particles a compressed
+  // surface particle touches. A bond forms on the closest touching pair that
+  // never carried one, when the particle has no intact bond (first contact,
+  // or after its previous bond broke: a fresh contact can weld again); with
+  // one_to_one matching it is only proposed here, and the substrate side decides.
 #pragma omp parallel for schedule(static) if (worth_parallel(n_a))
   for (long long kk = 0; kk < n_a; ++kk) {
     const auto begin = static_cast<std::size_t>(c.a_offset[static_cast<std::size_t>(kk)]);
@@ -91,7 +95,9 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       const std::size_t j = static_cast<std::size_t>(c.b[q]);
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const double r = std::sqrt(dx * dx + dy * dy);
+      c.distance[q] = r;
       c.touching[q] = r < d0 ? 1 : 0;
+      c.proposed[q] = 0;
       if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
       if (!c.bonded[q] && r < r_closest) {
         r_closest = r;
@@ -99,14 +105,25 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       }
     }
     if (cohesion_ && !has_intact_bond && closest < end) {
-      c.bonded[closest] = 1;
-      ever_bonded_[i - a_begin_] = 1;
+      if (one_to_one) {
+        c.proposed[closest] = 1;
+      } else {
+        c.bonded[closest] = 1;
+        ever_bonded_[i - a_begin_] = 1;
+      }
     }
+  }
+  if (cohesion_ && one_to_one) accept_one_bond_per_substrate_particle();
 
+#pragma omp parallel for schedule(static) if (worth_parallel(n_a))
+  for (long long kk = 0; kk < n_a; ++kk) {
+    const auto begin = static_cast<std::size_t>(c.a_offset[static_cast<std::size_t>(kk)]);
+    const auto end = static_cast<std::size_t>(c.a_offset[static_cast<std::size_t>(kk) + 1]);
     for (std::size_t q = begin; q < end; ++q) {
+      const std::size_t i = static_cast<std::size_t>(c.a[q]);
       const std::size_t j = static_cast<std::size_t>(c.b[q]);
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-      const double r = std::sqrt(dx * dx + dy * dy);
+      const double r = c.distance[q];
       double f = penalty_.force(r);  // repulsive > 0
       double w = 0.0;
       if (cohesion_ && c.bonded[q]) {
@@ -123,6 +140,30 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       c.energy[q] = penalty_.energy(r);
       c.cohesive[q] = w;
     }
+  }
+}
+
+// One_to_one matching: each substrate particle without an intact bond accepts
+// the closest of the bonds proposed to it (each powder particle proposes at
+// most one, so ever_bonded_ has one writer per entry).
+void ContactInterface::accept_one_bond_per_substrate_particle() {
+  ContactPairs& c = pairs_;
+  const long long n_b = static_cast<long long>(c.b_offset.size()) - 1;
+#pragma omp parallel for schedule(static) if (worth_parallel(n_b))
+  for (long long kk = 0; kk < n_b; ++kk) {
+    const auto begin = static_cast<std::size_t>(c.b_offset[static_cast<std::size_t>(kk)]);
+    const auto end = static_cast<std::size_t>(c.b_offset[static_cast<std::size_t>(kk) + 1]);
+    bool has_intact_bond = false;
+    std::size_t best = c.size();
+    for (std::size_t t = begin; t < end; ++t) {
+      const std::size_t q = static_cast<std::size_t>(c.b_pairs[t]);
+      if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
+      // b_pairs is in pair order, so a tie keeps the lower powder-particle index.
+      if (c.proposed[q] && (best == c.size() || c.distance[q] < c.distance[best])) best = q;
+    }
+    if (has_intact_bond || best == c.size()) continue;
+    c.bonded[best] = 1;
+    ever_bonded_[static_cast<std::size_t>(c.a[best]) - a_begin_] = 1;
   }
 }
 

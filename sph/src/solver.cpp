@@ -47,7 +47,9 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
     const double k = opt_.contact_stiffness * K;
     contact_ = ContactInterface(contact.body_a, contact.body_b,
                                 PenaltyContact(k, opt_.contact_distance * dx_), contact.cohesion,
-                                dx_);
+                                dx_,
+                                opt_.one_to_one_bonds ? BondMatching::one_to_one
+                                                      : BondMatching::particle);
     // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
     // leapfrog is stable for Δt < 2/ω; keep the same Courant margin.
     const double m_min = std::min(pa.rho0, pb.rho0) * dx_ * dx_;

@@ -62,6 +62,9 @@ SphOptions parse_sph_options(const deck::Case& c) {
   r.require("contact_distance", o.contact_distance >= 0.5 && o.contact_distance <= 1.5,
             "must lie in [0.5, 1.5] particle spacings");
 
+  o.one_to_one_bonds =
+      r.choice_or("bond_matching", {"particle", "one_to_one"}, "particle") == "one_to_one";
+
   o.fixed_layers = r.integer_or("fixed_layers", o.fixed_layers);
   r.require("fixed_layers", o.fixed_layers >= 1 && o.fixed_layers <= 10, "must lie in [1, 10]");
   o.absorbing_width = r.quantity_or("absorbing_width", Dimension::length, o.absorbing_width);

@@ -139,4 +139,55 @@ TEST(SphCohesion, CompressionWithoutPullingLeavesBondsIntact) {
   for (std::size_t i = 0; i < 2 * TwoRows::kN; ++i) EXPECT_EQ(state[i], i < TwoRows::kN ? 1.0 : 0.0) << i;
 }
 
+// A crowded interface: row a has twice row b's density (spacing 0.5 µm over
+// 1 µm), pressed so that every particle of a touches row b (at 0.8 µm height
+// the in-between ones are 0.94 µm < d0 = 1 µm from their two b neighbours).
+struct CrowdedRows {
+  ParticleSystem s{1e-6};
+  NeighborSearch nbr;
+  ContactInterface contact;
+  static constexpr int kB = 5, kA = 2 * kB - 1;
+
+  CrowdedRows(const cs::mat::DugdaleBarenblatt& law, BondMatching matching) {
+    const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+    s.add_body("a", m, 300.0);
+    for (int i = 0; i < kA; ++i) s.add_particle(i * 0.5e-6, 1.5e-6, 0.0, 0.0);
+    s.add_body("b", m, 300.0);
+    for (int i = 0; i < kB; ++i) s.add_particle(i * 1e-6, 0.0, 0.0, 0.0);
+    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, matching);
+    nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
+    contact.rebuild(nbr, s);
+  }
+  void move_row_a_to(double y) {
+    for (int i = 0; i < kA; ++i) s.particles.y[static_cast<std::size_t>(i)] = y;
+    contact.compute_forces(s.particles);
+  }
+};
+
+TEST(SphCohesion, ParticleMatchingBondsEveryCrowdedParticle) {
+  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  CrowdedRows t(law, BondMatching::particle);
+  t.move_row_a_to(0.8e-6);
+  t.move_row_a_to(0.8e-6);
+  // 9 bonds of ℓ = 1 µm over a 4 µm interface: the bonded length overcounts.
+  EXPECT_EQ(t.contact.intact_bonds(), static_cast<std::size_t>(CrowdedRows::kA));
+}
+
+TEST(SphCohesion, OneToOneMatchingBondsEachSubstrateParticleOnce) {
+  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  CrowdedRows t(law, BondMatching::one_to_one);
+  for (int step = 0; step < 3; ++step) t.move_row_a_to(0.8e-6);  // proposals repeat, stay refused
+  ASSERT_EQ(t.contact.intact_bonds(), static_cast<std::size_t>(CrowdedRows::kB));
+  // Each b particle took the closest proposal: the a particle straight above it (even index).
+  const std::vector<double> state = t.contact.bond_state(t.s.size());
+  for (int i = 0; i < CrowdedRows::kA; ++i)
+    EXPECT_EQ(state[static_cast<std::size_t>(i)], i % 2 == 0 ? 1.0 : 0.0) << i;
+  // Pulled apart: 5 bonds × σc δc × ℓ dissipated, not 9.
+  for (int k = 1; k <= 100; ++k) t.move_row_a_to(1.0e-6 + k * 1e-8);
+  EXPECT_EQ(t.contact.intact_bonds(), 0u);
+  const double expected = CrowdedRows::kB * law.fracture_energy() * 1e-6;
+  EXPECT_NEAR(t.contact.cohesive_energy(), expected, 1e-12 * expected);
+}
+
 }  // namespace
+

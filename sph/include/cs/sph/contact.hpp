@@ -15,7 +15,19 @@
 // 0 < r − d0 < δc; ℓ = dx is the particle's tributary interface length per
 // unit depth (plane strain: bond area dx × 1 m), so the bonded interface is
 // (intact bonds) × dx long. Beyond δc the bond is broken for good; the
-// particle may weld again on a fresh contact. The seed's F = 3 mN is a force
+// particle may weld again on a fresh contact.
+//
+// Bond matching. With `particle` matching (the default) only the powder
+// particle's side is limited: a substrate particle may hold bonds of several
+// powder particles. Where the powder particles crowd along the interface
+// (the compressed jet root at fine resolution: at r = 30 and 900 m/s half of
+// the bonded particles lie within 0.7 dx of another bonded one) the bonded
+// length then exceeds the interface's. `one_to_one` matching also limits
+// each substrate particle to one intact bond, so that (intact bonds) × dx
+// is bounded by both surfaces' lengths: each powder particle without a bond
+// proposes its closest touching never-bonded pair, and each substrate
+// particle without an intact bond accepts its closest proposal (ties to the
+// lower index), which is deterministic for any thread count. The seed's F = 3 mN is a force
 // of unknown area: the deck gives the traction σc (see the seed deck for the
 // mapping and results/README.md for the sensitivity). Pairs are gathered per
 // particle in list order (deterministic).
@@ -55,6 +67,8 @@ struct ContactPairs {
   std::vector<double> cohesive;      ///< work of the pair's cohesive traction so far [J/m]
   std::vector<std::uint8_t> touching;///< pair in compression this step
   std::vector<std::uint8_t> bonded;  ///< a cohesive bond formed on this pair
+  std::vector<std::uint8_t> proposed;///< bond proposed this step (one_to_one matching)
+  std::vector<double> distance;      ///< centre distance of the pair this step [m]
   std::vector<mat::CohesiveBond> bond;
   std::vector<int> a_offset;         ///< pairs of A-particle i: [a_offset[i−A.begin], a_offset[i−A.begin+1])
   std::vector<int> b_offset, b_pairs;///< pairs of B-particle j: b_pairs[b_offset[j−B.begin] …]
@@ -64,13 +78,20 @@ struct ContactPairs {
   std::size_t size() const { return a.size(); }
 };
 
+/// Which particles may hold an intact bond (see the file comment).
+enum class BondMatching {
+  particle,   ///< at most one per powder-particle particle (default)
+  one_to_one  ///< and at most one per substrate particle
+};
+
 class ContactInterface {
 public:
   ContactInterface() = default;
   ContactInterface(int body_a, int body_b, PenaltyContact penalty,
-                   std::optional<mat::DugdaleBarenblatt> cohesion, double bond_length)
+                   std::optional<mat::DugdaleBarenblatt> cohesion, double bond_length,
+                   BondMatching matching = BondMatching::particle)
       : body_a_(body_a), body_b_(body_b), penalty_(penalty), cohesion_(cohesion),
-        bond_length_(bond_length) {}
+        bond_length_(bond_length), matching_(matching) {}
 
   /// Re-collects the pairs from fresh neighbour lists, carrying bond states over.
   void rebuild(const NeighborSearch& nbr, const ParticleSystem& s);
@@ -104,10 +125,13 @@ public:
   double cohesive_energy() const;
 
 private:
+  void accept_one_bond_per_substrate_particle();
+
   int body_a_ = 0, body_b_ = 1;
   PenaltyContact penalty_;
   std::optional<mat::DugdaleBarenblatt> cohesion_;
   double bond_length_ = 0.0;
+  BondMatching matching_ = BondMatching::particle;
   ContactPairs pairs_;
   std::vector<std::uint8_t> ever_bonded_;  ///< per A particle: has held a bond
   std::size_t a_begin_ = 0, b_begin_ = 0;

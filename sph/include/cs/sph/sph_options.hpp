@@ -75,6 +75,10 @@ struct SphOptions {
   double contact_stiffness = 1.0;
   /// Contact distance between particle centres, in spacings: 1 = surfaces touch.
   double contact_distance = 1.0;
+  /// Which particles may hold an intact cohesive bond (contact.hpp): `particle`
+  /// (one per powder-particle particle, the session-1 law behind results/) or
+  /// `one_to_one` (also one per substrate particle).
+  bool one_to_one_bonds = false;
 
   // --- Boundaries --------------------------------------------------------------
   /// Fixed particle layers added below the substrate base (and beside it when
