@@ -10,7 +10,8 @@
       deformation with damage D >= 1 marked, and temperature (seed Fig. 4)
   sweep_figures.py convergence SWEEP_DIR... --out DIR
       critical and maximum velocities per resolution with a Richardson
-      extrapolation and the observed order: convergence.md
+      extrapolation and the observed order: convergence.md, and the
+      deposition window against the particle spacing: convergence.png
   sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
       deposition window against the cohesive traction: sensitivity.md
   sweep_figures.py numerics LABEL=SWEEP_DIR... --out DIR
@@ -210,6 +211,37 @@ def richardson(h, f):
     return p, f3 - C * h3 ** p
 
 
+def plot_convergence(table, outcomes, path):
+    """Critical (filled) and maximum (open) velocity against D/dx, one colour per
+    series, brackets as error bars (every transition of a resolution: a
+    resolution with two windows has two of each)."""
+    series = sorted({(label, m) for (label, m, _) in table} | {(l, m) for (l, m, _) in outcomes})
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for n, (label, m) in enumerate(series):
+        c = colours[n % len(colours)]
+        name = f"{label} ({m})" if label else m
+        for kind, marker, face in (("critical", "o", c), ("maximum", "s", "none")):
+            byres = table.get((label, m, kind), {})
+            if not byres:
+                continue
+            pts = sorted(((r, t) for r in byres for t in byres[r]), key=lambda rt: (rt[0], rt[1]["estimate_m_s"]))
+            res = [r for r, _ in pts]
+            est = [t["estimate_m_s"] for _, t in pts]
+            lo = [t["estimate_m_s"] - t["lo_m_s"] for _, t in pts]
+            hi = [t["hi_m_s"] - t["estimate_m_s"] for _, t in pts]
+            ax.errorbar(res, est, yerr=[lo, hi], marker=marker, mfc=face, color=c, capsize=2,
+                        ls="none", label=f"{name}, {kind}")
+    ax.axhspan(650, 900, color="0.85", zorder=0, label="seed SPH window 650-900 m/s")
+    ax.set_xlabel("resolution D/dx (points per diameter)")
+    ax.set_ylabel("transition velocity [m/s]")
+    ax.set_title("Deposition window against resolution (refined to <= 10 m/s)")
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
 def cmd_convergence(a):
     """Transitions per resolution; arguments SWEEP_DIR or LABEL=SWEEP_DIR (e.g.
     one label per cohesive traction), each label its own series."""
@@ -220,7 +252,8 @@ def cmd_convergence(a):
         sw = load_sweep(d)
         for t in sw["transitions"]:
             if t["cohesion"]:
-                table.setdefault((label, t["method"], t["kind"]), {})[t["resolution"]] = t
+                table.setdefault((label, t["method"], t["kind"]), {}).setdefault(
+                    t["resolution"], []).append(t)
         for r in sw["records"]:
             if r["cohesion"] and r["status"] == "ok":
                 o = outcomes.setdefault((label, r["method"], r["resolution"]), [0, 0])
@@ -231,20 +264,26 @@ def cmd_convergence(a):
                "|---|---|---|---|---|"]
     for (label, m, kind), byres in sorted(table.items()):
         for res in sorted(byres):
-            t = byres[res]
-            lines.append(f"| {label} | {m} | {kind} | {res} | {t['estimate_m_s']:.1f} | "
-                         f"[{t['lo_m_s']:g}, {t['hi_m_s']:g}] |")
-        if len(byres) >= 3:
-            res = sorted(byres)[-3:]
-            p, fx = richardson([1.0 / r for r in res], [byres[r]["estimate_m_s"] for r in res])
-            summary.append(f"| {label} | {m} | {kind} | {f'n/a ({fx})' if p is None else f'{p:.2f}'} | "
-                           f"{'n/a' if p is None else f'{fx:.1f}'} |")
-        else:
+            for t in sorted(byres[res], key=lambda t: t["estimate_m_s"]):
+                lines.append(f"| {label} | {m} | {kind} | {res} | {t['estimate_m_s']:.1f} | "
+                             f"[{t['lo_m_s']:g}, {t['hi_m_s']:g}] |")
+        res = sorted(byres)[-3:]
+        several = [r for r in res if len(byres[r]) > 1]
+        if len(byres) < 3:
             summary.append(f"| {label} | {m} | {kind} | n/a: a transition at {len(byres)} of the "
                            f"resolutions only | n/a |")
+        elif several:
+            # Two windows at one resolution: which transition continues which is a guess.
+            summary.append(f"| {label} | {m} | {kind} | n/a: several {kind} transitions at r = "
+                           f"{', '.join(map(str, several))} | n/a |")
+        else:
+            p, fx = richardson([1.0 / r for r in res], [byres[r][0]["estimate_m_s"] for r in res])
+            summary.append(f"| {label} | {m} | {kind} | {f'n/a ({fx})' if p is None else f'{p:.2f}'} | "
+                           f"{'n/a' if p is None else f'{fx:.1f}'} |")
     counts = ["", "| series | method | resolution | runs bonded | runs rebounded |", "|---|---|---|---|---|"]
     for (label, m, res), (b, rb) in sorted(outcomes.items()):
         counts.append(f"| {label} | {m} | {res} | {b} | {rb} |")
+    plot_convergence(table, outcomes, os.path.join(a.out, "convergence.png"))
     write(os.path.join(a.out, "convergence.md"),
           "Critical and maximum deposition velocities with cohesion, by `csbench sweep --refine`, "
           "per resolution (points per diameter); h = D/resolution. A resolution with no "

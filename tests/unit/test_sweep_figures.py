@@ -2,8 +2,11 @@
 """The generalised Richardson extrapolation of benchmarks/plots/sweep_figures.py
 (convergence step): exact on f = f* + C h^p for any resolution ratios, and it
 refuses non-monotone or non-converging triples instead of inventing a number."""
+import argparse
+import json
 import os
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "benchmarks", "plots"))
@@ -29,6 +32,45 @@ class Richardson(unittest.TestCase):
         self.assertEqual(sweep_figures.richardson(h, [784.0, 700.0, 760.0]), (None, "non-monotone"))
         # Equal steps on shrinking spacings: the differences do not shrink.
         self.assertEqual(sweep_figures.richardson(h, [784.0, 884.0, 984.0]), (None, "not converging"))
+
+
+class ConvergenceTable(unittest.TestCase):
+    """A resolution with two deposition windows keeps all four transitions in
+    the table and gets no Richardson number (which transition continues which
+    would be a guess); a clean series of three gets one."""
+
+    def sweep(self, root, name, res, transitions):
+        d = os.path.join(root, name)
+        os.makedirs(d)
+        recs = [{"method": "sph", "resolution": res, "cohesion": True, "status": "ok",
+                 "bonded": True}]
+        trans = [{"method": "sph", "resolution": res, "cohesion": True, "kind": k,
+                  "estimate_m_s": v, "lo_m_s": v - 3.125, "hi_m_s": v + 3.125}
+                 for k, v in transitions]
+        with open(os.path.join(d, "sweep.json"), "w") as f:
+            json.dump({"records": recs, "transitions": trans}, f)
+        return d
+
+    def test_two_windows_at_one_resolution(self):
+        with tempfile.TemporaryDirectory() as root:
+            dirs = [f"A={self.sweep(root, 'r12', 12, [('maximum', 784.4)])}",
+                    f"A={self.sweep(root, 'r16', 16, [('critical', 534.4), ('maximum', 690.6), ('critical', 746.9), ('maximum', 884.4)])}",
+                    f"A={self.sweep(root, 'r20', 20, [('critical', 540.6), ('maximum', 984.4)])}",
+                    f"B={self.sweep(root, 'b12', 12, [('maximum', 800.0)])}",
+                    f"B={self.sweep(root, 'b16', 16, [('maximum', 760.0)])}",
+                    f"B={self.sweep(root, 'b20', 20, [('maximum', 740.0)])}"]
+            args = argparse.Namespace(dirs=dirs, out=root)
+            sweep_figures.cmd_convergence(args)
+            with open(os.path.join(root, "convergence.md")) as f:
+                text = f.read()
+            self.assertTrue(os.path.exists(os.path.join(root, "convergence.png")))
+        for v in ("534.4", "690.6", "746.9", "884.4"):
+            self.assertIn(f"| A | sph | {'critical' if v in ('534.4', '746.9') else 'maximum'} | 16 | {v} |", text)
+        self.assertIn("| A | sph | maximum | n/a: several maximum transitions at r = 16 | n/a |", text)
+        # B: 800, 760, 740 at r = 12, 16, 20 converges; its limit lies below 740.
+        row = [line for line in text.splitlines() if line.startswith("| B | sph | maximum | ") and "n/a" not in line]
+        self.assertEqual(len(row), 4)  # three table rows and one Richardson row
+        self.assertLess(float(row[-1].split("|")[5]), 740.0)
 
 
 if __name__ == "__main__":
