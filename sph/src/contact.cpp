@@ -73,6 +73,7 @@ void ContactInterface::compute_forces(const ParticleData& p) {
   const long long n_a = static_cast<long long>(c.a_offset.size()) - 1;
   const double d0 = penalty_.distance();
   const bool one_to_one = matching_ == BondMatching::one_to_one;
+  if (cohesion_ && one_to_one) mark_substrate_particles_with_intact_bonds();
   // Distances and bond formation, one A particle at a time (its pairs are
   // contiguous), so that formation can see all of the particle's pairs: each
   // particle of the powder particle holds at most one intact bond, of
@@ -99,7 +100,9 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       c.touching[q] = r < d0 ? 1 : 0;
       c.proposed[q] = 0;
       if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
-      if (!c.bonded[q] && r < r_closest) {
+      // One_to_one: a substrate particle that holds an intact bond takes no other.
+      const bool b_free = !one_to_one || !b_intact_[static_cast<std::size_t>(c.b[q]) - b_begin_];
+      if (!c.bonded[q] && b_free && r < r_closest) {
         r_closest = r;
         closest = q;
       }
@@ -139,6 +142,19 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       c.fy[q] = f * dy * inv_r;
       c.energy[q] = penalty_.energy(r);
       c.cohesive[q] = w;
+    }
+  }
+}
+
+void ContactInterface::mark_substrate_particles_with_intact_bonds() {
+  const ContactPairs& c = pairs_;
+  const long long n_b = static_cast<long long>(c.b_offset.size()) - 1;
+  b_intact_.assign(static_cast<std::size_t>(n_b), 0);
+#pragma omp parallel for schedule(static) if (worth_parallel(n_b))
+  for (long long kk = 0; kk < n_b; ++kk) {
+    for (int t = c.b_offset[static_cast<std::size_t>(kk)]; t < c.b_offset[static_cast<std::size_t>(kk) + 1]; ++t) {
+      const std::size_t q = static_cast<std::size_t>(c.b_pairs[static_cast<std::size_t>(t)]);
+      if (c.bonded[q] && !c.bond[q].broken) b_intact_[static_cast<std::size_t>(kk)] = 1;
     }
   }
 }

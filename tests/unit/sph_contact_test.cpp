@@ -189,5 +189,31 @@ TEST(SphCohesion, OneToOneMatchingBondsEachSubstrateParticleOnce) {
   EXPECT_NEAR(t.contact.cohesive_energy(), expected, 1e-12 * expected);
 }
 
+TEST(SphCohesion, OneToOneRefusedParticleBondsItsNextChoice) {
+  // a0 (x = 0.1 µm) and a1 (x = 0.4 µm), 0.7 µm above b0, b1, b2 (x = 0, 1, 2 µm):
+  // both are closest to b0, which takes a0 (0.71 µm against 0.81 µm); a1 then
+  // bonds to b1 (0.92 µm < d0), its next choice, at the following step.
+  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  ParticleSystem s{1e-6};
+  const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+  s.add_body("a", m, 300.0);
+  for (double x : {0.1e-6, 0.4e-6}) s.add_particle(x, 0.7e-6, 0.0, 0.0);
+  s.add_body("b", m, 300.0);
+  for (double x : {0.0, 1e-6, 2e-6}) s.add_particle(x, 0.0, 0.0, 0.0);
+  ContactInterface contact(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, BondMatching::one_to_one);
+  NeighborSearch nbr;
+  nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
+  contact.rebuild(nbr, s);
+  contact.compute_forces(s.particles);
+  EXPECT_EQ(contact.intact_bonds(), 1u);  // b0 refused a1
+  contact.compute_forces(s.particles);
+  EXPECT_EQ(contact.intact_bonds(), 2u);
+  const ContactPairs& c = contact.pairs();
+  for (std::size_t q = 0; q < c.size(); ++q)
+    if (c.bonded[q]) {
+      EXPECT_EQ(c.b[q], c.a[q] == 0 ? 2 : 3) << "a" << c.a[q] << " bonded to " << c.b[q];
+    }
+}
+
 }  // namespace
 

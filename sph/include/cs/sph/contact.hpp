@@ -25,9 +25,10 @@
 // length then exceeds the interface's. `one_to_one` matching also limits
 // each substrate particle to one intact bond, so that (intact bonds) × dx
 // is bounded by both surfaces' lengths: each powder particle without a bond
-// proposes its closest touching never-bonded pair, and each substrate
-// particle without an intact bond accepts its closest proposal (ties to the
-// lower index), which is deterministic for any thread count. The seed's F = 3 mN is a force
+// proposes its closest touching never-bonded pair whose substrate particle
+// holds no intact bond, and each such substrate particle accepts its closest
+// proposal (ties to the lower index); a refused particle proposes its next
+// choice at the next step. Deterministic for any thread count. The seed's F = 3 mN is a force
 // of unknown area: the deck gives the traction σc (see the seed deck for the
 // mapping and results/README.md for the sensitivity). Pairs are gathered per
 // particle in list order (deterministic).
@@ -125,6 +126,7 @@ public:
   double cohesive_energy() const;
 
 private:
+  void mark_substrate_particles_with_intact_bonds();
   void accept_one_bond_per_substrate_particle();
 
   int body_a_ = 0, body_b_ = 1;
@@ -134,6 +136,7 @@ private:
   BondMatching matching_ = BondMatching::particle;
   ContactPairs pairs_;
   std::vector<std::uint8_t> ever_bonded_;  ///< per A particle: has held a bond
+  std::vector<std::uint8_t> b_intact_;     ///< per B particle: holds an intact bond (one_to_one)
   std::size_t a_begin_ = 0, b_begin_ = 0;
 };
 
