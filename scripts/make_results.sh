@@ -40,18 +40,30 @@ run_figures() {     # seed Fig. 2 (780 m/s, no cohesion) and Fig. 4 (cohesion, i
   /usr/bin/python3 $F snapshots $t/sph_v600_r${RES}_coh-on $t/sph_v700_r${RES}_coh-on \
      $t/sph_v800_r${RES}_coh-on --out results --name snapshots_cohesion_20MPa_600_700_800.png
 }
-run_convergence() { # critical/maximum velocities by bisection at three resolutions
+run_convergence() { # critical/maximum velocities by bisection at several resolutions
   # At the deck's 6.1 MPa nothing bonds (no transition to refine). 20 MPa is
   # the lowest traction of the sensitivity table with a deposition window at
-  # r = 12; 25 and 30 MPa are the next ones (the threshold moves up with resolution).
+  # r = 12; 25 and 30 MPa are the next ones. Series (label = directory prefix):
+  #   SPH, particle bond matching (the default): 20 and 25 MPa at r = 12, 16, 20, 30,
+  #     30 MPa at r = 12, 16, 20;
+  #   SPH, one_to_one bond matching: 25 MPa at r = 12, 16, 20, 30;
+  #   FEM: 25 MPa at r = 12, 16, 20; 20 and 30 MPa at r = 12.
   local args=()
-  for t in ${CS_CONVERGENCE_TRACTIONS:-20 25 30}; do
-    for r in ${CS_CONVERGENCE_RESOLUTIONS:-12 16 20}; do
-      $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion on \
-         --resolutions "$r" --set "cohesion.traction=$t MPa" --refine --out runs/refine_${t}MPa_r$r
-      args+=("$t MPa=runs/refine_${t}MPa_r$r")
-    done
+  refine() { # METHOD TRACTION_MPA RESOLUTION OUT_DIR LABEL [--set ...]
+    local m=$1 t=$2 r=$3 out=$4 label=$5
+    shift 5
+    $B sweep "$DECK" --methods "$m" --velocities 500:1000:100 --cohesion on --resolutions "$r" \
+       --set "cohesion.traction=$t MPa" "$@" --refine --out "$out"
+    args+=("$label=$out")
+  }
+  for r in ${CS_CONVERGENCE_RESOLUTIONS:-12 16 20 30}; do
+    refine sph 20 "$r" runs/refine_20MPa_r$r "20 MPa"
+    refine sph 25 "$r" runs/refine_25MPa_r$r "25 MPa"
+    [[ $r == 30 ]] || refine sph 30 "$r" runs/refine_30MPa_r$r "30 MPa"
+    refine sph 25 "$r" runs/refine_o2o_25MPa_r$r "25 MPa one_to_one" --set sph.bond_matching=one_to_one
   done
+  for r in 12 16 20; do refine fem 25 "$r" runs/refine_fem_25MPa_r$r "25 MPa"; done
+  for t in 20 30; do refine fem "$t" 12 runs/refine_fem_${t}MPa_r12 "$t MPa"; done
   /usr/bin/python3 $F convergence "${args[@]}" --out results
 }
 run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 MPa is the deck's

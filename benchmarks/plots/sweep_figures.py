@@ -242,6 +242,46 @@ def plot_convergence(table, outcomes, path):
     plt.close(fig)
 
 
+def turn_around(run_dir):
+    """Series row where the particle's centre of mass stops moving down (the
+    end of loading): (intact bonds, bonded length [m]); None without bonds."""
+    s = read_series(run_dir)
+    if "bonded_length" not in s:
+        return None
+    k = int(np.argmax(s["particle_com_vy"] >= 0.0)) if np.any(s["particle_com_vy"] >= 0.0) else -1
+    return int(s["intact_bonds"][k]), float(s["bonded_length"][k])
+
+
+def bonded_length_table(items):
+    """Bonded length at the end of loading at the grid velocities (multiples of
+    100 m/s), per series and resolution: is the bonded interface itself
+    resolution-independent? (B = the run bonded, R = it rebounded.)"""
+    rows = {}
+    velocities = set()
+    for item in items:
+        label, d = item.split("=", 1) if "=" in item else ("", item)
+        for rec, run in run_dirs(d):
+            v = rec["velocity_m_s"]
+            if rec["status"] != "ok" or not rec["cohesion"] or v % 100 != 0:
+                continue
+            ta = turn_around(run)
+            if ta is None:
+                continue
+            velocities.add(v)
+            rows.setdefault((label, rec["method"], rec["resolution"]), {})[v] = (ta, rec["bonded"])
+    if not rows:
+        return []
+    vs = sorted(velocities)
+    out = ["", "Bonded length [µm] (intact bonds × dx) when the particle stops moving down, and "
+           "the outcome (B bonded, R rebounded):", "",
+           "| series | method | resolution | " + " | ".join(f"{v:g} m/s" for v in vs) + " |",
+           "|---|---|---|" + "---|" * len(vs)]
+    for (label, m, res), byv in sorted(rows.items()):
+        cells = [f"{byv[v][0][1] * 1e6:.1f} {'B' if byv[v][1] else 'R'}" if v in byv else "" for v in vs]
+        out.append(f"| {label} | {m} | {res} | " + " | ".join(cells) + " |")
+    return out
+
+
 def cmd_convergence(a):
     """Transitions per resolution; arguments SWEEP_DIR or LABEL=SWEEP_DIR (e.g.
     one label per cohesive traction), each label its own series."""
@@ -284,11 +324,12 @@ def cmd_convergence(a):
     for (label, m, res), (b, rb) in sorted(outcomes.items()):
         counts.append(f"| {label} | {m} | {res} | {b} | {rb} |")
     plot_convergence(table, outcomes, os.path.join(a.out, "convergence.png"))
+    bonded = bonded_length_table(a.dirs)
     write(os.path.join(a.out, "convergence.md"),
           "Critical and maximum deposition velocities with cohesion, by `csbench sweep --refine`, "
           "per resolution (points per diameter); h = D/resolution. A resolution with no "
           "transition has no row in the first table; the last table counts its outcomes.\n\n"
-          + "\n".join(lines + summary + counts) + "\n")
+          + "\n".join(lines + summary + counts + bonded) + "\n")
 
 
 def cmd_sensitivity(a):
