@@ -211,12 +211,13 @@ def richardson(h, f):
     return p, f3 - C * h3 ** p
 
 
-def plot_convergence(table, outcomes, path):
+def plot_convergence(table, ends, path):
     """Critical (filled) and maximum (open) velocity against D/dx, one colour per
     series, brackets as error bars (every transition of a resolution: a
-    resolution with two windows has two of each)."""
-    series = sorted({(label, m) for (label, m, _) in table} | {(l, m) for (l, m, _) in outcomes})
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    resolution with two windows has two of each). A resolution whose fastest
+    (slowest) run bonded gets a triangle there: the window reaches beyond."""
+    series = sorted({(label, m) for (label, m, _) in table} | {(l, m) for (l, m, _) in ends})
+    fig, ax = plt.subplots(figsize=(9.6, 4.4))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for n, (label, m) in enumerate(series):
         c = colours[n % len(colours)]
@@ -232,11 +233,17 @@ def plot_convergence(table, outcomes, path):
             hi = [t["hi_m_s"] - t["estimate_m_s"] for _, t in pts]
             ax.errorbar(res, est, yerr=[lo, hi], marker=marker, mfc=face, color=c, capsize=2,
                         ls="none", label=f"{name}, {kind}")
+        for side, marker in (("high", "^"), ("low", "v")):
+            pts = [(res, e[side][0]) for (l, mm, res), e in ends.items()
+                   if (l, mm) == (label, m) and e[side][1]]
+            if pts:
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], marker, color=c, ls="none",
+                        label=f"{name}, bonded at the sweep's {'top' if side == 'high' else 'bottom'}")
     ax.axhspan(650, 900, color="0.85", zorder=0, label="seed SPH window 650-900 m/s")
     ax.set_xlabel("resolution D/dx (points per diameter)")
     ax.set_ylabel("transition velocity [m/s]")
     ax.set_title("Deposition window against resolution (refined to <= 10 m/s)")
-    ax.legend(fontsize=7, loc="best")
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)
@@ -287,6 +294,7 @@ def cmd_convergence(a):
     one label per cohesive traction), each label its own series."""
     table = {}
     outcomes = {}
+    ends = {}  # (label, method, resolution) -> lowest and highest velocity run, bonded?
     for item in a.dirs:
         label, d = item.split("=", 1) if "=" in item else ("", item)
         sw = load_sweep(d)
@@ -298,6 +306,10 @@ def cmd_convergence(a):
             if r["cohesion"] and r["status"] == "ok":
                 o = outcomes.setdefault((label, r["method"], r["resolution"]), [0, 0])
                 o[0 if r["bonded"] else 1] += 1
+                e = ends.setdefault((label, r["method"], r["resolution"]), {})
+                for side, better in (("low", lambda v, w: v < w), ("high", lambda v, w: v > w)):
+                    if side not in e or better(r["velocity_m_s"], e[side][0]):
+                        e[side] = (r["velocity_m_s"], r["bonded"])
     lines = ["| series | method | velocity | resolution | estimate [m/s] | bracket [m/s] |",
              "|---|---|---|---|---|---|"]
     summary = ["", "| series | method | velocity | observed order p | Richardson extrapolation [m/s] |",
@@ -323,7 +335,7 @@ def cmd_convergence(a):
     counts = ["", "| series | method | resolution | runs bonded | runs rebounded |", "|---|---|---|---|---|"]
     for (label, m, res), (b, rb) in sorted(outcomes.items()):
         counts.append(f"| {label} | {m} | {res} | {b} | {rb} |")
-    plot_convergence(table, outcomes, os.path.join(a.out, "convergence.png"))
+    plot_convergence(table, ends, os.path.join(a.out, "convergence.png"))
     bonded = bonded_length_table(a.dirs)
     write(os.path.join(a.out, "convergence.md"),
           "Critical and maximum deposition velocities with cohesion, by `csbench sweep --refine`, "

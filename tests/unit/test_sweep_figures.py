@@ -43,7 +43,7 @@ class ConvergenceTable(unittest.TestCase):
         d = os.path.join(root, name)
         os.makedirs(d)
         recs = [{"method": "sph", "resolution": res, "cohesion": True, "status": "ok",
-                 "bonded": True}]
+                 "bonded": True, "velocity_m_s": 600.0}]
         trans = [{"method": "sph", "resolution": res, "cohesion": True, "kind": k,
                   "estimate_m_s": v, "lo_m_s": v - 3.125, "hi_m_s": v + 3.125}
                  for k, v in transitions]
