@@ -65,6 +65,11 @@ run_convergence() { # critical/maximum velocities by bisection at several resolu
   for r in 12 16 20; do refine fem 25 "$r" runs/refine_fem_25MPa_r$r "25 MPa"; done
   for t in 20 30; do refine fem "$t" 12 runs/refine_fem_${t}MPa_r12 "$t MPa"; done
   /usr/bin/python3 $F convergence "${args[@]}" --out results
+  # Without cohesion at r = 30: the fine jet can hold the particle mechanically.
+  $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 30 \
+     --out runs/cor_r30
+  mkdir -p results/cor_r30
+  /usr/bin/python3 $F cor runs/cor_r30 --out results/cor_r30
 }
 run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 MPa is the deck's
   args=("6.1 MPa=runs/cor_r$RES")
