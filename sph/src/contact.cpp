@@ -152,9 +152,10 @@ void ContactInterface::mark_substrate_particles_with_intact_bonds() {
   b_intact_.assign(static_cast<std::size_t>(n_b), 0);
 #pragma omp parallel for schedule(static) if (worth_parallel(n_b))
   for (long long kk = 0; kk < n_b; ++kk) {
-    for (int t = c.b_offset[static_cast<std::size_t>(kk)]; t < c.b_offset[static_cast<std::size_t>(kk) + 1]; ++t) {
+    const auto k = static_cast<std::size_t>(kk);
+    for (int t = c.b_offset[k]; t < c.b_offset[k + 1]; ++t) {
       const std::size_t q = static_cast<std::size_t>(c.b_pairs[static_cast<std::size_t>(t)]);
-      if (c.bonded[q] && !c.bond[q].broken) b_intact_[static_cast<std::size_t>(kk)] = 1;
+      if (c.bonded[q] && !c.bond[q].broken) b_intact_[k] = 1;
     }
   }
 }
