@@ -75,7 +75,9 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
   // FEM's own: eroded (energy carried out by eroded elements, a sink, like
   // SPH's "absorbed"), external (work of the held supports), eroded_elements,
   // eroded_mass and eroded_particle_mass [kg/m or kg].
-  const char* energy_units = problem.geometry == deck::Geometry::plane_strain ? "J/m" : "J";
+  const bool per_depth = problem.geometry == deck::Geometry::plane_strain;
+  const char* energy_units = per_depth ? "J/m" : "J";
+  const char* mass_units = per_depth ? "kg/m" : "kg";
   io::TimeSeries series({"time", "particle_com_vx", "particle_com_vy", "particle_kinetic", "kinetic",
                          "internal", "plastic", "thermal", "viscous", "contact", "cohesive", "eroded",
                          "external", "total", "total_error_rel", "contact_pairs", "dt",
@@ -91,7 +93,7 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
   series.set_units("time", "s");
   series.set_units("dt", "s");
   for (const char* col : {"eroded_mass", "eroded_particle_mass"})
-    series.set_units(col, problem.geometry == deck::Geometry::plane_strain ? "kg/m" : "kg");
+    series.set_units(col, mass_units);
   const double beta = problem.bodies[0].material.taylor_quinney;
 
   const double V = problem.impact_velocity;

@@ -160,25 +160,25 @@ void ContactInterface::mark_substrate_particles_with_intact_bonds() {
   }
 }
 
-// One_to_one matching: each substrate particle without an intact bond accepts
-// the closest of the bonds proposed to it (each powder particle proposes at
-// most one, so ever_bonded_ has one writer per entry).
+// One_to_one matching: each substrate particle without an intact bond (as
+// marked at the start of the step; no bond forms or breaks in between)
+// accepts the closest of the bonds proposed to it (each powder particle
+// proposes at most one, so ever_bonded_ has one writer per entry).
 void ContactInterface::accept_one_bond_per_substrate_particle() {
   ContactPairs& c = pairs_;
   const long long n_b = static_cast<long long>(c.b_offset.size()) - 1;
 #pragma omp parallel for schedule(static) if (worth_parallel(n_b))
   for (long long kk = 0; kk < n_b; ++kk) {
-    const auto begin = static_cast<std::size_t>(c.b_offset[static_cast<std::size_t>(kk)]);
-    const auto end = static_cast<std::size_t>(c.b_offset[static_cast<std::size_t>(kk) + 1]);
-    bool has_intact_bond = false;
+    const auto k = static_cast<std::size_t>(kk);
+    if (b_intact_[k]) continue;
     std::size_t best = c.size();
-    for (std::size_t t = begin; t < end; ++t) {
+    for (std::size_t t = static_cast<std::size_t>(c.b_offset[k]);
+         t < static_cast<std::size_t>(c.b_offset[k + 1]); ++t) {
       const std::size_t q = static_cast<std::size_t>(c.b_pairs[t]);
-      if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
       // b_pairs is in pair order, so a tie keeps the lower powder-particle index.
       if (c.proposed[q] && (best == c.size() || c.distance[q] < c.distance[best])) best = q;
     }
-    if (has_intact_bond || best == c.size()) continue;
+    if (best == c.size()) continue;
     c.bonded[best] = 1;
     ever_bonded_[static_cast<std::size_t>(c.a[best]) - a_begin_] = 1;
   }
