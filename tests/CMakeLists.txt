@@ -72,3 +72,7 @@ set_tests_properties(csbench.check_bad_deck_fails PROPERTIES
 add_test(NAME csbench.hugoniot_seed
   COMMAND csbench hugoniot --material aluminium-seed --velocity 780)
 set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "pressure +P +6\\.24[0-9] GPa")
+# The traction-threshold bisection (scripts/traction_threshold.py) and its report.
+add_test(NAME TractionThreshold.Bisection
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_traction_threshold.py)
+set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)

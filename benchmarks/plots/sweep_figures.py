@@ -14,6 +14,10 @@
       deposition window against the particle spacing: convergence.png
   sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
       deposition window against the cohesive traction: sensitivity.md
+  sweep_figures.py threshold THRESHOLD_DIR --out DIR
+      threshold cohesive traction of deposition against velocity, per
+      resolution (scripts/traction_threshold.py), with a Richardson
+      extrapolation per velocity: threshold.md, threshold.png
   sweep_figures.py numerics LABEL=SWEEP_DIR... --out DIR
       COR and the energy shares (artificial viscosity, plastic work) against
       the numerical parameters (viscosity, switches, resolution): cor_numerics.md
@@ -423,12 +427,114 @@ def cmd_numerics(a):
           + "\n".join(lines) + "\n")
 
 
+def threshold_rows(d):
+    with open(os.path.join(d, "threshold.json")) as f:
+        return json.load(f)
+
+
+def window_at(traction, velocities, estimates):
+    """Velocities where the threshold estimate lies below `traction`, as
+    maximal runs of the sampled velocities (the window a fixed-traction sweep
+    sees at this sampling)."""
+    runs, current = [], []
+    for v, s in zip(velocities, estimates):
+        if s is not None and s < traction:
+            current.append(v)
+        elif current:
+            runs.append((current[0], current[-1]))
+            current = []
+    if current:
+        runs.append((current[0], current[-1]))
+    return runs
+
+
+def cmd_threshold(a):
+    """sigma_c*(v) per resolution: bracket table, spread across resolutions,
+    Richardson extrapolation per velocity over the three finest, and a plot."""
+    t = threshold_rows(a.dirs[0])
+    by_res = {}
+    for row in t["rows"]:
+        by_res.setdefault(row["resolution"], {})[row["velocity_m_s"]] = row
+    resolutions = sorted(by_res)
+    velocities = sorted({v for rows in by_res.values() for v in rows})
+
+    def est(row):
+        return None if row is None or row["lo_MPa"] is None else 0.5 * (row["lo_MPa"] + row["hi_MPa"])
+
+    head = "| v [m/s] | " + " | ".join(f"r = {r}" for r in resolutions) + \
+        " | spread over r | observed order p | Richardson extrapolation [MPa] |"
+    lines = [head, "|" + "---|" * (len(resolutions) + 4)]
+    for v in velocities:
+        cells, values = [], []
+        for r in resolutions:
+            row = by_res[r].get(v)
+            e = est(row)
+            if e is None:
+                cells.append("n/a" if row is None else row["state"])
+                continue
+            values.append((r, e))
+            flag = "" if row["monotone"] else " (not monotone)"
+            cells.append(f"{e:.1f} [{row['lo_MPa']:.4g}, {row['hi_MPa']:.4g}]{flag}")
+        spread = "n/a"
+        if len(values) >= 2:
+            es = [e for _, e in values]
+            spread = f"{min(es):.1f}-{max(es):.1f} (±{50 * (max(es) - min(es)) / np.mean(es):.0f} %)"
+        order, limit = "n/a", "n/a"
+        if len(values) >= 3:
+            last = values[-3:]
+            p, fx = richardson([1.0 / r for r, _ in last], [e for _, e in last])
+            order, limit = (f"n/a ({fx})", "n/a") if p is None else (f"{p:.2f}", f"{fx:.1f}")
+        lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {spread} | {order} | {limit} |")
+    windows = ["", "| traction | " + " | ".join(f"r = {r}" for r in resolutions) + " |",
+               "|---|" + "---|" * len(resolutions)]
+    for traction in a.tractions:
+        cells = []
+        for r in resolutions:
+            w = window_at(traction, velocities, [est(by_res[r].get(v)) for v in velocities])
+            cells.append(", ".join(f"{lo:g}-{hi:g}" for lo, hi in w) or "none")
+        windows.append(f"| {traction:g} MPa | " + " | ".join(cells) + " |")
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, r in enumerate(resolutions):
+        vs, mids, errs = [], [], []
+        for v in velocities:
+            row = by_res[r].get(v)
+            e = est(row)
+            if e is None:
+                continue
+            vs.append(v + (k - 0.5 * (len(resolutions) - 1)) * 6.0)  # side by side
+            mids.append(e)
+            errs.append(0.5 * (row["hi_MPa"] - row["lo_MPa"]))
+        ax.errorbar(vs, mids, yerr=errs, marker="o", capsize=3, label=f"D/dx = {r}")
+    for traction in a.tractions:
+        ax.axhline(traction, color="0.6", lw=0.8, ls="--")
+    ax.set_xlabel("impact velocity [m/s]")
+    ax.set_ylabel("threshold traction σc* [MPa]")
+    ax.set_title("Deposition where σc > σc*(v) (bars: bisection brackets)", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "threshold.png"), dpi=150)
+    plt.close(fig)
+    write(os.path.join(a.out, "threshold.md"),
+          "Threshold cohesive traction of deposition σc*(v) [MPa], SPH, by bisection in the traction "
+          f"(`scripts/traction_threshold.py`, brackets ≤ {t['tolerance_MPa']:g} MPa; the estimate is "
+          "the bracket's midpoint): the particle rebounds at the bracket's low end and stays bonded at "
+          "its high end. 'not monotone': a rebound was also seen above the bracket. The spread is "
+          "half the range over the resolutions, relative to their mean; the Richardson "
+          "extrapolation uses the three finest resolutions.\n\n"
+          + "\n".join(lines) + "\n\nThe deposition window a fixed-traction sweep would see at "
+          "these velocities (σc*(v) < σc):\n\n" + "\n".join(windows[1:]) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("what", choices=["cor", "histories", "snapshots", "convergence", "sensitivity", "numerics"])
+    ap.add_argument("what", choices=["cor", "histories", "snapshots", "convergence", "sensitivity", "numerics",
+                                       "threshold"])
     ap.add_argument("dirs", nargs="+")
     ap.add_argument("--out", default="results")
     ap.add_argument("--name", default=None, help="output file name (histories, snapshots)")
+    ap.add_argument("--tractions", default="20,25", type=lambda x: [float(v) for v in x.split(",")],
+                    help="tractions whose windows the threshold step reads off [MPa]")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     globals()["cmd_" + a.what](a)

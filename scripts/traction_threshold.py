@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Threshold cohesive traction of deposition, sigma_c*(v), by bisection (issue 4).
+
+At a fixed traction the deposition window is the set of velocities where
+sigma_c*(v) < sigma_c. When sigma_c*(v) is nearly flat in v, the window's
+edges move by hundreds of m/s for a few per cent change of the bond strength,
+so the window is an ill-conditioned measure of convergence; sigma_c*(v)
+itself is the well-conditioned one. This driver bisects, for each resolution
+and velocity, the traction between "rebounds" and "bonded" with
+`csbench sweep --set cohesion.traction=...`, one run per directory
+(OUT/r<R>_v<V>/<sigma>MPa), so that it restarts where it stopped (csbench
+skips complete runs) and several runs go at once (--jobs, 1 thread each).
+
+Outcomes already on disk from velocity sweeps at a known traction can seed
+the brackets: --seed "20=runs/refine_20MPa_r{r}" reads every run of that
+directory (the resolution is read from each record).
+
+Usage:
+  traction_threshold.py --csbench B --deck D --resolutions 12,16,20
+      --velocities 500,600,700 [--range 10:40] [--tolerance 1.25]
+      [--seed "20=runs/refine_20MPa_r{r}" ...] [--jobs 2] --out runs/threshold
+The report (table, figure) is `sweep_figures.py threshold OUT`.
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import os
+import subprocess
+import sys
+
+
+def sigma_name(sigma):
+    """Directory name of a traction [MPa], stable under float formatting."""
+    return f"{round(sigma, 4):g}MPa"
+
+
+def bracket(outcomes, lo_limit, hi_limit):
+    """Next traction to run for one (resolution, velocity), or None when done.
+
+    outcomes: {sigma [MPa]: bonded (bool)} of the runs that succeeded.
+    Returns (next_sigma, state) with state one of "bisect", "extend" or, when
+    next_sigma is None, "done", "always bonded", "never bonded".
+    The bracket is the lowest rebound -> bonded change in traction: lo is the
+    largest rebounding traction below the smallest bonded one.
+    """
+    if not outcomes:
+        return lo_limit, "extend"
+    bonded = sorted(s for s, b in outcomes.items() if b)
+    rebound = sorted(s for s, b in outcomes.items() if not b)
+    if not bonded:
+        top = max(rebound)
+        if top >= hi_limit:
+            return None, "never bonded"
+        return min(hi_limit, top * 1.5), "extend"
+    hi = bonded[0]
+    below = [s for s in rebound if s < hi]
+    if not below:
+        if hi <= lo_limit:
+            return None, "always bonded"
+        return max(lo_limit, hi / 1.5), "extend"
+    return (0.5 * (max(below) + hi), "bisect")
+
+
+def threshold(outcomes):
+    """(lo, hi, monotone) of the bracket in `outcomes`, or None without one."""
+    bonded = sorted(s for s, b in outcomes.items() if b)
+    rebound = sorted(s for s, b in outcomes.items() if not b)
+    if not bonded or not rebound or rebound[0] > bonded[0]:
+        return None
+    hi = bonded[0]
+    lo = max(s for s in rebound if s < hi)
+    monotone = all(s < hi for s in rebound)
+    return lo, hi, monotone
+
+
+def read_outcomes(out_dir, seeds):
+    """{(resolution, velocity): {sigma: bonded}} from the driver's own runs and the seeds."""
+    table = {}
+    def add(summary, sigma, source):
+        try:
+            with open(summary) as f:
+                r = json.load(f)
+        except (OSError, ValueError):
+            return
+        if r.get("status") != "ok" or not r.get("cohesion") or r.get("method") != "sph":
+            return
+        key = (int(r["resolution"]), float(r["velocity_m_s"]))
+        table.setdefault(key, {})[sigma] = (bool(r["bonded"]), source)
+    for summary in glob.glob(os.path.join(out_dir, "r*_v*", "*MPa", "*", "summary.json")):
+        sigma = float(summary.split(os.sep)[-3][:-3])
+        add(summary, sigma, os.path.dirname(summary))
+    for sigma, pattern in seeds:
+        for d in glob.glob(pattern.replace("{r}", "*")):
+            for summary in glob.glob(os.path.join(d, "*", "summary.json")):
+                add(summary, sigma, os.path.dirname(summary))
+    return table
+
+
+def run_point(args, resolution, velocity, sigma):
+    out = os.path.join(args.out, f"r{resolution}_v{velocity:g}", sigma_name(sigma))
+    cmd = [args.csbench, "sweep", args.deck, "--methods", "sph", "--cohesion", "on",
+           "--resolutions", str(resolution), "--velocities", f"{velocity:g}",
+           "--set", f"cohesion.traction={round(sigma, 4):g} MPa", "--threads", "1", "--out", out]
+    cmd += [a for s in args.set for a in ("--set", s)]
+    log = os.path.join(args.out, "logs", f"r{resolution}_v{velocity:g}_{sigma_name(sigma)}.log")
+    with open(log, "w") as f:
+        rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
+    return resolution, velocity, sigma, rc
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--csbench", required=True)
+    ap.add_argument("--deck", required=True)
+    ap.add_argument("--resolutions", required=True, help="comma list")
+    ap.add_argument("--velocities", required=True, help="comma list [m/s]")
+    ap.add_argument("--range", default="10:40", help="lowest:highest traction tried [MPa]")
+    ap.add_argument("--tolerance", type=float, default=1.25, help="bracket width to stop at [MPa]")
+    ap.add_argument("--seed", action="append", default=[], help="SIGMA_MPA=DIR ({r}: any resolution)")
+    ap.add_argument("--set", action="append", default=[], help="extra deck override for every run")
+    ap.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1))
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args(argv)
+    lo_limit, hi_limit = (float(x) for x in args.range.split(":"))
+    resolutions = [int(x) for x in args.resolutions.split(",")]
+    velocities = [float(x) for x in args.velocities.split(",")]
+    seeds = []
+    for s in args.seed:
+        sigma, _, pattern = s.partition("=")
+        seeds.append((float(sigma), pattern))
+    os.makedirs(os.path.join(args.out, "logs"), exist_ok=True)
+
+    tried = set()
+    for round_no in range(1, 30):
+        table = read_outcomes(args.out, seeds)
+        todo = []
+        for r in resolutions:
+            for v in velocities:
+                outcomes = {s: b for s, (b, _) in table.get((r, v), {}).items()}
+                t = threshold(outcomes)
+                if t and t[1] - t[0] <= args.tolerance:
+                    continue
+                nxt, state = bracket(outcomes, lo_limit, hi_limit)
+                if nxt is None:
+                    continue
+                if (r, v, round(nxt, 4)) in tried:  # ran and failed: leave this bracket
+                    continue
+                tried.add((r, v, round(nxt, 4)))
+                todo.append((r, v, nxt))
+        if not todo:
+            break
+        print(f"round {round_no}: {len(todo)} runs", flush=True)
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            futures = [pool.submit(run_point, args, r, v, s) for r, v, s in todo]
+            for fut in concurrent.futures.as_completed(futures):
+                r, v, s, rc = fut.result()
+                print(f"  r={r} v={v:g} sigma={s:.4g} MPa: exit {rc}", flush=True)
+
+    table = read_outcomes(args.out, seeds)
+    rows = []
+    for r in resolutions:
+        for v in velocities:
+            entries = table.get((r, v), {})
+            outcomes = {s: b for s, (b, _) in entries.items()}
+            t = threshold(outcomes)
+            rows.append({"resolution": r, "velocity_m_s": v,
+                         "lo_MPa": t[0] if t else None, "hi_MPa": t[1] if t else None,
+                         "monotone": t[2] if t else None,
+                         "state": "bracketed" if t else bracket(outcomes, lo_limit, hi_limit)[1],
+                         "runs": [{"sigma_MPa": s, "bonded": b, "run": src}
+                                  for s, (b, src) in sorted(entries.items())]})
+    with open(os.path.join(args.out, "threshold.json.tmp"), "w") as f:
+        json.dump({"tolerance_MPa": args.tolerance, "range_MPa": [lo_limit, hi_limit],
+                   "sets": args.set, "rows": rows}, f, indent=2)
+    os.replace(os.path.join(args.out, "threshold.json.tmp"), os.path.join(args.out, "threshold.json"))
+    print(f"wrote {os.path.join(args.out, 'threshold.json')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

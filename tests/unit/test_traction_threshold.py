@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""The bisection of scripts/traction_threshold.py and its report
+(sweep_figures.py threshold): against a known threshold function the driver's
+next-traction logic converges to it within the tolerance, extends the range
+when a bracket is missing, and the report reads the windows off correctly."""
+import argparse
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
+import sweep_figures  # noqa: E402
+import traction_threshold as tt  # noqa: E402
+
+
+def bisect_against(true_threshold, lo=10.0, hi=40.0, tol=1.25, seed=None):
+    """Runs the driver's logic against an oracle: bonded iff sigma > threshold."""
+    outcomes = dict(seed or {})
+    for _ in range(40):
+        t = tt.threshold(outcomes)
+        if t and t[1] - t[0] <= tol:
+            return t, len(outcomes)
+        nxt, state = tt.bracket(outcomes, lo, hi)
+        if nxt is None:
+            return state, len(outcomes)
+        outcomes[nxt] = nxt > true_threshold
+    raise AssertionError("did not terminate")
+
+
+class Bisection(unittest.TestCase):
+    def test_brackets_the_threshold_within_the_tolerance(self):
+        for true in (11.0, 17.3, 22.2, 29.9, 39.0):
+            (lo, hi, monotone), _ = bisect_against(true)
+            self.assertTrue(monotone)
+            self.assertLessEqual(hi - lo, 1.25)
+            self.assertLess(lo, true)
+            self.assertGreaterEqual(hi, true)
+
+    def test_seeded_bracket_needs_two_runs_for_5_MPa(self):
+        # Seeds at 20 (rebound), 25 and 30 (bonded): 22.5, then 21.25 or 23.75.
+        (lo, hi, _), n = bisect_against(21.0, seed={20.0: False, 25.0: True, 30.0: True})
+        self.assertEqual((lo, hi), (20.0, 21.25))
+        self.assertEqual(n, 5)
+
+    def test_outside_the_range(self):
+        self.assertEqual(bisect_against(5.0)[0], "always bonded")
+        self.assertEqual(bisect_against(50.0)[0], "never bonded")
+
+    def test_non_monotone_outcomes_are_flagged(self):
+        lo, hi, monotone = tt.threshold({20.0: False, 22.5: True, 25.0: False, 30.0: True})
+        self.assertEqual((lo, hi, monotone), (20.0, 22.5, False))
+
+    def test_directory_names_are_stable(self):
+        self.assertEqual(tt.sigma_name(21.25), "21.25MPa")
+        self.assertEqual(tt.sigma_name(20.0), "20MPa")
+        self.assertEqual(tt.sigma_name(1.0 / 3.0 * 60), "20MPa")
+
+
+class Report(unittest.TestCase):
+    def test_table_windows_and_richardson(self):
+        # Threshold 20 + 2000 h^2 MPa at 600 m/s (converging, order 2) and 30 MPa elsewhere.
+        rows = []
+        for r in (12, 16, 20):
+            for v, s in ((500.0, 30.0), (600.0, 20.0 + 2000.0 / r ** 2), (700.0, 30.0)):
+                rows.append({"resolution": r, "velocity_m_s": v, "lo_MPa": s - 0.5, "hi_MPa": s + 0.5,
+                             "monotone": True, "state": "bracketed", "runs": []})
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "threshold.json"), "w") as f:
+                json.dump({"tolerance_MPa": 1.0, "range_MPa": [10, 40], "rows": rows}, f)
+            sweep_figures.cmd_threshold(argparse.Namespace(dirs=[d], out=d, tractions=[28.0, 35.0]))
+            with open(os.path.join(d, "threshold.md")) as f:
+                text = f.read()
+            self.assertTrue(os.path.exists(os.path.join(d, "threshold.png")))
+        row600 = [l for l in text.splitlines() if l.startswith("| 600 |")][0].split("|")
+        self.assertAlmostEqual(float(row600[-3]), 2.0, places=3)   # observed order
+        self.assertAlmostEqual(float(row600[-2]), 20.0, places=1)  # extrapolated threshold
+        self.assertIn("| 28 MPa | none | 600-600 | 600-600 |", text)
+        self.assertIn("| 35 MPa | 500-700 | 500-700 | 500-700 |", text)
+
+
+if __name__ == "__main__":
+    unittest.main()
