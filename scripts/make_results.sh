@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [main|all_cases|cor|figures|convergence|sensitivity|numerics|all]
+#   scripts/make_results.sh [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -81,6 +81,19 @@ run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 M
   /usr/bin/python3 $F sensitivity "${args[@]}" --out results
 }
 
+run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolution, by bisection
+  # Seeded with the outcomes of the sensitivity and convergence sweeps at
+  # known tractions (absent ones are simply run). Each run uses 1 thread and
+  # CS_JOBS (default: the cores) run at once.
+  local seeds=(--seed "15=runs/traction_15MPa" --seed "20=runs/refine_20MPa_r{r}"
+               --seed "25=runs/refine_25MPa_r{r}" --seed "30=runs/refine_30MPa_r{r}"
+               --seed "60=runs/traction_60MPa" --seed "100=runs/traction_100MPa")
+  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" \
+     --resolutions ${CS_THRESHOLD_RESOLUTIONS:-12,16,20,30} --velocities 500,600,700,800,900,1000 \
+     --range 10:40 --tolerance 1.25 "${seeds[@]}" --jobs "${CS_JOBS:-$(nproc)}" --out runs/threshold
+  /usr/bin/python3 $F threshold runs/threshold --tractions 20,25 --out results
+}
+
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)
   local v=600,780,950 args=()
   while read -r name sets; do
@@ -109,7 +122,8 @@ case "$step" in
   figures) run_figures ;;
   convergence) run_convergence ;;
   sensitivity) run_sensitivity ;;
+  threshold) run_threshold ;;
   numerics) run_numerics ;;
-  all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|numerics|all]" >&2; exit 2 ;;
+  all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]" >&2; exit 2 ;;
 esac
