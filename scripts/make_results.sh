@@ -88,10 +88,16 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
   local seeds=(--seed "15=runs/traction_15MPa" --seed "20=runs/refine_20MPa_r{r}"
                --seed "25=runs/refine_25MPa_r{r}" --seed "30=runs/refine_30MPa_r{r}"
                --seed "60=runs/traction_60MPa" --seed "100=runs/traction_100MPa")
-  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" \
-     --resolutions ${CS_THRESHOLD_RESOLUTIONS:-12,16,20,30} --velocities 500,600,700,800,900,1000 \
-     --range 10:40 --tolerance 1.25 "${seeds[@]}" --jobs "${CS_JOBS:-$(nproc)}" --out runs/threshold
-  /usr/bin/python3 $F threshold runs/threshold --tractions 20,25 --out results
+  local common=(--csbench "$B" --deck "$DECK" --velocities 500,600,700,800,900,1000 --range 10:40
+                --tolerance 1.25 --jobs "${CS_JOBS:-$(nproc)}")
+  /usr/bin/python3 scripts/traction_threshold.py "${common[@]}" --method sph \
+     --resolutions ${CS_THRESHOLD_RESOLUTIONS:-12,16,20,30} "${seeds[@]}" --out runs/threshold
+  # FEM: a wider range (at r = 12 it rebounds at 30 MPa above 672 m/s) and
+  # 2.5 MPa brackets (its r = 20 runs take 1-3 min each).
+  /usr/bin/python3 scripts/traction_threshold.py "${common[@]}" --method fem --resolutions 12,16,20 \
+     --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" --seed "25=runs/refine_fem_25MPa_r{r}" \
+     --seed "30=runs/refine_fem_30MPa_r{r}" --out runs/threshold_fem
+  /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 --out results
 }
 
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)

@@ -17,7 +17,7 @@ directory (the resolution is read from each record).
 
 Usage:
   traction_threshold.py --csbench B --deck D --resolutions 12,16,20
-      --velocities 500,600,700 [--range 10:40] [--tolerance 1.25]
+      --velocities 500,600,700 [--method sph|fem] [--range 10:40] [--tolerance 1.25]
       [--seed "20=runs/refine_20MPa_r{r}" ...] [--jobs 2] --out runs/threshold
 The report (table, figure) is `sweep_figures.py threshold OUT`.
 """
@@ -74,8 +74,9 @@ def threshold(outcomes):
     return lo, hi, monotone
 
 
-def read_outcomes(out_dir, seeds):
-    """{(resolution, velocity): {sigma: bonded}} from the driver's own runs and the seeds."""
+def read_outcomes(out_dir, seeds, method="sph"):
+    """{(resolution, velocity): {sigma: bonded}} of `method` from the driver's own
+    runs and the seeds."""
     table = {}
     def add(summary, sigma, source):
         try:
@@ -83,7 +84,7 @@ def read_outcomes(out_dir, seeds):
                 r = json.load(f)
         except (OSError, ValueError):
             return
-        if r.get("status") != "ok" or not r.get("cohesion") or r.get("method") != "sph":
+        if r.get("status") != "ok" or not r.get("cohesion") or r.get("method") != method:
             return
         key = (int(r["resolution"]), float(r["velocity_m_s"]))
         table.setdefault(key, {})[sigma] = (bool(r["bonded"]), source)
@@ -99,7 +100,7 @@ def read_outcomes(out_dir, seeds):
 
 def run_point(args, resolution, velocity, sigma):
     out = os.path.join(args.out, f"r{resolution}_v{velocity:g}", sigma_name(sigma))
-    cmd = [args.csbench, "sweep", args.deck, "--methods", "sph", "--cohesion", "on",
+    cmd = [args.csbench, "sweep", args.deck, "--methods", args.method, "--cohesion", "on",
            "--resolutions", str(resolution), "--velocities", f"{velocity:g}",
            "--set", f"cohesion.traction={round(sigma, 4):g} MPa", "--threads", "1", "--out", out]
     cmd += [a for s in args.set for a in ("--set", s)]
@@ -113,6 +114,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--csbench", required=True)
     ap.add_argument("--deck", required=True)
+    ap.add_argument("--method", default="sph", choices=["sph", "fem"])
     ap.add_argument("--resolutions", required=True, help="comma list")
     ap.add_argument("--velocities", required=True, help="comma list [m/s]")
     ap.add_argument("--range", default="10:40", help="lowest:highest traction tried [MPa]")
@@ -133,7 +135,7 @@ def main(argv=None):
 
     tried = set()
     for round_no in range(1, 30):
-        table = read_outcomes(args.out, seeds)
+        table = read_outcomes(args.out, seeds, args.method)
         todo = []
         for r in resolutions:
             for v in velocities:
@@ -157,7 +159,7 @@ def main(argv=None):
                 r, v, s, rc = fut.result()
                 print(f"  r={r} v={v:g} sigma={s:.4g} MPa: exit {rc}", flush=True)
 
-    table = read_outcomes(args.out, seeds)
+    table = read_outcomes(args.out, seeds, args.method)
     rows = []
     for r in resolutions:
         for v in velocities:
@@ -171,7 +173,7 @@ def main(argv=None):
                          "runs": [{"sigma_MPa": s, "bonded": b, "run": src}
                                   for s, (b, src) in sorted(entries.items())]})
     with open(os.path.join(args.out, "threshold.json.tmp"), "w") as f:
-        json.dump({"tolerance_MPa": args.tolerance, "range_MPa": [lo_limit, hi_limit],
+        json.dump({"method": args.method, "tolerance_MPa": args.tolerance, "range_MPa": [lo_limit, hi_limit],
                    "sets": args.set, "rows": rows}, f, indent=2)
     os.replace(os.path.join(args.out, "threshold.json.tmp"), os.path.join(args.out, "threshold.json"))
     print(f"wrote {os.path.join(args.out, 'threshold.json')}")

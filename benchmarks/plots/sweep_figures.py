@@ -14,9 +14,9 @@
       deposition window against the particle spacing: convergence.png
   sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
       deposition window against the cohesive traction: sensitivity.md
-  sweep_figures.py threshold THRESHOLD_DIR --out DIR
+  sweep_figures.py threshold THRESHOLD_DIR... --out DIR [--tractions 20,25]
       threshold cohesive traction of deposition against velocity, per
-      resolution (scripts/traction_threshold.py), with a Richardson
+      resolution and method (scripts/traction_threshold.py), with a Richardson
       extrapolation per velocity: threshold.md, threshold.png
   sweep_figures.py numerics LABEL=SWEEP_DIR... --out DIR
       COR and the energy shares (artificial viscosity, plastic work) against
@@ -448,19 +448,20 @@ def window_at(traction, velocities, estimates):
     return runs
 
 
-def cmd_threshold(a):
-    """sigma_c*(v) per resolution: bracket table, spread across resolutions,
-    Richardson extrapolation per velocity over the three finest, and a plot."""
-    t = threshold_rows(a.dirs[0])
+def threshold_estimate(row):
+    """Midpoint of a row's bracket [MPa], None without a bracket."""
+    return None if row is None or row["lo_MPa"] is None else 0.5 * (row["lo_MPa"] + row["hi_MPa"])
+
+
+def threshold_tables(t, tractions):
+    """Markdown lines of one threshold directory: sigma_c* per velocity and
+    resolution with the spread and a Richardson extrapolation, then the
+    windows read off at `tractions`."""
     by_res = {}
     for row in t["rows"]:
         by_res.setdefault(row["resolution"], {})[row["velocity_m_s"]] = row
     resolutions = sorted(by_res)
     velocities = sorted({v for rows in by_res.values() for v in rows})
-
-    def est(row):
-        return None if row is None or row["lo_MPa"] is None else 0.5 * (row["lo_MPa"] + row["hi_MPa"])
-
     head = "| v [m/s] | " + " | ".join(f"r = {r}" for r in resolutions) + \
         " | spread over r | observed order p | Richardson extrapolation [MPa] |"
     lines = [head, "|" + "---|" * (len(resolutions) + 4)]
@@ -468,7 +469,7 @@ def cmd_threshold(a):
         cells, values = [], []
         for r in resolutions:
             row = by_res[r].get(v)
-            e = est(row)
+            e = threshold_estimate(row)
             if e is None:
                 cells.append("n/a" if row is None else row["state"])
                 continue
@@ -485,45 +486,60 @@ def cmd_threshold(a):
             p, fx = richardson([1.0 / r for r, _ in last], [e for _, e in last])
             order, limit = (f"n/a ({fx})", "n/a") if p is None else (f"{p:.2f}", f"{fx:.1f}")
         lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {spread} | {order} | {limit} |")
-    windows = ["", "| traction | " + " | ".join(f"r = {r}" for r in resolutions) + " |",
-               "|---|" + "---|" * len(resolutions)]
-    for traction in a.tractions:
+    lines += ["", "The deposition window a fixed-traction sweep would see at these velocities "
+              "(σc*(v) < σc):", "",
+              "| traction | " + " | ".join(f"r = {r}" for r in resolutions) + " |",
+              "|---|" + "---|" * len(resolutions)]
+    for traction in tractions:
         cells = []
         for r in resolutions:
-            w = window_at(traction, velocities, [est(by_res[r].get(v)) for v in velocities])
+            w = window_at(traction, velocities, [threshold_estimate(by_res[r].get(v)) for v in velocities])
             cells.append(", ".join(f"{lo:g}-{hi:g}" for lo, hi in w) or "none")
-        windows.append(f"| {traction:g} MPa | " + " | ".join(cells) + " |")
+        lines.append(f"| {traction:g} MPa | " + " | ".join(cells) + " |")
+    return by_res, lines
 
-    fig, ax = plt.subplots(figsize=(6.4, 4.2))
-    for k, r in enumerate(resolutions):
-        vs, mids, errs = [], [], []
-        for v in velocities:
-            row = by_res[r].get(v)
-            e = est(row)
-            if e is None:
-                continue
-            vs.append(v + (k - 0.5 * (len(resolutions) - 1)) * 6.0)  # side by side
-            mids.append(e)
-            errs.append(0.5 * (row["hi_MPa"] - row["lo_MPa"]))
-        ax.errorbar(vs, mids, yerr=errs, marker="o", capsize=3, label=f"D/dx = {r}")
+
+def cmd_threshold(a):
+    """sigma_c*(v) per resolution, one section per THRESHOLD_DIR (e.g. one per
+    method): tables (threshold.md) and all curves in one plot (threshold.png)."""
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    sections, tolerances = [], set()
+    for n, d in enumerate(a.dirs):
+        t = threshold_rows(d)
+        method = t.get("method", "sph")
+        tolerances.add(t["tolerance_MPa"])
+        by_res, lines = threshold_tables(t, a.tractions)
+        sections += [f"## {method.upper()} (`{d}`)", ""] + lines + [""]
+        resolutions = sorted(by_res)
+        for k, r in enumerate(resolutions):
+            vs, mids, errs = [], [], []
+            for v in sorted(by_res[r]):
+                row = by_res[r][v]
+                e = threshold_estimate(row)
+                if e is None:
+                    continue
+                vs.append(v + (k - 0.5 * (len(resolutions) - 1)) * 6.0 + 3.0 * n)  # side by side
+                mids.append(e)
+                errs.append(0.5 * (row["hi_MPa"] - row["lo_MPa"]))
+            ax.errorbar(vs, mids, yerr=errs, marker="os^v"[n % 4], ls="-" if n == 0 else "--",
+                        capsize=3, label=f"{method.upper()} D/dx = {r}")
     for traction in a.tractions:
-        ax.axhline(traction, color="0.6", lw=0.8, ls="--")
+        ax.axhline(traction, color="0.6", lw=0.8, ls=":")
     ax.set_xlabel("impact velocity [m/s]")
     ax.set_ylabel("threshold traction σc* [MPa]")
     ax.set_title("Deposition where σc > σc*(v) (bars: bisection brackets)", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "threshold.png"), dpi=150)
     plt.close(fig)
+    tol = "/".join(f"{x:g}" for x in sorted(tolerances))
     write(os.path.join(a.out, "threshold.md"),
-          "Threshold cohesive traction of deposition σc*(v) [MPa], SPH, by bisection in the traction "
-          f"(`scripts/traction_threshold.py`, brackets ≤ {t['tolerance_MPa']:g} MPa; the estimate is "
-          "the bracket's midpoint): the particle rebounds at the bracket's low end and stays bonded at "
-          "its high end. 'not monotone': a rebound was also seen above the bracket. The spread is "
-          "half the range over the resolutions, relative to their mean; the Richardson "
-          "extrapolation uses the three finest resolutions.\n\n"
-          + "\n".join(lines) + "\n\nThe deposition window a fixed-traction sweep would see at "
-          "these velocities (σc*(v) < σc):\n\n" + "\n".join(windows[1:]) + "\n")
+          "Threshold cohesive traction of deposition σc*(v) [MPa], by bisection in the traction "
+          f"(`scripts/traction_threshold.py`, brackets ≤ {tol} MPa; the estimate is the bracket's "
+          "midpoint): the particle rebounds at the bracket's low end and stays bonded at its high "
+          "end. 'not monotone': a rebound was also seen above the bracket. The spread is half the "
+          "range over the resolutions, relative to their mean; the Richardson extrapolation uses "
+          "the three finest resolutions.\n\n" + "\n".join(sections))
 
 
 def main():
