@@ -97,7 +97,11 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
   /usr/bin/python3 scripts/traction_threshold.py "${common[@]}" --method fem --resolutions 12,16,20 \
      --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" --seed "25=runs/refine_fem_25MPa_r{r}" \
      --seed "30=runs/refine_fem_30MPa_r{r}" --out runs/threshold_fem
-  /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 --out results
+  # The same impacts without cohesion (rebound energies); r = 16 is not run elsewhere.
+  $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 16 \
+     --out runs/cor_r16
+  /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 \
+     --no-cohesion runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 --out results
 }
 
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)

@@ -15,6 +15,7 @@
   sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
       deposition window against the cohesive traction: sensitivity.md
   sweep_figures.py threshold THRESHOLD_DIR... --out DIR [--tractions 20,25]
+          [--no-cohesion SWEEP_DIR...] [--delta-c 0.2e-6]
       threshold cohesive traction of deposition against velocity, per
       resolution and method (scripts/traction_threshold.py), with a Richardson
       extrapolation per velocity: threshold.md, threshold.png
@@ -499,6 +500,46 @@ def threshold_tables(t, tractions):
     return by_res, lines
 
 
+def rebound_energy(run_dir):
+    """Translational kinetic energy of the particle at the end of a run [J/m]:
+    ½ m v_com², with the particle's mass from its initial kinetic energy."""
+    s = read_series(run_dir)
+    v0 = math.hypot(s["particle_com_vx"][0], s["particle_com_vy"][0])
+    mass = 2.0 * s["particle_kinetic"][0] / (v0 * v0)
+    return 0.5 * mass * (s["particle_com_vx"][-1] ** 2 + s["particle_com_vy"][-1] ** 2)
+
+
+def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
+    """At the threshold: the bonded length at the end of loading in the bonded
+    run at the bracket's top, the bonds' work of separation σc* δc L, and its
+    ratio to the rebound energy of the same impact without cohesion."""
+    rebound = {}
+    for d in no_cohesion_dirs:
+        for rec, run in run_dirs(d):
+            if rec["status"] == "ok" and not rec["cohesion"]:
+                rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = rebound_energy(run)
+    method = t.get("method", "sph")
+    lines = ["", f"At the threshold, {method.upper()}: bonded length L at the end of loading (bonded run at the "
+             "bracket's top), the bonds' work of separation W = σc* δc L (δc = "
+             f"{delta_c * 1e6:g} µm) and its ratio to the rebound energy ½ m v_reb² of the same impact "
+             "without cohesion (where that run exists):", "",
+             "| v [m/s] | resolution | L [µm] | W [J/m] | rebound energy [J/m] | W / rebound energy |",
+             "|---|---|---|---|---|---|"]
+    for row in sorted(t["rows"], key=lambda r: (r["velocity_m_s"], r["resolution"])):
+        e = threshold_estimate(row)
+        if e is None:
+            continue
+        top = [x for x in row["runs"] if x["sigma_MPa"] == row["hi_MPa"]]
+        ta = turn_around(top[0]["run"]) if top else None
+        if ta is None:
+            continue
+        work = e * 1e6 * delta_c * ta[1]
+        reb = rebound.get((method, row["resolution"], row["velocity_m_s"]))
+        lines.append(f"| {row['velocity_m_s']:g} | {row['resolution']} | {ta[1] * 1e6:.1f} | {work:.3g} | "
+                     + (f"{reb:.3g} | {work / reb:.2f} |" if reb else "n/a | n/a |"))
+    return lines
+
+
 def cmd_threshold(a):
     """sigma_c*(v) per resolution, one section per THRESHOLD_DIR (e.g. one per
     method): tables (threshold.md) and all curves in one plot (threshold.png)."""
@@ -509,6 +550,7 @@ def cmd_threshold(a):
         method = t.get("method", "sph")
         tolerances.add(t["tolerance_MPa"])
         by_res, lines = threshold_tables(t, a.tractions)
+        lines += threshold_energy_lines(t, a.no_cohesion, a.delta_c)
         sections += [f"## {method.upper()} (`{d}`)", ""] + lines + [""]
         resolutions = sorted(by_res)
         for k, r in enumerate(resolutions):
@@ -551,6 +593,10 @@ def main():
     ap.add_argument("--name", default=None, help="output file name (histories, snapshots)")
     ap.add_argument("--tractions", default="20,25", type=lambda x: [float(v) for v in x.split(",")],
                     help="tractions whose windows the threshold step reads off [MPa]")
+    ap.add_argument("--no-cohesion", nargs="*", default=[],
+                    help="sweep directories without cohesion (threshold: rebound energies)")
+    ap.add_argument("--delta-c", type=float, default=0.2e-6,
+                    help="critical opening of the decks' cohesive law [m] (threshold)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     globals()["cmd_" + a.what](a)

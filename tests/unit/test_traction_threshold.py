@@ -71,7 +71,7 @@ class Report(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             with open(os.path.join(d, "threshold.json"), "w") as f:
                 json.dump({"tolerance_MPa": 1.0, "range_MPa": [10, 40], "rows": rows}, f)
-            sweep_figures.cmd_threshold(argparse.Namespace(dirs=[d], out=d, tractions=[28.0, 35.0]))
+            sweep_figures.cmd_threshold(argparse.Namespace(dirs=[d], out=d, tractions=[28.0, 35.0], no_cohesion=[], delta_c=0.2e-6))
             with open(os.path.join(d, "threshold.md")) as f:
                 text = f.read()
             self.assertTrue(os.path.exists(os.path.join(d, "threshold.png")))
