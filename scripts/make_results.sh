@@ -101,7 +101,7 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
   $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 16 \
      --out runs/cor_r16
   /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 \
-     --no-cohesion runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 --out results
+     --no-cohesion runs/main runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 --out results
 }
 
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)

@@ -74,9 +74,10 @@ def threshold(outcomes):
     return lo, hi, monotone
 
 
-def read_outcomes(out_dir, seeds, method="sph"):
-    """{(resolution, velocity): {sigma: bonded}} of `method` from the driver's own
-    runs and the seeds."""
+def read_outcomes(out_dir, seeds, method="sph", failures=None):
+    """{(resolution, velocity): {sigma: (bonded, run_dir)}} of `method` from the
+    driver's own runs and the seeds; failed runs go to `failures` (same keys,
+    sigma -> status) when given."""
     table = {}
     def add(summary, sigma, source):
         try:
@@ -84,9 +85,13 @@ def read_outcomes(out_dir, seeds, method="sph"):
                 r = json.load(f)
         except (OSError, ValueError):
             return
-        if r.get("status") != "ok" or not r.get("cohesion") or r.get("method") != method:
+        if not r.get("cohesion") or r.get("method") != method:
             return
         key = (int(r["resolution"]), float(r["velocity_m_s"]))
+        if r.get("status") != "ok":
+            if failures is not None:
+                failures.setdefault(key, {})[sigma] = r.get("status", "failed")
+            return
         table.setdefault(key, {})[sigma] = (bool(r["bonded"]), source)
     for summary in glob.glob(os.path.join(out_dir, "r*_v*", "*MPa", "*", "summary.json")):
         sigma = float(summary.split(os.sep)[-3][:-3])
@@ -159,17 +164,24 @@ def main(argv=None):
                 r, v, s, rc = fut.result()
                 print(f"  r={r} v={v:g} sigma={s:.4g} MPa: exit {rc}", flush=True)
 
-    table = read_outcomes(args.out, seeds, args.method)
+    failures = {}
+    table = read_outcomes(args.out, seeds, args.method, failures)
     rows = []
     for r in resolutions:
         for v in velocities:
             entries = table.get((r, v), {})
             outcomes = {s: b for s, (b, _) in entries.items()}
             t = threshold(outcomes)
+            state = "bracketed" if t else bracket(outcomes, lo_limit, hi_limit)[1]
+            if t and t[1] - t[0] > args.tolerance:
+                state = "wider than the tolerance"
+            failed = failures.get((r, v), {})
+            if failed and state != "bracketed":
+                s, why = sorted(failed.items())[-1]
+                state += f"; run at {s:g} MPa {why}"
             rows.append({"resolution": r, "velocity_m_s": v,
                          "lo_MPa": t[0] if t else None, "hi_MPa": t[1] if t else None,
-                         "monotone": t[2] if t else None,
-                         "state": "bracketed" if t else bracket(outcomes, lo_limit, hi_limit)[1],
+                         "monotone": t[2] if t else None, "state": state,
                          "runs": [{"sigma_MPa": s, "bonded": b, "run": src}
                                   for s, (b, src) in sorted(entries.items())]})
     with open(os.path.join(args.out, "threshold.json.tmp"), "w") as f:

@@ -60,6 +60,59 @@ class Bisection(unittest.TestCase):
         self.assertEqual(tt.sigma_name(1.0 / 3.0 * 60), "20MPa")
 
 
+FAKE_CSBENCH = r"""#!/usr/bin/python3
+# Stands in for `csbench sweep` with one velocity: bonded iff the traction
+# exceeds 20 + (v - 600)/50 MPa; the run at 28.125 MPa and 900 m/s fails.
+import json, os, sys
+a = sys.argv[1:]
+get = lambda k: a[a.index(k) + 1]
+v, r = float(get("--velocities")), int(get("--resolutions"))
+sigma = float(get("--set").split("=")[1].split()[0])
+run = os.path.join(get("--out"), f"{get('--methods')}_v{v:g}_r{r}_coh-on")
+os.makedirs(run, exist_ok=True)
+status = "failed: NaN in sigma_xx" if (sigma == 28.125 and v == 900.0) else "ok"
+with open(os.path.join(run, "summary.json"), "w") as f:
+    json.dump({"method": get("--methods"), "resolution": r, "velocity_m_s": v, "cohesion": True,
+               "status": status, "bonded": sigma > 20.0 + (v - 600.0) / 50.0}, f)
+with open(os.path.join(os.path.dirname(run), "calls.log"), "a") as f:
+    f.write("run\n")
+"""
+
+
+class Driver(unittest.TestCase):
+    """main() end to end against a stand-in csbench: brackets, a failed run
+    reported as such, and a restart that runs nothing again."""
+
+    def test_brackets_failures_and_restart(self):
+        with tempfile.TemporaryDirectory() as d:
+            fake = os.path.join(d, "csbench")
+            with open(fake, "w") as f:
+                f.write(FAKE_CSBENCH)
+            os.chmod(fake, 0o755)
+            out = os.path.join(d, "thr")
+            argv = ["--csbench", fake, "--deck", "deck.toml", "--resolutions", "12",
+                    "--velocities", "600,700,900", "--range", "10:40", "--tolerance", "1",
+                    "--jobs", "2", "--out", out]
+            self.assertEqual(tt.main(argv), 0)
+            with open(os.path.join(out, "threshold.json")) as f:
+                rows = {r["velocity_m_s"]: r for r in json.load(f)["rows"]}
+            for v, true in ((600.0, 20.0), (700.0, 22.0)):
+                self.assertLess(rows[v]["lo_MPa"], true)
+                self.assertGreaterEqual(rows[v]["hi_MPa"], true)
+                self.assertLessEqual(rows[v]["hi_MPa"] - rows[v]["lo_MPa"], 1.0)
+            # 900 m/s (threshold 26 MPa): 10, 15, 22.5 rebound, 33.75 bonds, the midpoint 28.125 fails.
+            self.assertEqual(rows[900.0]["state"], "wider than the tolerance; run at 28.125 MPa failed: NaN in sigma_xx")
+            self.assertEqual((rows[900.0]["lo_MPa"], rows[900.0]["hi_MPa"]), (22.5, 33.75))
+            calls = sum(len(open(p).read().split()) for p in _logs(out))
+            self.assertEqual(tt.main(argv), 0)  # restart: only the failed run is retried
+            self.assertEqual(sum(len(open(p).read().split()) for p in _logs(out)), calls + 1)
+
+
+def _logs(out):
+    import glob
+    return glob.glob(os.path.join(out, "r*_v*", "*MPa", "calls.log"))
+
+
 class Report(unittest.TestCase):
     def test_table_windows_and_richardson(self):
         # Threshold 20 + 2000 h^2 MPa at 600 m/s (converging, order 2) and 30 MPa elsewhere.
