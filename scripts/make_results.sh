@@ -70,6 +70,11 @@ run_convergence() { # critical/maximum velocities by bisection at several resolu
      --out runs/cor_r30
   mkdir -p results/cor_r30
   /usr/bin/python3 $F cor runs/cor_r30 --out results/cor_r30
+  # ... and whether that holds at r = 40 (the two velocities where r = 30 nearly or fully holds).
+  $B sweep "$DECK" --methods sph --velocities 900,1000 --cohesion off --resolutions 40 \
+     --out runs/cor_r40
+  mkdir -p results/cor_r40
+  /usr/bin/python3 $F cor runs/cor_r40 --out results/cor_r40
 }
 run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 MPa is the deck's
   args=("6.1 MPa=runs/cor_r$RES")
