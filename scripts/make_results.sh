@@ -89,24 +89,32 @@ run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 M
 run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolution, by bisection
   # Seeded with the outcomes of the sensitivity and convergence sweeps at
   # known tractions (absent ones are simply run). Each run uses 1 thread and
-  # CS_JOBS (default: the cores) run at once.
+  # CS_JOBS (default: the cores) run at once. Brackets: 1.25 MPa at r <= 20,
+  # 2.5 MPa where runs are dear (SPH r = 30, 40; FEM).
+  local T=scripts/traction_threshold.py
   local seeds=(--seed "15=runs/traction_15MPa" --seed "20=runs/refine_20MPa_r{r}"
                --seed "25=runs/refine_25MPa_r{r}" --seed "30=runs/refine_30MPa_r{r}"
                --seed "60=runs/traction_60MPa" --seed "100=runs/traction_100MPa")
-  local common=(--csbench "$B" --deck "$DECK" --velocities 500,600,700,800,900,1000 --range 10:40
-                --tolerance 1.25 --jobs "${CS_JOBS:-$(nproc)}")
-  /usr/bin/python3 scripts/traction_threshold.py "${common[@]}" --method sph \
-     --resolutions ${CS_THRESHOLD_RESOLUTIONS:-12,16,20,30} "${seeds[@]}" --out runs/threshold
-  # FEM: a wider range (at r = 12 it rebounds at 30 MPa above 672 m/s) and
-  # 2.5 MPa brackets (its r = 20 runs take 1-3 min each).
-  /usr/bin/python3 scripts/traction_threshold.py "${common[@]}" --method fem --resolutions 12,16,20 \
-     --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" --seed "25=runs/refine_fem_25MPa_r{r}" \
-     --seed "30=runs/refine_fem_30MPa_r{r}" --out runs/threshold_fem
+  local common=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}")
+  local all_v=500,600,700,800,900,1000
+  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 12,16,20 --velocities $all_v \
+     --range 10:40 --tolerance 1.25 "${seeds[@]}" --out runs/threshold
+  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30 --velocities $all_v \
+     --range 10:40 --tolerance 2.5 "${seeds[@]}" --out runs/threshold
+  # r = 40 (~6-10 min a run on one core) where r = 30 departs most from r = 20.
+  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 40 --velocities 600,1000 \
+     --range 15:40 --tolerance 2.5 --out runs/threshold
+  # FEM: a wider range (at r = 12 it rebounds at 30 MPa above 672 m/s).
+  /usr/bin/python3 $T "${common[@]}" --method fem --resolutions 12,16,20 --velocities $all_v \
+     --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" \
+     --seed "25=runs/refine_fem_25MPa_r{r}" --seed "30=runs/refine_fem_30MPa_r{r}" \
+     --out runs/threshold_fem
   # The same impacts without cohesion (rebound energies); r = 16 is not run elsewhere.
   $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 16 \
      --out runs/cor_r16
   /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 \
-     --no-cohesion runs/main runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 --out results
+     --no-cohesion runs/main runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 runs/cor_r40 \
+     --out results
 }
 
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)

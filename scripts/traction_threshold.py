@@ -179,16 +179,24 @@ def main(argv=None):
             if failed and state != "bracketed":
                 s, why = sorted(failed.items())[-1]
                 state += f"; run at {s:g} MPa {why}"
-            rows.append({"resolution": r, "velocity_m_s": v,
+            rows.append({"resolution": r, "velocity_m_s": v, "tolerance_MPa": args.tolerance,
                          "lo_MPa": t[0] if t else None, "hi_MPa": t[1] if t else None,
                          "monotone": t[2] if t else None, "state": state,
                          "runs": [{"sigma_MPa": s, "bonded": b, "run": src}
                                   for s, (b, src) in sorted(entries.items())]})
-    with open(os.path.join(args.out, "threshold.json.tmp"), "w") as f:
-        json.dump({"method": args.method, "tolerance_MPa": args.tolerance, "range_MPa": [lo_limit, hi_limit],
-                   "sets": args.set, "rows": rows}, f, indent=2)
-    os.replace(os.path.join(args.out, "threshold.json.tmp"), os.path.join(args.out, "threshold.json"))
-    print(f"wrote {os.path.join(args.out, 'threshold.json')}")
+    # threshold.json covers every (resolution, velocity) this directory was
+    # asked for: rows of earlier invocations for other points are kept.
+    path = os.path.join(args.out, "threshold.json")
+    done = {(row["resolution"], row["velocity_m_s"]) for row in rows}
+    if os.path.exists(path):
+        with open(path) as f:
+            rows += [row for row in json.load(f)["rows"]
+                     if (row["resolution"], row["velocity_m_s"]) not in done]
+    rows.sort(key=lambda row: (row["resolution"], row["velocity_m_s"]))
+    with open(path + ".tmp", "w") as f:
+        json.dump({"method": args.method, "sets": args.set, "rows": rows}, f, indent=2)
+    os.replace(path + ".tmp", path)
+    print(f"wrote {path}")
     return 0
 
 

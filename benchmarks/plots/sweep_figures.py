@@ -548,7 +548,7 @@ def cmd_threshold(a):
     for n, d in enumerate(a.dirs):
         t = threshold_rows(d)
         method = t.get("method", "sph")
-        tolerances.add(t["tolerance_MPa"])
+        tolerances.update(row.get("tolerance_MPa", t.get("tolerance_MPa")) for row in t["rows"])
         by_res, lines = threshold_tables(t, a.tractions)
         lines += threshold_energy_lines(t, a.no_cohesion, a.delta_c)
         sections += [f"## {method.upper()} (`{d}`)", ""] + lines + [""]

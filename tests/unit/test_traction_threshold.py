@@ -106,6 +106,11 @@ class Driver(unittest.TestCase):
             calls = sum(len(open(p).read().split()) for p in _logs(out))
             self.assertEqual(tt.main(argv), 0)  # restart: only the failed run is retried
             self.assertEqual(sum(len(open(p).read().split()) for p in _logs(out)), calls + 1)
+            # A later invocation for one velocity keeps the other rows in threshold.json.
+            argv[argv.index("--velocities") + 1] = "600"
+            self.assertEqual(tt.main(argv), 0)
+            with open(os.path.join(out, "threshold.json")) as f:
+                self.assertEqual([r["velocity_m_s"] for r in json.load(f)["rows"]], [600.0, 700.0, 900.0])
 
 
 def _logs(out):
