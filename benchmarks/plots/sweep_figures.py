@@ -485,6 +485,8 @@ def threshold_tables(t, tractions):
         if len(values) >= 3:
             last = values[-3:]
             p, fx = richardson([1.0 / r for r, _ in last], [e for _, e in last])
+            if p is not None and fx <= 0.0:  # a traction cannot be negative: not asymptotic
+                p, fx = None, f"extrapolates to {fx:.1f} MPa"
             order, limit = (f"n/a ({fx})", "n/a") if p is None else (f"{p:.2f}", f"{fx:.1f}")
         lines.append(f"| {v:g} | " + " | ".join(cells) + f" | {spread} | {order} | {limit} |")
     lines += ["", "The deposition window a fixed-traction sweep would see at these velocities "
