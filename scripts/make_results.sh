@@ -70,8 +70,9 @@ run_convergence() { # critical/maximum velocities by bisection at several resolu
      --out runs/cor_r30
   mkdir -p results/cor_r30
   /usr/bin/python3 $F cor runs/cor_r30 --out results/cor_r30
-  # ... and whether that holds at r = 40 (the two velocities where r = 30 nearly or fully holds).
-  $B sweep "$DECK" --methods sph --velocities 900,1000 --cohesion off --resolutions 40 \
+  # ... and whether that holds at r = 40 (900, 1000 m/s: where r = 30 nearly or fully holds;
+  # 600 m/s: the rebound energy behind the threshold step's r = 40 run there).
+  $B sweep "$DECK" --methods sph --velocities 600,900,1000 --cohesion off --resolutions 40 \
      --out runs/cor_r40
   mkdir -p results/cor_r40
   /usr/bin/python3 $F cor runs/cor_r40 --out results/cor_r40
@@ -104,6 +105,8 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
   # r = 40 (~6-10 min a run on one core) where r = 30 departs most from r = 20.
   /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 40 --velocities 600,1000 \
      --range 15:40 --tolerance 2.5 --out runs/threshold
+  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 40 --velocities 1000 \
+     --range 7.5:40 --tolerance 2.5 --out runs/threshold  # bonded at 15 MPa: below it
   # FEM: a wider range (at r = 12 it rebounds at 30 MPa above 672 m/s).
   /usr/bin/python3 $T "${common[@]}" --method fem --resolutions 12,16,20 --velocities $all_v \
      --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" \

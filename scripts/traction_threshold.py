@@ -19,7 +19,10 @@ Usage:
   traction_threshold.py --csbench B --deck D --resolutions 12,16,20
       --velocities 500,600,700 [--method sph|fem] [--range 10:40] [--tolerance 1.25]
       [--seed "20=runs/refine_20MPa_r{r}" ...] [--jobs 2] --out runs/threshold
-The report (table, figure) is `sweep_figures.py threshold OUT`.
+The report (table, figure) is `sweep_figures.py threshold OUT`. Invocations
+that share OUT may run one after another (threshold.json keeps the rows of
+the others), not at the same time on the same (resolution, velocity): both
+would bisect into the same run directory.
 """
 import argparse
 import concurrent.futures
