@@ -131,6 +131,8 @@ def main(argv=None):
     ap.add_argument("--set", action="append", default=[], help="extra deck override for every run")
     ap.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1))
     ap.add_argument("--out", required=True)
+    ap.add_argument("--no-run", action="store_true",
+                    help="run nothing: write threshold.json from the runs on disk")
     args = ap.parse_args(argv)
     lo_limit, hi_limit = (float(x) for x in args.range.split(":"))
     resolutions = [int(x) for x in args.resolutions.split(",")]
@@ -142,7 +144,7 @@ def main(argv=None):
     os.makedirs(os.path.join(args.out, "logs"), exist_ok=True)
 
     tried = set()
-    for round_no in range(1, 30):
+    for round_no in range(1, 1 if args.no_run else 30):
         table = read_outcomes(args.out, seeds, args.method)
         todo = []
         for r in resolutions:
@@ -183,6 +185,7 @@ def main(argv=None):
                 s, why = sorted(failed.items())[-1]
                 state += f"; run at {s:g} MPa {why}"
             rows.append({"resolution": r, "velocity_m_s": v, "tolerance_MPa": args.tolerance,
+                         "range_MPa": [lo_limit, hi_limit],
                          "lo_MPa": t[0] if t else None, "hi_MPa": t[1] if t else None,
                          "monotone": t[2] if t else None, "state": state,
                          "runs": [{"sigma_MPa": s, "bonded": b, "run": src}

@@ -472,10 +472,18 @@ def threshold_tables(t, tractions):
             row = by_res[r].get(v)
             e = threshold_estimate(row)
             if e is None:
-                cells.append("n/a" if row is None else row["state"])
+                state = "n/a" if row is None else row["state"]
+                lo, hi = (row or {}).get("range_MPa", [None, None])
+                if state.startswith("always bonded") and lo is not None:
+                    state = f"< {lo:g} (bonded at {lo:g})"
+                elif state.startswith("never bonded") and hi is not None:
+                    state = f"> {hi:g} (rebounds at {hi:g})"
+                cells.append(state)
                 continue
             values.append((r, e))
             flag = "" if row["monotone"] else " (not monotone)"
+            if row["state"] != "bracketed":  # e.g. a failed midpoint left the bracket wide
+                flag += " (" + row["state"].split(": ")[0] + ")"
             cells.append(f"{e:.1f} [{row['lo_MPa']:.4g}, {row['hi_MPa']:.4g}]{flag}")
         spread = "n/a"
         if len(values) >= 2:
@@ -539,6 +547,8 @@ def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
         reb = rebound.get((method, row["resolution"], row["velocity_m_s"]))
         lines.append(f"| {row['velocity_m_s']:g} | {row['resolution']} | {ta[1] * 1e6:.1f} | {work:.3g} | "
                      + (f"{reb:.3g} | {work / reb:.2f} |" if reb else "n/a | n/a |"))
+    if len(lines) == 6:  # no run of this method records a bonded length
+        return ["", f"At the threshold, {method.upper()}: no bonded length in the time series."]
     return lines
 
 
