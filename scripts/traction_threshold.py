@@ -38,43 +38,43 @@ def sigma_name(sigma):
     return f"{round(sigma, 4):g}MPa"
 
 
-def bracket(outcomes, lo_limit, hi_limit):
-    """Next traction to run for one (resolution, velocity), or None when done.
+def threshold(outcomes):
+    """(lo, hi, monotone) of the bracket in `outcomes`, or None without one.
 
-    outcomes: {sigma [MPa]: bonded (bool)} of the runs that succeeded.
-    Returns (next_sigma, state) with state one of "bisect", "extend" or, when
-    next_sigma is None, "done", "always bonded", "never bonded".
-    The bracket is the lowest rebound -> bonded change in traction: lo is the
-    largest rebounding traction below the smallest bonded one.
-    """
-    if not outcomes:
-        return lo_limit, "extend"
-    bonded = sorted(s for s, b in outcomes.items() if b)
-    rebound = sorted(s for s, b in outcomes.items() if not b)
+    outcomes: {sigma [MPa]: bonded (bool)} of the runs that succeeded. The
+    bracket is the lowest rebound -> bonded change in traction: hi is the
+    smallest bonded traction, lo the largest rebounding one below it."""
+    bonded = [s for s, b in outcomes.items() if b]
+    rebound = [s for s, b in outcomes.items() if not b]
     if not bonded:
-        top = max(rebound)
-        if top >= hi_limit:
-            return None, "never bonded"
-        return min(hi_limit, top * 1.5), "extend"
-    hi = bonded[0]
+        return None
+    hi = min(bonded)
     below = [s for s in rebound if s < hi]
     if not below:
-        if hi <= lo_limit:
-            return None, "always bonded"
-        return max(lo_limit, hi / 1.5), "extend"
-    return (0.5 * (max(below) + hi), "bisect")
-
-
-def threshold(outcomes):
-    """(lo, hi, monotone) of the bracket in `outcomes`, or None without one."""
-    bonded = sorted(s for s, b in outcomes.items() if b)
-    rebound = sorted(s for s, b in outcomes.items() if not b)
-    if not bonded or not rebound or rebound[0] > bonded[0]:
         return None
-    hi = bonded[0]
-    lo = max(s for s in rebound if s < hi)
-    monotone = all(s < hi for s in rebound)
-    return lo, hi, monotone
+    return max(below), hi, len(below) == len(rebound)
+
+
+def bracket(outcomes, lo_limit, hi_limit):
+    """Next traction to run for one (resolution, velocity): (sigma, "bisect")
+    inside the bracket, (sigma, "extend") towards a missing side, or
+    (None, "always bonded" | "never bonded") at the range's limits."""
+    t = threshold(outcomes)
+    if t:
+        return 0.5 * (t[0] + t[1]), "bisect"
+    if not outcomes:
+        return lo_limit, "extend"
+    bonded = [s for s, b in outcomes.items() if b]
+    if not bonded:
+        top = max(outcomes)
+        return (None, "never bonded") if top >= hi_limit else (min(hi_limit, top * 1.5), "extend")
+    hi = min(bonded)
+    return (None, "always bonded") if hi <= lo_limit else (max(lo_limit, hi / 1.5), "extend")
+
+
+def outcomes_of(entries):
+    """{sigma: bonded} of read_outcomes() entries {sigma: (bonded, run_dir)}."""
+    return {s: b for s, (b, _) in entries.items()}
 
 
 def read_outcomes(out_dir, seeds, method="sph", failures=None):
@@ -149,7 +149,7 @@ def main(argv=None):
         todo = []
         for r in resolutions:
             for v in velocities:
-                outcomes = {s: b for s, (b, _) in table.get((r, v), {}).items()}
+                outcomes = outcomes_of(table.get((r, v), {}))
                 t = threshold(outcomes)
                 if t and t[1] - t[0] <= args.tolerance:
                     continue
@@ -175,7 +175,7 @@ def main(argv=None):
     for r in resolutions:
         for v in velocities:
             entries = table.get((r, v), {})
-            outcomes = {s: b for s, (b, _) in entries.items()}
+            outcomes = outcomes_of(entries)
             t = threshold(outcomes)
             state = "bracketed" if t else bracket(outcomes, lo_limit, hi_limit)[1]
             if t and t[1] - t[0] > args.tolerance:

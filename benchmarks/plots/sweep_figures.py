@@ -510,15 +510,6 @@ def threshold_tables(t, tractions):
     return by_res, lines
 
 
-def rebound_energy(run_dir):
-    """Translational kinetic energy of the particle at the end of a run [J/m]:
-    ½ m v_com², with the particle's mass from its initial kinetic energy."""
-    s = read_series(run_dir)
-    v0 = math.hypot(s["particle_com_vx"][0], s["particle_com_vy"][0])
-    mass = 2.0 * s["particle_kinetic"][0] / (v0 * v0)
-    return 0.5 * mass * (s["particle_com_vx"][-1] ** 2 + s["particle_com_vy"][-1] ** 2)
-
-
 def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
     """At the threshold: the bonded length at the end of loading in the bonded
     run at the bracket's top, the bonds' work of separation σc* δc L, and its
@@ -527,7 +518,9 @@ def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
     for d in no_cohesion_dirs:
         for rec, run in run_dirs(d):
             if rec["status"] == "ok" and not rec["cohesion"]:
-                rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = rebound_energy(run)
+                # ½ m v_reb² = E0 COR², with the record's COR (DESIGN.md's definition)
+                rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = \
+                    initial_kinetic(run) * rec["cor"] ** 2
     method = t.get("method", "sph")
     lines = ["", f"At the threshold, {method.upper()}: bonded length L at the end of loading (bonded run at the "
              "bracket's top), the bonds' work of separation W = σc* δc L (δc = "
