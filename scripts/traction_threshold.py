@@ -32,44 +32,10 @@ import os
 import subprocess
 import sys
 
-
-def sigma_name(sigma):
-    """Directory name of a traction [MPa], stable under float formatting."""
-    return f"{round(sigma, 4):g}MPa"
-
-
-def threshold(outcomes):
-    """(lo, hi, monotone) of the bracket in `outcomes`, or None without one.
-
-    outcomes: {sigma [MPa]: bonded (bool)} of the runs that succeeded. The
-    bracket is the lowest rebound -> bonded change in traction: hi is the
-    smallest bonded traction, lo the largest rebounding one below it."""
-    bonded = [s for s, b in outcomes.items() if b]
-    rebound = [s for s, b in outcomes.items() if not b]
-    if not bonded:
-        return None
-    hi = min(bonded)
-    below = [s for s in rebound if s < hi]
-    if not below:
-        return None
-    return max(below), hi, len(below) == len(rebound)
-
-
-def bracket(outcomes, lo_limit, hi_limit):
-    """Next traction to run for one (resolution, velocity): (sigma, "bisect")
-    inside the bracket, (sigma, "extend") towards a missing side, or
-    (None, "always bonded" | "never bonded") at the range's limits."""
-    t = threshold(outcomes)
-    if t:
-        return 0.5 * (t[0] + t[1]), "bisect"
-    if not outcomes:
-        return lo_limit, "extend"
-    bonded = [s for s, b in outcomes.items() if b]
-    if not bonded:
-        top = max(outcomes)
-        return (None, "never bonded") if top >= hi_limit else (min(hi_limit, top * 1.5), "extend")
-    hi = min(bonded)
-    return (None, "always bonded") if hi <= lo_limit else (max(lo_limit, hi / 1.5), "extend")
+# Run discovery and the bisection: benchmarks/plots/csbench_runs.py.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "plots"))
+from csbench_runs import (bracket, find_runs, point_dir, read_threshold,  # noqa: E402,F401
+                         sigma_name, threshold, threshold_runs)
 
 
 def outcomes_of(entries):
@@ -82,12 +48,8 @@ def read_outcomes(out_dir, seeds, method="sph", failures=None):
     driver's own runs and the seeds; failed runs go to `failures` (same keys,
     sigma -> status) when given."""
     table = {}
-    def add(summary, sigma, source):
-        try:
-            with open(summary) as f:
-                r = json.load(f)
-        except (OSError, ValueError):
-            return
+
+    def add(r, sigma, source):
         if not r.get("cohesion") or r.get("method") != method:
             return
         key = (int(r["resolution"]), float(r["velocity_m_s"]))
@@ -96,18 +58,17 @@ def read_outcomes(out_dir, seeds, method="sph", failures=None):
                 failures.setdefault(key, {})[sigma] = r.get("status", "failed")
             return
         table.setdefault(key, {})[sigma] = (bool(r["bonded"]), source)
-    for summary in glob.glob(os.path.join(out_dir, "r*_v*", "*MPa", "*", "summary.json")):
-        sigma = float(summary.split(os.sep)[-3][:-3])
-        add(summary, sigma, os.path.dirname(summary))
+    for sigma, run, r in threshold_runs(out_dir):
+        add(r, sigma, run)
     for sigma, pattern in seeds:
-        for d in glob.glob(pattern.replace("{r}", "*")):
-            for summary in glob.glob(os.path.join(d, "*", "summary.json")):
-                add(summary, sigma, os.path.dirname(summary))
+        dirs = [d for d in sorted(glob.glob(pattern.replace("{r}", "*"))) if os.path.isdir(d)]
+        for run, r in find_runs(dirs, on_error=lambda *_: None):
+            add(r, sigma, run)
     return table
 
 
 def run_point(args, resolution, velocity, sigma):
-    out = os.path.join(args.out, f"r{resolution}_v{velocity:g}", sigma_name(sigma))
+    out = point_dir(args.out, resolution, velocity, sigma)
     cmd = [args.csbench, "sweep", args.deck, "--methods", args.method, "--cohesion", "on",
            "--resolutions", str(resolution), "--velocities", f"{velocity:g}",
            "--set", f"cohesion.traction={round(sigma, 4):g} MPa", "--threads", "1", "--out", out]
@@ -195,9 +156,8 @@ def main(argv=None):
     path = os.path.join(args.out, "threshold.json")
     done = {(row["resolution"], row["velocity_m_s"]) for row in rows}
     if os.path.exists(path):
-        with open(path) as f:
-            rows += [row for row in json.load(f)["rows"]
-                     if (row["resolution"], row["velocity_m_s"]) not in done]
+        rows += [row for row in read_threshold(args.out)["rows"]
+                 if (row["resolution"], row["velocity_m_s"]) not in done]
     rows.sort(key=lambda row: (row["resolution"], row["velocity_m_s"]))
     with open(path + ".tmp", "w") as f:
         json.dump({"method": args.method, "sets": args.set, "rows": rows}, f, indent=2)

@@ -14,9 +14,6 @@ series.csv and frames.h5, or directories of them) and writes into --out:
 Debian's python3-matplotlib, python3-numpy and python3-h5py only.
 """
 import argparse
-import csv
-import json
-import math
 import os
 import sys
 
@@ -26,46 +23,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import csbench_runs as runs_io  # noqa: E402
+from csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
+
 # External data of the seed paper (Figs. 3 and 6), drawn as such.
 SEED_WINDOW = (650.0, 900.0)        # SPH with cohesion: COR = 0 inside
 SEED_COR_MINIMUM = 780.0            # SPH without cohesion
 EXPERIMENT_WINDOW = (680.0, 880.0)  # bond ratio > 0
 
-# The shared series columns (time [s], particle centre-of-mass velocity
-# normal to the substrate [m/s], particle kinetic energy [J/m or J]).
-COL_TIME, COL_VY, COL_KE = "time", "particle_com_vy", "particle_kinetic"
-
 STYLE = {"sph": dict(color="tab:blue", marker="o"), "fem": dict(color="tab:red", marker="s")}
-
-
-def find_runs(paths):
-    runs = []
-    for p in paths:
-        if os.path.isfile(os.path.join(p, "summary.json")):
-            candidates = [p]
-        else:
-            candidates = sorted(os.path.join(p, d) for d in os.listdir(p)
-                                if os.path.isfile(os.path.join(p, d, "summary.json")))
-        for d in candidates:
-            try:
-                with open(os.path.join(d, "summary.json")) as f:
-                    rec = json.load(f)
-            except (OSError, ValueError) as e:
-                print(f"compare_plots: skipping {d}: {e}", file=sys.stderr)
-                continue
-            runs.append((d, rec))
-    return runs
-
-
-def read_series(run_dir):
-    path = os.path.join(run_dir, "series.csv")
-    if not os.path.isfile(path):
-        return None
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    if not rows or COL_TIME not in rows[0]:
-        return None
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
 def plot_cor(runs, out, case, suffix):
@@ -104,7 +70,7 @@ def plot_cor(runs, out, case, suffix):
 def pick_common_velocity(runs):
     by_v = {}
     for d, r in runs:
-        if r["status"] == "ok" and not r["cohesion"] and read_series(d) is not None:
+        if r["status"] == "ok" and not r["cohesion"] and runs_io.read_series(d, required=False) is not None:
             by_v.setdefault(r["velocity_m_s"], {})[r["method"]] = d
     if not by_v:
         return None, {}
@@ -120,7 +86,7 @@ def plot_histories(runs, out, suffix):
         return
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
     for method, d in sorted(dirs.items()):
-        s = read_series(d)
+        s = runs_io.read_series(d, required=False)
         st = STYLE.get(method, dict(color="k"))
         a1.plot(s[COL_TIME] * 1e9, s[COL_VY], color=st["color"], label=method.upper())
         a2.plot(s[COL_TIME] * 1e9, s[COL_KE], color=st["color"], label=method.upper())
@@ -138,18 +104,11 @@ def plot_histories(runs, out, suffix):
 
 def particle_points(run_dir, time):
     """Points of the particle body nearest `time` (SPH particles or FEM nodes)."""
-    path = os.path.join(run_dir, "frames.h5")
-    if not os.path.isfile(path):
+    frame = runs_io.read_frame(run_dir, ("position", "body"), time=time, required=False)
+    if frame is None:
         return None
-    import h5py
-    with h5py.File(path, "r") as f:
-        groups = [g for g in f if g.startswith("frame_")]
-        if not groups:
-            return None
-        g = min(groups, key=lambda g: abs(float(f[g].attrs["time"]) - time))
-        pos = f[g]["position"][...]
-        body = f[g]["body"][...].ravel()
-        return pos[body == 0], float(f[g].attrs["time"])
+    fr, t = frame
+    return fr["position"][fr["body"].ravel() == 0], t
 
 
 def plot_shapes(runs, out, suffix):
@@ -209,7 +168,8 @@ def main():
     ap.add_argument("--out", default="results")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    runs = find_runs(a.dirs)
+    runs = runs_io.find_runs(a.dirs, on_error=lambda d, e: print(
+        f"compare_plots: skipping {d}: {e}", file=sys.stderr))
     cases = sorted({r["case"] for _, r in runs})
     for case in cases:  # one set of figures per case; no suffix when there is one case
         mine = [x for x in runs if x[1]["case"] == case]

@@ -27,8 +27,6 @@ Debian's python3-matplotlib, python3-numpy and python3-h5py only.
 """
 import argparse
 import csv
-import json
-import math
 import os
 
 import matplotlib
@@ -37,19 +35,17 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+import csbench_runs as runs_io  # noqa: E402
+from csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
+
 SEED = "seed SPH: rebound at every velocity without cohesion, COR minimum at 780 m/s; " \
        "with cohesion COR = 0 from 650 to 900 m/s; experiment 680-880 m/s"
-
-
-def load_sweep(d):
-    with open(os.path.join(d, "sweep.json")) as f:
-        return json.load(f)
 
 
 def records(dirs):
     out = []
     for d in dirs:
-        out += load_sweep(d)["records"]
+        out += runs_io.read_sweep(d)["records"]
     return out
 
 
@@ -106,24 +102,17 @@ def cmd_cor(a):
         csv.writer(f).writerows(rows)
 
 
-def read_series(d):
-    with open(os.path.join(d, "series.csv")) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
 def cmd_histories(a):
     d = a.dirs[0]
-    s = read_series(d)
-    with open(os.path.join(d, "summary.json")) as f:
-        rec = json.load(f)
+    s = runs_io.read_series(d)
+    rec = runs_io.read_record(d)
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
-    t = s["time"] * 1e9
-    a1.plot(t, s["particle_com_vy"], color="tab:blue")
+    t = s[COL_TIME] * 1e9
+    a1.plot(t, s[COL_VY], color="tab:blue")
     a1.axhline(0, color="0.5", lw=0.8)
     a1.set_xlabel("time [ns]")
     a1.set_ylabel("particle velocity [m/s] (negative: towards the substrate)")
-    a2.plot(t, s["particle_kinetic"] * 1e3, color="tab:red")
+    a2.plot(t, s[COL_KE] * 1e3, color="tab:red")
     a2.set_xlabel("time [ns]")
     a2.set_ylabel("particle kinetic energy [mJ/m]")
     fig.suptitle(f"{rec['method'].upper()} {rec['velocity_m_s']:g} m/s, cohesion "
@@ -133,24 +122,13 @@ def cmd_histories(a):
     fig.savefig(os.path.join(a.out, a.name or f"histories_{rec['method']}_{rec['velocity_m_s']:g}.png"), dpi=150)
 
 
-def last_frame(d):
-    import h5py
-    with h5py.File(os.path.join(d, "frames.h5"), "r") as f:
-        g = sorted(k for k in f if k.startswith("frame_"))[-1]
-        grp = f[g]
-        fr = {k: grp[k][...] for k in ("position", "damage", "temperature", "body")}
-        if "bond" in grp:  # cohesive bond state (1 intact, -1 broken); older runs lack it
-            fr["bond"] = grp["bond"][...]
-        return fr, float(grp.attrs["time"])
-
-
 def cmd_snapshots(a):
     n = len(a.dirs)
     fig, axes = plt.subplots(2, n, figsize=(3.6 * n, 6.4), squeeze=False)
     for j, d in enumerate(a.dirs):
-        with open(os.path.join(d, "summary.json")) as f:
-            rec = json.load(f)
-        fr, t = last_frame(d)
+        rec = runs_io.read_record(d)
+        # the last frame; the cohesive bond state (1 intact, -1 broken) where the run has it
+        fr, t = runs_io.read_frame(d, ("position", "damage", "temperature", "body"), optional=("bond",))
         p = fr["position"] * 1e6
         D = fr["damage"].ravel()
         T = fr["temperature"].ravel()
@@ -183,11 +161,6 @@ def cmd_snapshots(a):
     fig.savefig(os.path.join(a.out, a.name or "snapshots.png"), dpi=150)
 
 
-def transitions(d):
-    sw = load_sweep(d)
-    return sw["transitions"]
-
-
 def richardson(h, f):
     """Observed order p and extrapolated f* from f_i = f* + C h_i^p at three
     spacings (any ratios; Roache 1998, generalised Richardson extrapolation).
@@ -202,16 +175,9 @@ def richardson(h, f):
     def g(p):
         return (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p) - ratio
 
-    lo, hi = 0.05, 8.0
-    if g(lo) * g(hi) > 0:
+    p = runs_io.bisect(g, 0.05, 8.0)
+    if p is None:
         return None, "not converging"
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if g(lo) * g(mid) <= 0:
-            hi = mid
-        else:
-            lo = mid
-    p = 0.5 * (lo + hi)
     C = (f2 - f3) / (h2 ** p - h3 ** p)
     return p, f3 - C * h3 ** p
 
@@ -257,10 +223,10 @@ def plot_convergence(table, ends, path):
 def turn_around(run_dir):
     """Series row where the particle's centre of mass stops moving down (the
     end of loading): (intact bonds, bonded length [m]); None without bonds."""
-    s = read_series(run_dir)
+    s = runs_io.read_series(run_dir)
     if "bonded_length" not in s:
         return None
-    k = int(np.argmax(s["particle_com_vy"] >= 0.0)) if np.any(s["particle_com_vy"] >= 0.0) else -1
+    k = int(np.argmax(s[COL_VY] >= 0.0)) if np.any(s[COL_VY] >= 0.0) else -1
     return int(s["intact_bonds"][k]), float(s["bonded_length"][k])
 
 
@@ -272,7 +238,7 @@ def bonded_length_table(items):
     velocities = set()
     for item in items:
         label, d = item.split("=", 1) if "=" in item else ("", item)
-        for rec, run in run_dirs(d):
+        for run, rec in runs_io.find_runs([d]):
             v = rec["velocity_m_s"]
             if rec["status"] != "ok" or not rec["cohesion"] or v % 100 != 0:
                 continue
@@ -302,7 +268,7 @@ def cmd_convergence(a):
     ends = {}  # (label, method, resolution) -> lowest and highest velocity run, bonded?
     for item in a.dirs:
         label, d = item.split("=", 1) if "=" in item else ("", item)
-        sw = load_sweep(d)
+        sw = runs_io.read_sweep(d)
         for t in sw["transitions"]:
             if t["cohesion"]:
                 table.setdefault((label, t["method"], t["kind"]), {}).setdefault(
@@ -354,7 +320,7 @@ def cmd_sensitivity(a):
     sweeps = []
     for item in a.dirs:
         label, d = item.split("=", 1)
-        sw = load_sweep(d)
+        sw = runs_io.read_sweep(d)
         sweeps.append((label, [r for r in sw["records"] if r["cohesion"]],
                        [t for t in sw["transitions"] if t["cohesion"]]))
     # Velocities every sweep has (the traction sweeps may share a finer one).
@@ -386,22 +352,10 @@ def cmd_sensitivity(a):
           "pi D delta_c -> 190 MPa.\n\n" + "\n".join(lines) + "\n")
 
 
-def run_dirs(d):
-    """(record, run directory) of every run of a sweep directory, read from the
-    runs' own summary.json (the sweep names the directories; nothing here
-    re-derives those names)."""
-    out = []
-    for name in sorted(os.listdir(d)):
-        path = os.path.join(d, name, "summary.json")
-        if os.path.isfile(path):
-            with open(path) as f:
-                out.append((json.load(f), os.path.join(d, name)))
-    return out
-
-
 def initial_kinetic(run_dir):
-    path = os.path.join(run_dir, "series.csv")
-    return float(read_series(run_dir)["kinetic"][0]) if os.path.isfile(path) else None
+    """Total kinetic energy at the first series row [J/m or J]; None without a series."""
+    s = runs_io.read_series(run_dir, required=False)
+    return None if s is None else float(s["kinetic"][0])
 
 
 def cmd_numerics(a):
@@ -411,7 +365,7 @@ def cmd_numerics(a):
              "energy error | wall [s] |", "|---|---|---|---|---|---|---|---|"]
     for item in a.dirs:
         label, d = item.split("=", 1)
-        for r, run in sorted(run_dirs(d), key=lambda x: (x[0]["resolution"], x[0]["velocity_m_s"])):
+        for run, r in sorted(runs_io.find_runs([d]), key=lambda x: (x[1]["resolution"], x[1]["velocity_m_s"])):
             e0 = initial_kinetic(run)
             if r["status"] != "ok" or not e0:
                 lines.append(f"| {label} | {r['resolution']} | {r['velocity_m_s']:g} | {r['status'][:60]} | | | | |")
@@ -426,11 +380,6 @@ def cmd_numerics(a):
           "E0: the impact kinetic energy; viscous: work of the artificial viscosity and stress; "
           "plastic: plastic work. Wall time on the shared 2-core machine, for orientation only.\n\n"
           + "\n".join(lines) + "\n")
-
-
-def threshold_rows(d):
-    with open(os.path.join(d, "threshold.json")) as f:
-        return json.load(f)
 
 
 def window_at(traction, velocities, estimates):
@@ -451,7 +400,9 @@ def window_at(traction, velocities, estimates):
 
 def threshold_estimate(row):
     """Midpoint of a row's bracket [MPa], None without a bracket."""
-    return None if row is None or row["lo_MPa"] is None else 0.5 * (row["lo_MPa"] + row["hi_MPa"])
+    if row is None or row["lo_MPa"] is None:
+        return None
+    return runs_io.bracket_estimate(row["lo_MPa"], row["hi_MPa"])
 
 
 def threshold_tables(t, tractions):
@@ -516,9 +467,9 @@ def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
     ratio to the rebound energy of the same impact without cohesion."""
     rebound = {}
     for d in no_cohesion_dirs:
-        for rec, run in run_dirs(d):
+        for run, rec in runs_io.find_runs([d]):
             if rec["status"] == "ok" and not rec["cohesion"]:
-                # ½ m v_reb² = E0 COR², with the record's COR (DESIGN.md's definition)
+                # ½ m v_reb² = E0 COR², with the record's COR (docs/design.md's definition)
                 rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = \
                     initial_kinetic(run) * rec["cor"] ** 2
     method = t.get("method", "sph")
@@ -551,7 +502,7 @@ def cmd_threshold(a):
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     sections, tolerances = [], set()
     for n, d in enumerate(a.dirs):
-        t = threshold_rows(d)
+        t = runs_io.read_threshold(d)
         method = t.get("method", "sph")
         tolerances.update(row.get("tolerance_MPa", t.get("tolerance_MPa")) for row in t["rows"])
         by_res, lines = threshold_tables(t, a.tractions)
