@@ -12,6 +12,12 @@ add_library(cs_common
   src/time_series.cpp
   src/text_output.cpp
   src/io/point_frames.cpp
+  src/impact/impact_metrics.cpp
+  src/impact/impact_outcome.cpp
+  src/impact/impact_run.cpp
+  src/impact/impact_series.cpp
+  src/impact/material_point_frames.cpp
+  src/impact/progress_display.cpp
 )
 add_library(cs::common ALIAS cs_common)
 target_include_directories(cs_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

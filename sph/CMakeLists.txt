@@ -9,9 +9,8 @@ add_library(cs_sph
   src/stress_update.cpp
   src/momentum_update.cpp
   src/impact_setup.cpp
-  src/impact_metrics.cpp
+  src/material_points.cpp
   src/frame_writer.cpp
-  src/progress_display.cpp
   src/run.cpp
 )
 add_library(cs::sph ALIAS cs_sph)

@@ -29,6 +29,10 @@ cs_add_gtest(test_decks
   SOURCES unit/test_deck_parsing.cpp unit/test_quantities.cpp unit/test_result_record.cpp
   LIBS cs_common LABELS unit)
 
+cs_add_gtest(test_impact_outcome
+  SOURCES unit/test_impact_outcome.cpp
+  LIBS cs_common LABELS unit)
+
 cs_add_gtest(test_harness
   SOURCES unit/test_compare.cpp
   LIBS cs_harness LABELS unit)
@@ -43,7 +47,7 @@ if(TARGET cs_sph)
     COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
             $<TARGET_FILE:csbench> sweep ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml
             --velocities 600,800 --threads 1 --out ${sweep_mpi_dir}
-            --set simulation.resolution=8 --set "simulation.end_time=20 ns"
+            --set simulation.resolution=8 --set "simulation.end_time=60 ns"
             --set "substrate.width=75 um" --set "substrate.depth=50 um" --set output.frames=0)
   set_tests_properties(csbench.sweep_mpi_two_ranks PROPERTIES
     FIXTURES_REQUIRED sweep_mpi LABELS regression

@@ -174,6 +174,9 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
         r.quantity_or("max_end_time", Dimension::time, 2.0 * c.simulation.end_time);
     r.require("max_end_time", c.simulation.max_end_time >= c.simulation.end_time,
               "max_end_time must be >= end_time");
+    c.simulation.settle_time =
+        r.quantity_or("settle_time", Dimension::time, c.simulation.settle_time);
+    r.require("settle_time", c.simulation.settle_time >= 0.0, "settle_time must be >= 0");
     c.simulation.resolution = r.integer("resolution");
     r.require("resolution", c.simulation.resolution >= 4,
               "resolution (points across the diameter) must be >= 4");

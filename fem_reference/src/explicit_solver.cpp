@@ -52,6 +52,7 @@
 #include "cs/fem/erosion.hpp"
 #include "mesh_io.hpp"
 
+#include "cs/impact/material_point_frames.hpp"
 #include "cs/mat/cohesive_law.hpp"
 
 #include <omp.h>
@@ -262,6 +263,8 @@ struct ExplicitSolver::Impl {
   double contact_energy = 0.0, cohesive_work = 0.0, max_pen = 0.0;
   bool contact_now = false;
   std::size_t n_pairs = 0;                       // node–segment pairs with a force, last step
+  std::size_t n_compression = 0;                 // of which with a penalty force (in compression)
+  double bonded_length = 0.0;                    // tributary length of the intact bonds, last step
   // Per pass and slave node: penetrating in the last step, and the overlap
   // its pair was created with (≤ 0; penalised is only g − offset < 0).
   std::array<std::vector<char>, 2> penetrating;
@@ -653,8 +656,7 @@ struct ExplicitSolver::Impl {
         const double de = -qv * tr_mean * step_dt / rho;
         for (int q = 0; q < 4; ++q) {
           mat::PointState& st = state[4 * e + q];
-          st.e_int += de;
-          st.T += de / problem.bodies[el_body[e]].material.specific_heat;
+          models[el_body[e]].deposit_heat(st, de);
           sigma[4 * e + q][0] -= qv;
           sigma[4 * e + q][1] -= qv;
           sigma[4 * e + q][3] -= qv;
@@ -704,14 +706,20 @@ struct ExplicitSolver::Impl {
     contact_energy = 0.0;
     contact_now = false;
     n_pairs = 0;
+    n_compression = 0;
+    bonded_length = 0.0;
     if (segments[0].empty() || segments[1].empty()) return;
     // Tributary areas (half of the adjacent segments, × 2πr in axisymmetry).
-    std::array<std::vector<double>, 2> area;
+    std::array<std::vector<double>, 2> area, length;
     for (int b = 0; b < 2; ++b) {
       area[b].assign(n_nodes, 0.0);  // indexed by node; only surface nodes non-zero
+      length[b].assign(n_nodes, 0.0);
       for (const auto& s : segments[b]) {
         const double len = std::hypot(x[s[1]][0] - x[s[0]][0], x[s[1]][1] - x[s[0]][1]);
-        for (unsigned n : s) area[b][n] += 0.5 * len * (axi ? two_pi * std::max(x[n][0], 0.25 * len) : 1.0);
+        for (unsigned n : s) {
+          area[b][n] += 0.5 * len * (axi ? two_pi * std::max(x[n][0], 0.25 * len) : 1.0);
+          length[b][n] += 0.5 * len;
+        }
       }
     }
     const int passes = problem.options.two_pass ? 2 : 1;
@@ -802,13 +810,15 @@ struct ExplicitSolver::Impl {
         } else if (bond && bond->created && !bond->state.broken) {
           const double tr = cohesive_law.traction(best_g, bond->state);
           fn = -tr * A;
-          cohesive_work += tr * A * (best_g - bond->last_opening);
+          cohesive_work += A * cohesive_law.work(bond->last_opening, best_g);
           bond->last_opening = best_g;
         }
+        if (bond && bond->created && !bond->state.broken) bonded_length += length[slave][n];
         // Only a force makes contact: a forgiven overlap alone holds nothing.
         if (fn == 0.0) continue;
         contact_now = true;
         ++n_pairs;
+        if (fn > 0.0 && best_g < 0.0) ++n_compression;
         const double fx = fn * bnx, fy = fn * bny;
         f_con[n][0] += fx;
         f_con[n][1] += fy;
@@ -1130,47 +1140,84 @@ void ExplicitSolver::write_frame(const std::filesystem::path& dir) {
   impl_->mesh_io.write_frame(dir, m.t, m.x, m.v, f);
 }
 
-void ExplicitSolver::write_point_frame(io::PointFrameWriter& writer) const {
+impact::MaterialPoints ExplicitSolver::material_points() const {
   const Impl& m = *impl_;
-  // Node → kept index; the element means of eqps, T, damage and p averaged
-  // over each node's remaining elements (equal weights).
+  // The live nodes (orphans of erosion left out), in node order. T and εp at
+  // a node: the maximum over the quadrature points of its live elements, so
+  // that the maximum over the nodes is the one over the material points.
   std::vector<long> index(m.n_nodes, -1);
   std::size_t n = 0;
   for (std::size_t i = 0; i < m.n_nodes; ++i)
     if (!m.orphan[i]) index[i] = static_cast<long>(n++);
-  std::vector<double> sum(4 * n, 0.0), count(n, 0.0);
-  for (std::size_t e = 0; e < m.n_el; ++e) {
-    if (m.eroded[e]) continue;
-    double f[4] = {0.0, 0.0, 0.0, 0.0};
-    for (int q = 0; q < 4; ++q) {
-      const mat::PointState& st = m.state[4 * e + q];
-      f[0] += 0.25 * st.eqps, f[1] += 0.25 * st.T, f[2] += 0.25 * st.damage, f[3] += 0.25 * st.p;
-    }
-    for (unsigned node : m.conn[e]) {
-      const auto k = static_cast<std::size_t>(index[node]);
-      for (int j = 0; j < 4; ++j) sum[4 * k + j] += f[j];
-      count[k] += 1.0;
-    }
-  }
-  std::vector<double> pos(3 * n, 0.0);
-  std::vector<io::PointField> fields = {{"velocity", 3, std::vector<double>(3 * n, 0.0), false},
-                                        {"eqps", 1, std::vector<double>(n), false},
-                                        {"temperature", 1, std::vector<double>(n), false},
-                                        {"damage", 1, std::vector<double>(n), false},
-                                        {"pressure", 1, std::vector<double>(n), false},
-                                        {"body", 1, std::vector<double>(n), false}};
+  impact::MaterialPoints p;
+  p.resize(n);
+  const internal::FlatMesh& mesh = m.mesh_io.mesh();
   for (std::size_t i = 0; i < m.n_nodes; ++i) {
     if (index[i] < 0) continue;
     const auto k = static_cast<std::size_t>(index[i]);
-    for (int c = 0; c < 2; ++c) {
-      pos[3 * k + c] = m.x[i][c];
-      fields[0].values[3 * k + c] = m.v[i][c];
-    }
-    const double w = count[k] > 0.0 ? 1.0 / count[k] : 0.0;
-    for (int j = 0; j < 4; ++j) fields[1 + j].values[k] = w * sum[4 * k + j];
-    fields[5].values[k] = m.node_body[i];
+    p.x[k] = m.x[i][0], p.y[k] = m.x[i][1];
+    p.x0[k] = mesh.x[i][0], p.y0[k] = mesh.x[i][1];
+    p.body[k] = m.node_body[i];
   }
-  writer.write(m.t, pos, fields);
+  for (std::size_t e = 0; e < m.n_el; ++e) {
+    if (m.eroded[e]) continue;
+    double T = 0.0, eqps = 0.0;
+    for (int q = 0; q < 4; ++q) {
+      T = std::max(T, m.state[4 * e + q].T);
+      eqps = std::max(eqps, m.state[4 * e + q].eqps);
+    }
+    for (unsigned node : m.conn[e]) {
+      const auto k = static_cast<std::size_t>(index[node]);
+      p.temperature[k] = std::max(p.temperature[k], T);
+      p.eqps[k] = std::max(p.eqps[k], eqps);
+    }
+    // The longest edge of a live particle element: linked by it, the
+    // particle's mesh is connected (the splat cluster is the particle's).
+    if (m.el_body[e] != 0) continue;
+    for (int c = 0; c < 4; ++c) {
+      const auto& a = m.x[m.conn[e][c]];
+      const auto& b = m.x[m.conn[e][(c + 1) % 4]];
+      p.link_length = std::max(p.link_length, std::hypot(b[0] - a[0], b[1] - a[1]) * (1.0 + 1e-12));
+    }
+  }
+  return p;
 }
+
+void ExplicitSolver::write_point_frame(io::PointFrameWriter& writer) const {
+  const Impl& m = *impl_;
+  const impact::MaterialPoints pts = material_points();
+  impact::FrameContent frame = impact::frame_content(pts);
+  // Besides the material points: the nodal velocity, and damage and pressure
+  // averaged over each node's live elements (equal weights).
+  const std::size_t n = pts.size();
+  std::vector<long> index(m.n_nodes, -1);
+  for (std::size_t i = 0, k = 0; i < m.n_nodes; ++i)
+    if (!m.orphan[i]) index[i] = static_cast<long>(k++);
+  io::PointField velocity{"velocity", 3, std::vector<double>(3 * n, 0.0), false};
+  io::PointField damage{"damage", 1, std::vector<double>(n, 0.0), false};
+  io::PointField pressure{"pressure", 1, std::vector<double>(n, 0.0), false};
+  std::vector<double> count(n, 0.0);
+  for (std::size_t e = 0; e < m.n_el; ++e) {
+    if (m.eroded[e]) continue;
+    double d = 0.0, pr = 0.0;
+    for (int q = 0; q < 4; ++q) d += 0.25 * m.state[4 * e + q].damage, pr += 0.25 * m.state[4 * e + q].p;
+    for (unsigned node : m.conn[e]) {
+      const auto k = static_cast<std::size_t>(index[node]);
+      damage.values[k] += d, pressure.values[k] += pr, count[k] += 1.0;
+    }
+  }
+  for (std::size_t i = 0; i < m.n_nodes; ++i) {
+    if (index[i] < 0) continue;
+    const auto k = static_cast<std::size_t>(index[i]);
+    velocity.values[3 * k] = m.v[i][0], velocity.values[3 * k + 1] = m.v[i][1];
+    const double w = count[k] > 0.0 ? 1.0 / count[k] : 0.0;
+    damage.values[k] *= w, pressure.values[k] *= w;
+  }
+  for (auto* f : {&velocity, &damage, &pressure}) frame.fields.push_back(std::move(*f));
+  writer.write(m.t, frame.position, frame.fields, frame.attributes);
+}
+
+std::size_t ExplicitSolver::pairs_in_compression() const { return impl_->n_compression; }
+double ExplicitSolver::bonded_length() const { return impl_->bonded_length; }
 
 }  // namespace cs::fem

@@ -46,8 +46,8 @@ FemOptions parse_fem_options(const deck::Case& c) {
   o.max_step_retries = r.integer_or("max_step_retries", o.max_step_retries);
   r.require("max_step_retries", o.max_step_retries >= 0 && o.max_step_retries <= 20,
             "must lie in [0, 20]");
-  o.settle_time = r.quantity_or("settle_time", Dimension::time, o.settle_time);
-  r.require("settle_time", o.settle_time >= 0.0, "cannot be negative");
+  // The end rule is the same for both methods now (cs/impact/end_rule.hpp).
+  r.require("settle_time", !r.has("settle_time"), "moved to [simulation] settle_time");
   r.finish();
   return o;
 }

@@ -132,10 +132,10 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       if (cohesion_ && c.bonded[q]) {
         const double opening = r - d0;
         f -= cohesion_->traction(opening, c.bond[q]) * bond_length_;
-        // Constant traction: work σc ℓ max(δ, 0) so far while intact, σc ℓ δc once broken.
-        w = bond_length_ * (c.bond[q].broken
-                                ? cohesion_->fracture_energy()
-                                : cohesion_->traction_strength() * std::max(opening, 0.0));
+        // A fixed bond length: the work so far is ℓ ∫ σ dδ from 0 to δ now
+        // (to δc once broken).
+        w = bond_length_ * cohesion_->work(0.0, c.bond[q].broken ? cohesion_->critical_opening()
+                                                                 : opening);
       }
       const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
       c.fx[q] = f * dx * inv_r;

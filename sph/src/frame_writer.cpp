@@ -1,13 +1,15 @@
 #include "cs/sph/frame_writer.hpp"
 
+#include "cs/impact/material_point_frames.hpp"
+
 namespace cs::sph {
 
-void FrameWriter::write(const ParticleData& p, const std::vector<double>& bond_state, double time) {
+void FrameWriter::write(const ParticleData& p, const impact::MaterialPoints& points,
+                        const std::vector<double>& bond_state, double time) {
   const std::size_t n = p.size();
-  std::vector<double> position(3 * n), velocity(3 * n), deviator(6 * n);
+  impact::FrameContent frame = impact::frame_content(points);
+  std::vector<double> velocity(3 * n, 0.0), deviator(6 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    position[3 * i] = p.x[i];
-    position[3 * i + 1] = p.y[i];
     velocity[3 * i] = p.vx[i];
     velocity[3 * i + 1] = p.vy[i];
     // XDMF Tensor6 order: xx, xy, xz, yy, yz, zz.
@@ -15,7 +17,7 @@ void FrameWriter::write(const ParticleData& p, const std::vector<double>& bond_s
     const double row[6] = {s(0, 0), s(0, 1), s(0, 2), s(1, 1), s(1, 2), s(2, 2)};
     for (std::size_t k = 0; k < 6; ++k) deviator[6 * i + k] = row[k];
   }
-  std::vector<io::PointField> fields;
+  std::vector<io::PointField>& fields = frame.fields;
   fields.push_back({"velocity", 3, std::move(velocity)});
   fields.push_back({"deviatoric_stress", 6, std::move(deviator)});
   const auto scalar = [&](const char* name, auto get) {
@@ -25,12 +27,9 @@ void FrameWriter::write(const ParticleData& p, const std::vector<double>& bond_s
   };
   scalar("pressure", [&](std::size_t i) { return p.state[i].p; });
   scalar("density", [&](std::size_t i) { return p.rho[i]; });
-  scalar("eqps", [&](std::size_t i) { return p.state[i].eqps; });
-  scalar("temperature", [&](std::size_t i) { return p.state[i].T; });
   scalar("damage", [&](std::size_t i) { return p.state[i].damage; });
-  scalar("body", [&](std::size_t i) { return static_cast<double>(p.body[i]); });
   fields.push_back({"bond", 1, bond_state});
-  out_.write(time, position, fields);
+  out_.write(time, frame.position, fields, frame.attributes);
 }
 
 }  // namespace cs::sph

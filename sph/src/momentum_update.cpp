@@ -103,7 +103,9 @@ bool Solver::accelerate(double dt) {
     p.ax[i] = ax;
     p.ay[i] = ay;
     mu_max_[i] = mu_max;
-    p.state[i].e_int += heat * dt;
+    // The heat of AV and artificial stress raises e_int and T alike (one
+    // convention with the FEM bulk viscosity: MaterialModel::deposit_heat).
+    sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(p.state[i], heat * dt);
     p.viscous_work[i] += p.mass[i] * heat * dt;
     if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(heat)) bad = std::min(bad, ii);
   }

@@ -72,9 +72,9 @@ SphOptions parse_sph_options(const deck::Case& c) {
   o.absorbing_strength = number("absorbing_strength", o.absorbing_strength);
   r.require("absorbing_strength", o.absorbing_strength >= 0.0, "must be >= 0");
 
-  o.stop_when_separated = r.boolean_or("stop_when_separated", o.stop_when_separated);
-  o.settle_time = r.quantity_or("settle_time", Dimension::time, o.settle_time);
-  r.require("settle_time", o.settle_time >= 0.0, "must be >= 0");
+  // The end rule is the same for both methods now (cs/impact/end_rule.hpp).
+  for (const char* moved : {"settle_time", "stop_when_separated"})
+    r.require(moved, !r.has(moved), "moved to [simulation] settle_time (0: run to end_time)");
 
   r.finish();
   return o;

@@ -61,7 +61,6 @@ fine_zone_half_width = "10 um"
 fine_zone_depth = "5 um"
 grading = 1.1
 max_step_retries = 2
-settle_time = "5 ns"
 )"),
                                         "t.toml");
   const fem::FemOptions o = fem::parse_fem_options(c);
@@ -78,7 +77,17 @@ settle_time = "5 ns"
   EXPECT_DOUBLE_EQ(o.fine_zone_depth, 5e-6);
   EXPECT_DOUBLE_EQ(o.grading, 1.1);
   EXPECT_EQ(o.max_step_retries, 2);
-  EXPECT_DOUBLE_EQ(o.settle_time, 5e-9);
+}
+
+TEST(FemOptions, SettleTimeMovedToSimulation) {
+  const deck::Case c = deck::parse_case(deck_with("[fem]\nsettle_time = \"5 ns\"\n"), "t.toml");
+  try {
+    fem::parse_fem_options(c);
+    FAIL() << "no error for [fem] settle_time";
+  } catch (const deck::DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("fem.settle_time"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[simulation] settle_time"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FemOptions, UnknownKeyIsAnError) {

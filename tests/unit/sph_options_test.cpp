@@ -83,8 +83,6 @@ TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   EXPECT_EQ(o.fixed_layers, d.fixed_layers);
   EXPECT_EQ(o.absorbing_width, d.absorbing_width);
   EXPECT_EQ(o.absorbing_strength, d.absorbing_strength);
-  EXPECT_EQ(o.stop_when_separated, d.stop_when_separated);
-  EXPECT_DOUBLE_EQ(o.settle_time, d.settle_time);
 }
 
 TEST(SphOptions, ReadsEverySwitch) {
@@ -101,7 +99,6 @@ contact_stiffness = 2.0
 bond_matching = "one_to_one"
 absorbing_width = "10 um"
 disc_lattice = "square"
-settle_time = "2 ns"
 )");
   const auto o = cs::sph::parse_sph_options(c);
   EXPECT_DOUBLE_EQ(o.h_over_dx, 1.2);
@@ -116,7 +113,17 @@ settle_time = "2 ns"
   EXPECT_TRUE(o.one_to_one_bonds);
   EXPECT_DOUBLE_EQ(o.absorbing_width, 10e-6);
   EXPECT_FALSE(o.ring_disc);
-  EXPECT_DOUBLE_EQ(o.settle_time, 2e-9);
+}
+
+TEST(SphOptions, EndRuleKeysMovedToSimulation) {
+  for (const char* line : {"settle_time = \"2 ns\"\n", "stop_when_separated = false\n"}) {
+    try {
+      cs::sph::parse_sph_options(with_sph(line));
+      FAIL() << "no error for [sph] " << line;
+    } catch (const cs::deck::DeckError& e) {
+      EXPECT_NE(std::string(e.what()).find("[simulation] settle_time"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(SphOptions, UnknownKeyIsAnError) {

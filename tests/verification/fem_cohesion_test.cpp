@@ -43,7 +43,10 @@ TEST(FemCohesion, BondsBreakAndAbsorbTheirWorkOfSeparation) {
   EXPECT_GT(on.cor, 0.9);
   EXPECT_GT(on.energy.cohesive, 0.5 * W_est);
   EXPECT_LT(on.energy.cohesive, 2.0 * W_est);
-  EXPECT_GT(on.contact_time_s, off.contact_time_s);  // the bonds hold on up to δc
+  // The contact time is the span of compression (cs/impact/impact_monitor.hpp):
+  // bonds that break within 0.2 µm of opening leave it as it was (measured
+  // 38.68 vs 38.71 ns at r = 32; 0.5 % is five times that).
+  EXPECT_NEAR(on.contact_time_s, off.contact_time_s, 5e-3 * off.contact_time_s);
 }
 
 }  // namespace

@@ -44,6 +44,28 @@ void write_dataset(hid_t group, const std::string& name, const std::vector<doubl
   H5Sclose(space);
 }
 
+void write_attribute(hid_t group, const std::string& name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+herr_t collect_attribute(hid_t loc, const char* name, const H5A_info_t*, void* out) {
+  double v = 0.0;
+  const hid_t attr = H5Aopen(loc, name, H5P_DEFAULT);
+  if (attr >= 0 && H5Aread(attr, H5T_NATIVE_DOUBLE, &v) >= 0)
+    (*static_cast<std::map<std::string, double>*>(out))[name] = v;
+  if (attr >= 0) H5Aclose(attr);
+  return 0;
+}
+
+herr_t collect_dataset_name(hid_t, const char* name, const H5L_info_t*, void* out) {
+  static_cast<std::vector<std::string>*>(out)->push_back(name);
+  return 0;
+}
+
 const char* xdmf_type(std::size_t components) {
   switch (components) {
     case 1: return "Scalar";
@@ -54,6 +76,51 @@ const char* xdmf_type(std::size_t components) {
 }
 
 }  // namespace
+
+std::size_t count_point_frames(const std::filesystem::path& file) {
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error("cannot open " + file.string());
+  H5G_info_t info{};
+  const herr_t rc = H5Gget_info(f, &info);
+  H5Fclose(f);
+  if (rc < 0) throw std::runtime_error("cannot read the frames of " + file.string());
+  return static_cast<std::size_t>(info.nlinks);
+}
+
+PointFrame read_point_frame(const std::filesystem::path& file, std::size_t k) {
+  const std::string where = file.string() + ":/" + frame_name(k);
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw std::runtime_error("cannot open " + file.string());
+  const hid_t g = H5Gopen2(f, frame_name(k).c_str(), H5P_DEFAULT);
+  if (g < 0) {
+    H5Fclose(f);
+    throw std::runtime_error("no frame " + where);
+  }
+  PointFrame frame;
+  H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attribute, &frame.attributes);
+  std::vector<std::string> names;
+  H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_dataset_name, &names);
+  bool ok = true;
+  for (const std::string& name : names) {
+    const hid_t set = H5Dopen2(g, name.c_str(), H5P_DEFAULT);
+    const hid_t space = set >= 0 ? H5Dget_space(set) : -1;
+    const hssize_t count = space >= 0 ? H5Sget_simple_extent_npoints(space) : -1;
+    std::vector<double> values(count > 0 ? static_cast<std::size_t>(count) : 0);
+    ok = ok && count >= 0 &&
+         H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) >= 0;
+    if (space >= 0) H5Sclose(space);
+    if (set >= 0) H5Dclose(set);
+    if (name == "position")
+      frame.position = std::move(values);
+    else
+      frame.fields[name] = std::move(values);
+  }
+  H5Gclose(g);
+  H5Fclose(f);
+  if (!ok) throw std::runtime_error("cannot read " + where);
+  frame.n = frame.position.size() / 3;
+  return frame;
+}
 
 PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string h5_name,
                                    std::string xdmf_name)
@@ -69,19 +136,15 @@ PointFrameWriter::~PointFrameWriter() {
 }
 
 void PointFrameWriter::write(double time, const std::vector<double>& position,
-                             const std::vector<PointField>& fields) {
+                             const std::vector<PointField>& fields,
+                             const std::vector<std::pair<std::string, double>>& attributes) {
   const std::size_t n = position.size() / 3;
   const std::string name = frame_name(times_.size());
   const hid_t group =
       H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (group < 0) throw std::runtime_error("cannot create frame group " + name);
-  {
-    const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t attr = H5Acreate2(group, "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(attr, H5T_NATIVE_DOUBLE, &time);
-    H5Aclose(attr);
-    H5Sclose(space);
-  }
+  write_attribute(group, "time", time);
+  for (const auto& [key, value] : attributes) write_attribute(group, key, value);
   FrameInfo info{n, {}};
   try {
     write_dataset(group, "position", position, n, 3, false);

@@ -68,6 +68,10 @@ struct SimulationSpec {
   /// substrate — until it separates or turns back, at most to this time [s].
   /// Default 2 × end_time; = end_time switches the extension off.
   double max_end_time = 0.0;
+  /// A run stops once the particle has been separated from the substrate and
+  /// moving away for this long (its velocity is then steady, as the COR
+  /// needs); 0 runs to end_time. Both methods (cs/impact/end_rule.hpp) [s].
+  double settle_time = 10.0e-9;
   int resolution = 0;             ///< points across the particle diameter
   bool plasticity = true;         ///< false: elastic deviatoric response (verification)
   bool damage_degradation = false;///< JC damage degrades stress (default: indicator only)

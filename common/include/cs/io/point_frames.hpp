@@ -17,7 +17,9 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace cs::io {
@@ -30,6 +32,19 @@ struct PointField {
   bool double_precision = false;
 };
 
+/// One frame read back: position (n × 3), every field as double, every scalar attribute.
+struct PointFrame {
+  std::size_t n = 0;
+  std::vector<double> position;
+  std::map<std::string, std::vector<double>> fields;
+  std::map<std::string, double> attributes;  ///< "time" among them
+};
+
+/// Number of frames in a frames.h5.
+std::size_t count_point_frames(const std::filesystem::path& file);
+/// Reads frame k of a frames.h5 (throws std::runtime_error naming the file).
+PointFrame read_point_frame(const std::filesystem::path& file, std::size_t k);
+
 class PointFrameWriter {
 public:
   /// Creates (truncates) dir/h5_name; the XDMF index dir/xdmf_name is
@@ -40,8 +55,10 @@ public:
   PointFrameWriter(const PointFrameWriter&) = delete;
   PointFrameWriter& operator=(const PointFrameWriter&) = delete;
 
-  /// Appends frame_<k> with `position` (n × 3) and the fields (each n × its components).
-  void write(double time, const std::vector<double>& position, const std::vector<PointField>& fields);
+  /// Appends frame_<k> with `position` (n × 3), the fields (each n × its
+  /// components) and scalar attributes of the frame beside "time".
+  void write(double time, const std::vector<double>& position, const std::vector<PointField>& fields,
+             const std::vector<std::pair<std::string, double>>& attributes = {});
 
   std::size_t frames() const { return times_.size(); }
 

@@ -8,6 +8,7 @@
 // FEM node–segment pairs) with the same deck parameters.
 #pragma once
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace cs::mat {
@@ -39,6 +40,16 @@ public:
       return 0.0;
     }
     return opening > 0.0 ? traction_ : 0.0;
+  }
+
+  /// Work per unit area [J/m²] that the traction does against an opening
+  /// from δ1 to δ2: the exact integral of traction() over [δ1, δ2], σc times
+  /// the part of it inside (0, δc). Both solvers book their cohesive work with
+  /// it (SPH: from 0 to the bond's opening now, on a fixed bond length; FEM:
+  /// step by step on the node's tributary area, which changes).
+  double work(double from, double to) const {
+    const auto inside = [&](double d) { return std::clamp(d, 0.0, critical_opening_); };
+    return traction_ * (inside(to) - inside(from));
   }
 
   /// Work of separation per unit area, σc δc [J/m²].

@@ -4,7 +4,9 @@
 // Johnson–Cook radial return (rate and thermal terms, Newton on Δεp) →
 // internal energy → Mie–Grüneisen pressure → adiabatic heating (Taylor–Quinney)
 // → Johnson–Cook damage. Artificial viscosity, contact and cohesion belong to
-// the solvers; they may add their own heating to PointState::e_int.
+// the solvers; the heat of their numerical dissipation (SPH artificial
+// viscosity and stress, FEM bulk viscosity) enters through deposit_heat, one
+// convention for both.
 #pragma once
 
 #include "cs/mat/johnson_cook.hpp"
@@ -60,6 +62,16 @@ public:
 
   /// Advances one point by one step; see the header comment for the order.
   PointResponse update(const PointIncrement& inc, PointState& state) const;
+
+  /// Heat of numerical dissipation (artificial / bulk viscosity), de [J/kg]
+  /// (SPH's pairwise split can give a point a negative share):
+  /// into the internal energy and, as heat, into the temperature, dT = de/c_v.
+  /// It stands for the entropy a shock makes, which a viscosity spreads over a
+  /// few points but must not lose (von Neumann & Richtmyer 1950).
+  void deposit_heat(PointState& state, double de) const {
+    state.e_int += de;
+    state.T += de / params_.specific_heat;
+  }
 
   /// update() for n points; arrays of length n.
   void update_n(std::size_t n, const PointIncrement* inc, PointState* state,

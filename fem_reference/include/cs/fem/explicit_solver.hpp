@@ -12,6 +12,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/fem_options.hpp"
+#include "cs/impact/material_points.hpp"
 #include "cs/io/point_frames.hpp"
 #include "cs/io/run_request.hpp"
 #include "cs/mat/material_model.hpp"
@@ -147,6 +148,10 @@ public:
   bool in_contact() const;
   /// Node–segment pairs (both passes) that carried a penalty or cohesive force in the last step.
   std::size_t contact_pairs() const;
+  /// Node–segment pairs with a penalty force (in compression) in the last step.
+  std::size_t pairs_in_compression() const;
+  /// Tributary length (half the adjacent segments) of the intact bonds in the last step [m].
+  double bonded_length() const;
   /// Number of intact cohesive bonds (created and not broken).
   std::size_t intact_bonds() const;
   /// Number of broken cohesive bonds.
@@ -168,10 +173,12 @@ public:
 
   /// Writes one field frame (HDF5 + the XDMF index that ParaView opens) into dir.
   void write_frame(const std::filesystem::path& dir);
-  /// Appends the nodes as one point frame (the SPH layout of frames.h5:
-  /// position, velocity, body, and the element fields eqps, temperature,
-  /// damage and pressure averaged over each node's remaining elements);
-  /// orphan nodes of erosion are left out.
+  /// The live nodes (orphans of erosion left out) as the material points of
+  /// the outcome layer (cs/impact/material_points.hpp).
+  impact::MaterialPoints material_points() const;
+  /// Appends the live nodes as one point frame: the material points
+  /// (cs/impact/material_point_frames.hpp), the nodal velocity, and damage and
+  /// pressure averaged over each node's live elements.
   void write_point_frame(io::PointFrameWriter& writer) const;
 
 private:

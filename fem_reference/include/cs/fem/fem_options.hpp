@@ -25,7 +25,6 @@
 //   fine_zone_depth = "12.5 um"     #   (defaults: 0.8 D and 0.5 D)
 //   grading = 1.15              # geometric growth of the substrate elements outside it
 //   max_step_retries = 4        # halvings of Δt tried when an element inverts
-//   settle_time = "10 ns"       # stop this long after a clean separation (0: run to end)
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
@@ -46,7 +45,6 @@ struct FemOptions {
   double fine_zone_depth = 0.0;      ///< [m]; 0 = 0.5 D
   double grading = 1.15;             ///< growth ratio of substrate element sizes [-]
   int max_step_retries = 4;          ///< Δt halvings on inversion
-  double settle_time = 10.0e-9;      ///< [s] run on this long after separation, then stop
 };
 
 /// Reads c.fem strictly (unknown keys, wrong types and impossible values are

@@ -1,12 +1,15 @@
 // Field frames of the SPH particles for ParaView and the comparison scripts:
-// frames.h5 (a group /frame_NNNNN per frame with attribute time and datasets
-// position, velocity, deviatoric_stress, pressure, density, eqps,
-// temperature, damage, body, bond) and frames.xdmf, written by the shared
-// point-cloud writer (cs/io/point_frames.hpp) that the FEM reference's nodes
-// use too. `bond` is the particle's cohesive bond state (1 intact, −1 all its
-// bonds broken, 0 never bonded; ContactInterface::bond_state).
+// frames.h5 (a group /frame_NNNNN per frame) and frames.xdmf, written by the
+// shared point-cloud writer (cs/io/point_frames.hpp) that the FEM reference's
+// nodes use too. Each frame holds the particles as material points
+// (cs/impact/material_point_frames.hpp: position, initial_position,
+// half_size, temperature, eqps, body, attribute link_length) and the SPH
+// fields velocity, deviatoric_stress, pressure, density, damage and bond,
+// the particle's cohesive bond state (1 intact, −1 all its bonds broken,
+// 0 never bonded; ContactInterface::bond_state).
 #pragma once
 
+#include "cs/impact/material_points.hpp"
 #include "cs/io/point_frames.hpp"
 #include "cs/sph/particle_system.hpp"
 
@@ -20,8 +23,10 @@ public:
   /// Creates (truncates) dir/frames.h5 and dir/frames.xdmf.
   explicit FrameWriter(const std::filesystem::path& dir) : out_(dir) {}
 
-  /// Appends a frame of every particle; `bond_state` has one value per particle.
-  void write(const ParticleData& p, const std::vector<double>& bond_state, double time);
+  /// Appends a frame of every particle; `points` are the particles' material
+  /// points (sph/material_points.hpp), `bond_state` has one value per particle.
+  void write(const ParticleData& p, const impact::MaterialPoints& points,
+             const std::vector<double>& bond_state, double time);
   int frames() const { return static_cast<int>(out_.frames()); }
 
 private:

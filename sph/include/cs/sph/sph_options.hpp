@@ -95,11 +95,6 @@ struct SphOptions {
   double absorbing_width = 0.0;
   /// Peak damping rate of the absorbing layer in units of c_L / width.
   double absorbing_strength = 1.0;
-
-  // --- Run control -------------------------------------------------------------
-  /// Stop before end_time once the particle has been separated for settle_time.
-  bool stop_when_separated = true;
-  double settle_time = 5.0e-9;  ///< [s]
 };
 
 /// The case's [sph] section (defaults where it is absent); throws

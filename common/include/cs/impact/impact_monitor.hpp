@@ -1,0 +1,59 @@
+// Contact history of the impacting particle, the one both solvers feed after
+// every step (docs/design.md, "The impact-outcome layer").
+//
+//   in contact  a contact pair is in compression (SPH: a particle pair inside
+//               the penalty range; FEM: a node–segment pair with a penalty force)
+//   attached    in contact, or an intact cohesive bond holds the particle
+//   separated   it has touched and is no longer attached
+//
+// The COR of the result record needs the particle separated before its
+// velocity is read (DESIGN rule); the contact time is the span of mechanical
+// contact, from the first to the last step with a pair in compression.
+#pragma once
+
+#include <cstddef>
+
+namespace cs::impact {
+
+/// What a solver reports of its contact interface after a step.
+struct ContactState {
+  std::size_t pairs_in_compression = 0;
+  std::size_t intact_bonds = 0;
+  std::size_t broken_bonds = 0;
+  double bonded_length = 0.0;  ///< Σ tributary interface length of the intact bonds [m]
+};
+
+class ImpactMonitor {
+public:
+  void observe(double time, const ContactState& c) {
+    const bool in_contact = c.pairs_in_compression > 0;
+    if (in_contact) {
+      if (!contacted_) first_contact_ = time;
+      contacted_ = true;
+      last_contact_ = time;
+    }
+    const bool attached = in_contact || (contacted_ && c.intact_bonds > 0);
+    if (contacted_ && attached_ && !attached) separated_since_ = time;
+    attached_ = attached;
+  }
+
+  bool contacted() const { return contacted_; }
+  bool attached() const { return attached_; }
+  bool separated() const { return contacted_ && !attached_; }
+  /// Still attached but moving away (normal centre-of-mass velocity > 0):
+  /// whether it rebounds or stays is not decided yet.
+  bool unresolved(double normal_velocity) const {
+    return contacted_ && attached_ && normal_velocity > 0.0;
+  }
+  /// Time since the first step the particle was found separated (0 while
+  /// attached or before any contact).
+  double separated_for(double time) const { return separated() ? time - separated_since_ : 0.0; }
+  /// First to last step with a pair in compression [s].
+  double contact_time() const { return contacted_ ? last_contact_ - first_contact_ : 0.0; }
+
+private:
+  bool contacted_ = false, attached_ = false;
+  double first_contact_ = 0.0, last_contact_ = 0.0, separated_since_ = 0.0;
+};
+
+}  // namespace cs::impact

@@ -1,0 +1,46 @@
+// The time loop of an impact and the result record it ends with, the same for
+// both methods (docs/design.md, "The impact-outcome layer"):
+//
+//   sample → step → observe contact → sample every k steps → frames when due
+//   → progress → stop by the end rule; then the outcome, the metrics from the
+//   material points and the energy ledger go into the record.
+//
+// The caller (sph::run, fem::run) builds its solver, wraps it in an
+// ImpactProbe, fills the record's identity (method, case, velocity,
+// resolution, cohesion, provenance, n_points), calls run_impact and writes
+// the outputs with write_impact_outputs.
+#pragma once
+
+#include "cs/deck/case_deck.hpp"
+#include "cs/impact/end_rule.hpp"
+#include "cs/impact/impact_probe.hpp"
+#include "cs/io/result_record.hpp"
+#include "cs/io/time_series.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace cs::impact {
+
+struct RunSetup {
+  EndRule end;
+  int frames = 0;        ///< deck output.frames; 0 when nothing is written
+  int series_every = 0;  ///< deck output.series_every
+  int particle_body = 0, substrate_body = 1;
+  double diameter = 0.0;
+  deck::Geometry geometry = deck::Geometry::plane_strain;
+  bool progress = true;
+  std::string method;    ///< prefix of the progress lines
+};
+
+/// Runs the impact to its end and fills rec's outcome, metrics, energies,
+/// step count and speed; `series` receives the histories.
+void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
+                io::TimeSeries& series);
+
+/// series.h5, series.csv and, last, summary.json (which marks a finished run)
+/// into dir; a failure to write turns an ok record into a failed one.
+void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
+                          const std::filesystem::path& dir);
+
+}  // namespace cs::impact

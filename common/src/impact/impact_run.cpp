@@ -1,0 +1,118 @@
+#include "cs/impact/impact_run.hpp"
+
+#include "cs/impact/frame_schedule.hpp"
+#include "cs/impact/impact_metrics.hpp"
+#include "cs/impact/impact_outcome.hpp"
+#include "cs/impact/progress_display.hpp"
+
+#include <chrono>
+#include <string>
+
+namespace cs::impact {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Sample sample_of(const ImpactProbe& p) {
+  Sample s;
+  s.time = p.time();
+  s.dt = p.time_step();
+  s.particle_com_velocity = p.particle_com_velocity();
+  s.particle_kinetic = p.particle_kinetic_energy();
+  s.energy = p.energy();
+  s.contact = p.contact();
+  s.erosion = p.erosion();
+  return s;
+}
+
+void fill_energies(io::EnergyBudget& b, const EnergyLedger& e, double e0) {
+  b.kinetic = e.kinetic;
+  b.internal = e.internal;
+  b.plastic = e.plastic;
+  b.thermal = e.thermal;
+  b.viscous = e.viscous;
+  b.contact = e.contact;
+  b.cohesive = e.cohesive;
+  b.total_error_rel = e.error_rel(e0);
+}
+
+std::string um(double x) { return std::to_string(x * 1e6) + " um"; }
+
+}  // namespace
+
+void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
+                io::TimeSeries& series) {
+  const EndRule& rule = setup.end;
+  FrameSchedule frames(setup.frames, rule.end_time);
+  ProgressDisplay progress(setup.method, setup.progress, rule.end_time);
+  ImpactMonitor monitor;
+  const long long every = series_interval(setup.series_every, rule.end_time, probe.time_step());
+  const double e0 = probe.energy().in_model;
+
+  append(series, sample_of(probe), e0);
+  if (frames.due(probe.time())) probe.write_frame();
+
+  double stepping_s = 0.0, vn = probe.particle_com_velocity()[1];
+  bool failed = false;
+  while (rule.go_on(probe.time(), monitor, vn)) {
+    const auto t0 = Clock::now();
+    const bool ok = probe.advance();
+    stepping_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!ok) {
+      failed = true;
+      break;
+    }
+    monitor.observe(probe.time(), probe.contact());
+    vn = probe.particle_com_velocity()[1];
+    if (probe.steps() % every == 0) append(series, sample_of(probe), e0);
+    if (frames.due(probe.time())) probe.write_frame();
+    progress.update(probe.steps(), probe.time(), probe.time_step());
+  }
+  progress.finish(probe.steps(), probe.time());
+  if (probe.steps() % every != 0 || failed) append(series, sample_of(probe), e0);
+  if (frames.final_due(probe.time(), failed)) probe.write_frame();
+
+  rec.n_steps = probe.steps();
+  rec.point_steps_per_s = stepping_s > 0.0 ? static_cast<double>(rec.n_points) *
+                                                 static_cast<double>(rec.n_steps) / stepping_s
+                                           : 0.0;
+  fill_energies(rec.energy, probe.energy(), e0);
+
+  const ImpactMetrics m = measure_impact(probe.material_points(), setup.particle_body,
+                                         setup.substrate_body, setup.diameter, setup.geometry);
+  rec.flattening_ratio = m.flattening_ratio;
+  rec.crater_depth_m = m.crater_depth;
+  rec.penetration_depth_m = m.penetration_depth;
+  rec.max_temperature_K = m.max_temperature;
+  rec.max_eqps = m.max_eqps;
+  rec.contact_time_s = monitor.contact_time();
+
+  const Outcome o = decide_outcome(monitor, vn, rec.velocity_m_s, rule.end_time);
+  rec.bonded = o.bonded;
+  rec.cor = o.cor;
+  rec.rebound_velocity_m_s = o.rebound_velocity;
+  rec.status = o.status;
+  if (failed)
+    rec.status = "failed: " + probe.failure();
+  else if (rec.ok() && m.penetration_depth > m.crater_depth + setup.diameter)
+    // The splat's bottom lies a diameter below the deepest crater point: it
+    // went through the substrate surface instead of pressing into it.
+    rec.status = "failed: the particle passed through the substrate surface (contact "
+                 "tunnelling: particle bottom " + um(m.penetration_depth) + " deep, crater " +
+                 um(m.crater_depth) + ")";
+}
+
+void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
+                          const std::filesystem::path& dir) {
+  try {
+    std::filesystem::create_directories(dir);
+    series.write_hdf5(dir / "series.h5");
+    series.write_csv(dir / "series.csv");
+  } catch (const std::exception& ex) {
+    if (rec.ok()) rec.status = std::string("failed: writing outputs: ") + ex.what();
+  }
+  io::write_run_summary(rec, dir);  // last: marks a finished run
+}
+
+}  // namespace cs::impact

@@ -1,0 +1,181 @@
+// The impact-outcome layer (common/include/cs/impact/): monitor, end rule,
+// outcome decision, the metrics on hand-built point sets whose answers are
+// known exactly, and the material points' round trip through frames.h5.
+#include "cs/impact/end_rule.hpp"
+#include "cs/impact/frame_schedule.hpp"
+#include "cs/impact/impact_metrics.hpp"
+#include "cs/impact/impact_outcome.hpp"
+#include "cs/impact/impact_series.hpp"
+#include "cs/impact/material_point_frames.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace {
+
+using cs::deck::Geometry;
+using namespace cs::impact;
+
+ContactState touching() { return {3, 0, 0, 0.0}; }
+ContactState bonded() { return {0, 5, 0, 5e-6}; }
+ContactState free_of_contact() { return {}; }
+
+TEST(ImpactMonitor, ContactTimeSpansTheStepsInCompressionOnly) {
+  ImpactMonitor m;
+  m.observe(1e-9, free_of_contact());
+  EXPECT_FALSE(m.contacted());
+  m.observe(2e-9, touching());
+  m.observe(5e-9, touching());
+  m.observe(6e-9, bonded());  // held by bonds, no longer pressed
+  EXPECT_TRUE(m.attached());
+  EXPECT_FALSE(m.separated());
+  m.observe(9e-9, free_of_contact());
+  EXPECT_TRUE(m.separated());
+  EXPECT_DOUBLE_EQ(m.contact_time(), 3e-9);       // 2 → 5 ns
+  EXPECT_DOUBLE_EQ(m.separated_for(12e-9), 3e-9); // found separated at 9 ns
+}
+
+TEST(EndRule, SettlesOnlyWhenSeparatedAndMovingAway) {
+  const EndRule rule{100e-9, 200e-9, 10e-9};
+  ImpactMonitor m;
+  m.observe(10e-9, touching());
+  m.observe(20e-9, free_of_contact());
+  EXPECT_TRUE(rule.go_on(29e-9, m, 5.0));
+  EXPECT_FALSE(rule.go_on(30e-9, m, 5.0));   // 10 ns after separation, moving away
+  EXPECT_TRUE(rule.go_on(30e-9, m, -5.0));   // separated but falling back: not settled
+  EXPECT_FALSE(rule.go_on(100e-9, m, -5.0)); // end time
+}
+
+TEST(EndRule, ExtendsPastEndTimeOnlyWhileUnresolved) {
+  const EndRule rule{100e-9, 200e-9, 10e-9};
+  ImpactMonitor m;
+  m.observe(50e-9, touching());
+  EXPECT_TRUE(rule.go_on(150e-9, m, 2.0));    // attached, moving away
+  EXPECT_FALSE(rule.go_on(150e-9, m, -2.0));  // attached, moving in: bonded
+  EXPECT_FALSE(rule.go_on(200e-9, m, 2.0));   // max_end_time
+  const EndRule no_settle{100e-9, 100e-9, 0.0};
+  m.observe(60e-9, free_of_contact());
+  EXPECT_TRUE(no_settle.go_on(99e-9, m, 5.0));
+}
+
+TEST(ImpactOutcome, ReboundBondedNeverTouchedUnresolved) {
+  ImpactMonitor never;
+  EXPECT_NE(decide_outcome(never, -700.0, 700.0, 1e-7).status.find("never touched"), std::string::npos);
+
+  ImpactMonitor rebound;
+  rebound.observe(1e-9, touching());
+  rebound.observe(2e-9, free_of_contact());
+  const Outcome r = decide_outcome(rebound, 21.0, 700.0, 1e-7);
+  EXPECT_EQ(r.status, "ok");
+  EXPECT_FALSE(r.bonded);
+  EXPECT_DOUBLE_EQ(r.cor, 0.03);
+
+  ImpactMonitor stays;
+  stays.observe(1e-9, touching());
+  const Outcome b = decide_outcome(stays, -1.0, 700.0, 1e-7);  // vibrating on the substrate
+  EXPECT_EQ(b.status, "ok");
+  EXPECT_TRUE(b.bonded);
+  EXPECT_EQ(b.cor, 0.0);
+
+  // Still ploughing in at 580 m/s: the run was too short, not a bond.
+  const Outcome u = decide_outcome(stays, -580.0, 700.0, 1e-7);
+  EXPECT_FALSE(u.bonded);
+  EXPECT_NE(u.status.find("unresolved"), std::string::npos) << u.status;
+}
+
+// A square lattice of n × n cells of size a, the cell centres as points of one body.
+void add_block(MaterialPoints& p, int body, double x_left, double y_bottom, int nx, int ny, double a) {
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = x_left + (i + 0.5) * a, y = y_bottom + (j + 0.5) * a;
+      p.x.push_back(x), p.y.push_back(y), p.x0.push_back(x), p.y0.push_back(y);
+      p.half_size.push_back(0.5 * a), p.body.push_back(body);
+      p.temperature.push_back(300.0), p.eqps.push_back(0.0);
+    }
+}
+
+TEST(ImpactMetrics, FlatteningCraterAndPenetrationOfABlock) {
+  const double a = 1e-6, D = 10e-6;
+  MaterialPoints p;
+  p.link_length = 1.5 * a;
+  add_block(p, 1, -20e-6, -10e-6, 40, 10, a);  // substrate, top at y = 0
+  add_block(p, 0, -5e-6, 0.0, 10, 10, a);      // particle: 10 cells = D wide
+  const ImpactMetrics m0 = measure_impact(p, 0, 1, D, Geometry::plane_strain);
+  EXPECT_NEAR(m0.flattening_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(m0.crater_depth, 0.0, 1e-18);
+  EXPECT_NEAR(m0.penetration_depth, 0.0, 1e-18);
+
+  // Press the top substrate row at x < 0 down by 2 µm and the particle with it,
+  // and move a particle point far out (an ejected particle).
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i] < 0.0) p.y[i] -= 2e-6;
+    if (p.body[i] == 0) p.temperature[i] = 500.0, p.eqps[i] = 0.4;
+  }
+  p.x.back() += 30e-6;
+  p.temperature.back() = 900.0;
+  const ImpactMetrics m = measure_impact(p, 0, 1, D, Geometry::plane_strain);
+  EXPECT_NEAR(m.crater_depth, 2e-6, 1e-18);
+  EXPECT_NEAR(m.penetration_depth, 2e-6, 1e-18);
+  EXPECT_EQ(m.detached_points, 1u);
+  EXPECT_EQ(m.splat_points, 99u);
+  EXPECT_NEAR(m.flattening_ratio, 1.0, 1e-12);  // the ejected point does not widen the splat
+  EXPECT_DOUBLE_EQ(m.max_temperature, 900.0);   // max T is over every point
+  EXPECT_DOUBLE_EQ(m.max_eqps, 0.4);
+}
+
+TEST(ImpactMetrics, AxisymmetricFlatteningIsTwiceTheRadius) {
+  const double a = 1e-6, D = 10e-6;
+  MaterialPoints p;
+  p.link_length = 1.5 * a;
+  add_block(p, 0, 0.0, 0.0, 7, 10, a);  // r from 0 to 7 µm
+  add_block(p, 1, 0.0, -5e-6, 20, 5, a);
+  EXPECT_NEAR(measure_impact(p, 0, 1, D, Geometry::axisymmetric).flattening_ratio, 1.4, 1e-12);
+}
+
+TEST(ImpactSeries, IntervalGivesAboutAThousandSamples) {
+  EXPECT_EQ(series_interval(0, 150e-9, 1.5e-12), 100);
+  EXPECT_EQ(series_interval(7, 150e-9, 1.5e-12), 7);
+  EXPECT_EQ(series_interval(0, 1e-9, 1e-9), 1);
+}
+
+TEST(FrameSchedule, EvenlyOverTheRunAndTheFinalStateOnce) {
+  FrameSchedule f(3, 100e-9);
+  EXPECT_TRUE(f.due(0.0));
+  EXPECT_FALSE(f.due(49e-9));
+  EXPECT_TRUE(f.due(50e-9));
+  EXPECT_TRUE(f.due(100e-9));
+  EXPECT_FALSE(f.due(101e-9));
+  EXPECT_TRUE(f.final_due(120e-9, false));  // went on past end_time
+  FrameSchedule none(0, 100e-9);
+  EXPECT_FALSE(none.due(0.0));
+  EXPECT_FALSE(none.final_due(100e-9, true));
+}
+
+TEST(MaterialPointFrames, RoundTripThroughFramesH5) {
+  MaterialPoints p;
+  p.link_length = 2.6e-6;
+  add_block(p, 0, -2e-6, 0.0, 4, 3, 1e-6);
+  p.temperature[5] = 612.345678901234;
+  p.y[7] -= 1.23456789e-7;
+  const auto dir = std::filesystem::temp_directory_path() / "cs_material_point_frames";
+  std::filesystem::create_directories(dir);
+  {
+    cs::io::PointFrameWriter w(dir, "frames.h5", "");
+    const FrameContent c = frame_content(p);
+    w.write(0.0, c.position, c.fields, c.attributes);
+    w.write(1e-9, c.position, c.fields, c.attributes);
+  }
+  EXPECT_EQ(cs::io::count_point_frames(dir / "frames.h5"), 2u);
+  const MaterialPoints q = material_points_of(cs::io::read_point_frame(dir / "frames.h5", 1));
+  EXPECT_EQ(q.x, p.x);
+  EXPECT_EQ(q.y, p.y);
+  EXPECT_EQ(q.y0, p.y0);
+  EXPECT_EQ(q.temperature, p.temperature);  // double precision: bitwise
+  EXPECT_EQ(q.body, p.body);
+  EXPECT_EQ(q.link_length, p.link_length);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
