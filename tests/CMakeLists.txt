@@ -12,7 +12,8 @@ function(cs_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cs_warnings GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
-    CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    CS_VERIFICATION_DIR="${CMAKE_CURRENT_BINARY_DIR}/verification")
   list(LENGTH ARG_LABELS n_labels)
   if(n_labels GREATER 1)
     message(FATAL_ERROR "cs_add_gtest(${name}): one label only (got ${ARG_LABELS})")
@@ -60,6 +61,14 @@ foreach(solver sph fem)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake)
   endif()
 endforeach()
+
+# Both solvers through the one outcome layer (common/include/cs/impact/).
+if(TARGET cs_sph AND TARGET cs_fem)
+  cs_add_gtest(test_outcome_regression
+    SOURCES regression/outcome_regression_test.cpp
+    LIBS cs_sph cs_fem LABELS regression)
+  target_compile_options(test_outcome_regression PRIVATE -Wno-missing-braces)
+endif()
 
 # The command-line front end, end to end.
 # The Richardson extrapolation of the convergence step (benchmarks/plots/sweep_figures.py).

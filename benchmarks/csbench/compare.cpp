@@ -63,18 +63,21 @@ std::string status_cell(const Row& r) {
   return r.record->status;
 }
 
-/// The metric cells of a row (empty strings where the run did not produce them).
-std::vector<std::string> metric_cells(const Row& r) {
+/// The metric cells of a row (empty strings where the run did not produce
+/// them): rounded for reading (md, LaTeX), or with 7 significant digits for
+/// machines (CSV: the regression tests pin the physics numbers from it).
+std::vector<std::string> metric_cells(const Row& r, bool full_precision) {
   if (!r.record || !r.record->ok()) return std::vector<std::string>(11, "");
   const io::ResultRecord& x = *r.record;
-  return {fmt("%.3f", x.cor),
+  const auto num = [&](const char* rounded, double v) { return fmt(full_precision ? "%.7g" : rounded, v); };
+  return {num("%.3f", x.cor),
           x.bonded ? "yes" : "no",
-          fmt("%.3f", x.flattening_ratio),
-          fmt("%.2f", x.crater_depth_m * 1e6),
-          fmt("%.0f", x.max_temperature_K),
-          fmt("%.2f", x.max_eqps),
-          fmt("%.1f", x.contact_time_s * 1e9),
-          fmt("%.2f", x.energy.total_error_rel * 100.0),
+          num("%.3f", x.flattening_ratio),
+          num("%.2f", x.crater_depth_m * 1e6),
+          num("%.0f", x.max_temperature_K),
+          num("%.2f", x.max_eqps),
+          num("%.1f", x.contact_time_s * 1e9),
+          num("%.2f", x.energy.total_error_rel * 100.0),
           fmt("%.1f", x.wall_s),
           fmt("%.3g", x.point_steps_per_s),
           std::to_string(x.n_points)};
@@ -213,12 +216,13 @@ ComparisonTables build_comparison(const ComparisonInput& in) {
       std::vector<std::string> cells = {fmt("%g", row.velocity), row.method,
                                         row.cohesion ? "on" : "off", std::to_string(row.resolution),
                                         status_cell(row)};
-      const auto m = metric_cells(row);
-      cells.insert(cells.end(), m.begin(), m.end());
-      md << md_row(cells);
-      tex << tex_row(cells);
       std::vector<std::string> c2 = {cs};
       c2.insert(c2.end(), cells.begin(), cells.end());
+      const auto rounded = metric_cells(row, false), full = metric_cells(row, true);
+      cells.insert(cells.end(), rounded.begin(), rounded.end());
+      c2.insert(c2.end(), full.begin(), full.end());
+      md << md_row(cells);
+      tex << tex_row(cells);
       csv << csv_row(c2);
     }
     tex << "\\bottomrule\n\\end{tabular}\n\n";

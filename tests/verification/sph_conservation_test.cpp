@@ -5,6 +5,8 @@
 #include "cs/sph/impact_setup.hpp"
 #include "cs/sph/solver.hpp"
 
+#include "verification_record.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -68,12 +70,16 @@ TEST(SphConservation, MomentumOfIsolatedImpactToRoundOff) {
   const auto r = run_impact(c, o, 780.0, 10, 40e-9);
   std::cout << "momentum drift " << r.max_momentum_drift << " over " << r.steps << " steps\n";
   EXPECT_GT(r.steps, 300);
-  EXPECT_LT(r.max_momentum_drift, 1e-11);
+  // Round-off: 4.6e-15 of Σ m|v| achieved; 1e-13 allows 20 × that (the sum
+  // of thousands of pair forces per step has no tighter fixed bound).
+  cs::test::expect_bounded("sph_momentum_isolated", "max momentum drift / sum m|v|",
+                           r.max_momentum_drift, 1e-13, "antisymmetric pair forces: exact zero");
 }
 
 // Seed material, 780 m/s, plasticity on, fixed base: kinetic energy goes into
 // plastic work, stored elastic/EOS energy and artificial-viscosity heat; the
-// sum is conserved to within 1 % of the impact energy at every step.
+// sum is conserved to within 1 % of the impact energy at every step (3.1 ×
+// the 0.32 % achieved).
 TEST(SphConservation, TotalEnergyWithinOnePercent) {
   const auto c = seed_case(true);
   for (bool correction : {true, false}) {
@@ -83,7 +89,9 @@ TEST(SphConservation, TotalEnergyWithinOnePercent) {
     std::cout << "kernel correction " << correction << ": max energy error "
               << r.max_energy_error << ", plastic work " << r.final_plastic_fraction
               << " of the impact energy, " << r.steps << " steps\n";
-    EXPECT_LT(r.max_energy_error, 0.01);
+    cs::test::expect_bounded(std::string("sph_energy_780_correction_") + (correction ? "on" : "off"),
+                             "max |E(t) - E0| / E0", r.max_energy_error, 0.01,
+                             "energy conservation: exact zero");
     EXPECT_GT(r.final_plastic_fraction, 0.3);  // a real, dissipative impact
   }
 }
@@ -98,7 +106,8 @@ TEST(SphConservation, EnergyBudgetClosesWithCohesionAndAbsorbingLayer) {
   std::cout << "cohesion + absorbing layer: max energy error " << r.max_energy_error
             << ", absorbed " << r.final_absorbed_fraction << ", cohesive "
             << r.final_cohesive_fraction << " of the impact energy\n";
-  EXPECT_LT(r.max_energy_error, 0.01);
+  cs::test::expect_bounded("sph_energy_cohesion_absorbing", "max |E(t) + absorbed - E0| / E0",
+                           r.max_energy_error, 0.01, "energy conservation: exact zero");
   EXPECT_GT(r.final_absorbed_fraction, 1e-4);  // the layer did work
   EXPECT_GT(r.final_cohesive_fraction, 0.0);   // bonds formed and opened
 }

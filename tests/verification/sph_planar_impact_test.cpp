@@ -1,7 +1,8 @@
 // Symmetric planar impact: two wide slabs of the seed aluminium close at v
 // (each at v/2) through the penalty contact. The shocked state between the two
 // shock fronts must carry the Hugoniot pressure P = ρ0 (c + S up) up, up = v/2
-// (DESIGN.md table: 3.88 GPa at 500 m/s, 8.21 GPa at 1000 m/s) within 3 %. The
+// (docs/design.md: 3.88 GPa at 500 m/s, 8.21 GPa at 1000 m/s), within 2.5 % at
+// 500 m/s and 1.5 % at 1000 m/s (three times the −0.85 % and −0.50 % achieved). The
 // table is hydrodynamic, so the slabs have no strength (A = B = 0); with
 // strength the normal stress exceeds it by about 2/3 of the flow stress.
 // Measured in the central column before the lateral release waves arrive.
@@ -9,6 +10,7 @@
 #include "cs/mat/material_library.hpp"
 #include "cs/sph/lattice.hpp"
 #include "cs/sph/solver.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -65,7 +67,7 @@ ShockMeasurement planar_impact(const cs::mat::MaterialParams& m, double v) {
   return r;
 }
 
-TEST(SphPlanarImpact, HugoniotPressureWithinThreePercent) {
+TEST(SphPlanarImpact, HugoniotPressureWithinThreeTimesTheErrorAchieved) {
   cs::mat::MaterialParams hydro = cs::mat::find_material("aluminium-seed");
   hydro.jc.A = 0.0;
   hydro.jc.B = 0.0;
@@ -75,8 +77,11 @@ TEST(SphPlanarImpact, HugoniotPressureWithinThreePercent) {
     std::cout << "v = " << v << " m/s: P = " << r.pressure / 1e9 << " GPa (normal stress "
               << r.normal_stress / 1e9 << " GPa), Hugoniot " << P / 1e9 << " GPa, error "
               << 100.0 * (r.pressure - P) / P << " %\n";
-    EXPECT_NEAR(r.pressure, P, 0.03 * P);
-    EXPECT_NEAR(r.normal_stress, P, 0.03 * P);
+    const double tolerance = v < 750.0 ? 0.025 : 0.015;
+    const std::string name = "sph_hugoniot_" + std::to_string(static_cast<int>(v));
+    const std::string source = "linear Us-up Hugoniot rho0 (c + S up) up, seed Table 1";
+    cs::test::expect_verified(name, "shocked pressure [Pa]", r.pressure, P, tolerance, source);
+    cs::test::expect_verified(name, "shocked normal stress [Pa]", r.normal_stress, P, tolerance, source);
   }
 }
 

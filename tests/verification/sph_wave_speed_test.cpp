@@ -1,13 +1,14 @@
 // Longitudinal elastic wave speed. A column held in uniaxial strain (every
 // particle on an x-roller, vx = 0) moves down at v0 onto fixed base rows; the
 // compression front that runs up must travel at c_L = sqrt((K + 4G/3)/ρ)
-// (3 % tolerance). The front is timed where the mean velocity of a particle
+// (0.05 %: 3.7 × the −0.0134 % achieved). The front is timed where the mean velocity of a particle
 // row crosses −v0/2, at two rows 100 spacings apart. (Without the kernel
 // correction the six-particle-wide column runs 6.6 % slow: the truncated
 // kernel at its free sides underestimates ∂σyy/∂y.)
 #include "cs/mat/material_library.hpp"
 #include "cs/sph/lattice.hpp"
 #include "cs/sph/solver.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,12 +55,13 @@ double measured_wave_speed(const SphOptions& o) {
   return (stations[1] - stations[0]) / (crossing[1] - crossing[0]);
 }
 
-TEST(SphWaveSpeed, LongitudinalSpeedWithinThreePercent) {
+TEST(SphWaveSpeed, LongitudinalSpeedWithinFiveHundredthsOfAPercent) {
   const double c_L = cs::mat::find_material("aluminium-seed").longitudinal_wave_speed();
   const double c = measured_wave_speed(SphOptions{});  // defaults: kernel correction on
   std::cout << "c = " << c << " m/s, analytic " << c_L << " m/s, error "
             << 100.0 * (c - c_L) / c_L << " %\n";
-  EXPECT_NEAR(c, c_L, 0.03 * c_L);
+  cs::test::expect_verified("sph_wave_speed", "c_L, uniaxial-strain column [m/s]", c, c_L, 5e-4,
+                            "sqrt((K + 4G/3)/rho), seed Table 1");
 }
 
 }  // namespace

@@ -77,8 +77,20 @@ const char* xdmf_type(std::size_t components) {
 
 }  // namespace
 
+// Read-only and without HDF5's advisory lock (flock): the writer has finished,
+// and in a process that started MPI (the FEM reference) the singleton's
+// helper process inherits the writer's descriptor, and with it the lock, for
+// the life of the process.
+hid_t open_for_reading(const std::filesystem::path& file) {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_file_locking(fapl, false, true);
+  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, fapl);
+  H5Pclose(fapl);
+  return f;
+}
+
 std::size_t count_point_frames(const std::filesystem::path& file) {
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t f = open_for_reading(file);
   if (f < 0) throw std::runtime_error("cannot open " + file.string());
   H5G_info_t info{};
   const herr_t rc = H5Gget_info(f, &info);
@@ -89,7 +101,7 @@ std::size_t count_point_frames(const std::filesystem::path& file) {
 
 PointFrame read_point_frame(const std::filesystem::path& file, std::size_t k) {
   const std::string where = file.string() + ":/" + frame_name(k);
-  const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t f = open_for_reading(file);
   if (f < 0) throw std::runtime_error("cannot open " + file.string());
   const hid_t g = H5Gopen2(f, frame_name(k).c_str(), H5P_DEFAULT);
   if (g < 0) {
