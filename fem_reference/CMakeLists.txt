@@ -4,10 +4,19 @@
 # compile without deal.II's headers.
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
 
+# The explicit solver is split by responsibility (src/solver_state.hpp lists
+# the files); src/explicit_solver.cpp is where a reader starts.
 add_library(cs_fem STATIC
   src/fem_options.cpp
-  src/erosion.cpp
+  src/problem.cpp
   src/explicit_solver.cpp
+  src/element_kernel.cpp
+  src/contact.cpp
+  src/erosion.cpp
+  src/time_step.cpp
+  src/energies.cpp
+  src/solver_queries.cpp
+  src/solver_output.cpp
   src/mesh_io.cpp
   src/run.cpp
 )

@@ -239,19 +239,19 @@ struct MeshIo::Impl {
   std::vector<dealii::XDMFEntry> xdmf_entries;
   int frame = 0;
 
-  explicit Impl(const Problem& p) : dof_handler(triangulation) {
-    make_grid(p);
-    set_boundary_ids(p);
+  Impl(const Problem& p, const BlockLayout& layout) : dof_handler(triangulation) {
+    make_grid(p, layout);
+    set_boundary_ids(p, layout);
     setup_dofs();
     extract_flat_mesh(p);
   }
 
   // Step 1: vertex and cell lists of both bodies, one Triangulation.
-  void make_grid(const Problem& p) {
+  void make_grid(const Problem& p, const BlockLayout& layout) {
     std::vector<Point<2>> vertices;
     std::vector<dealii::CellData<2>> cells;
     const bool axi = p.geometry == deck::Geometry::axisymmetric;
-    if (p.blocks.empty()) {
+    if (layout.blocks.empty()) {
       const double D = p.particle_diameter, R = 0.5 * D;
       const double h0 = D / p.resolution;
       {
@@ -276,7 +276,7 @@ struct MeshIo::Impl {
         make_rectangle(b, xs, ys);
       }
     } else {
-      for (const Block& blk : p.blocks) {
+      for (const Block& blk : layout.blocks) {
         BodyBuilder b(vertices, cells, blk.body, 1e-6 * std::min((blk.x1 - blk.x0) / blk.nx,
                                                                   (blk.y1 - blk.y0) / blk.ny));
         make_rectangle(b, uniform_line(blk.x0, blk.x1, blk.nx), uniform_line(blk.y0, blk.y1, blk.ny));
@@ -287,7 +287,7 @@ struct MeshIo::Impl {
   }
 
   // Step 2: boundary ids from the face centres.
-  void set_boundary_ids(const Problem& p) {
+  void set_boundary_ids(const Problem& p, const BlockLayout& layout) {
     const bool axi = p.geometry == deck::Geometry::axisymmetric;
     const double tol = 1e-6 * p.particle_diameter / std::max(1, p.resolution);
     for (const auto& cell : triangulation.active_cell_iterators())
@@ -298,7 +298,7 @@ struct MeshIo::Impl {
         unsigned id = other;
         if (axi && std::abs(c[0]) < tol)
           id = symmetry_axis;
-        else if (!p.blocks.empty())
+        else if (!layout.blocks.empty())
           id = body == 0 ? particle_surface : substrate_surface;
         else if (body == 0)
           id = particle_surface;
@@ -403,7 +403,8 @@ struct MeshIo::Impl {
   }
 };
 
-MeshIo::MeshIo(const Problem& problem) : impl_(std::make_unique<Impl>(problem)) {}
+MeshIo::MeshIo(const Problem& problem, const BlockLayout& layout)
+    : impl_(std::make_unique<Impl>(problem, layout)) {}
 MeshIo::~MeshIo() = default;
 const FlatMesh& MeshIo::mesh() const { return impl_->flat; }
 void MeshIo::write_frame(const std::filesystem::path& dir, double time,

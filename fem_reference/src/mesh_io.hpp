@@ -5,6 +5,7 @@
 // FlatMesh, which mirror the triangulation's vertices and cells.
 #pragma once
 
+#include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 
 #include <array>
@@ -44,7 +45,8 @@ struct CellField {
 
 class MeshIo {
 public:
-  explicit MeshIo(const Problem& problem);
+  /// The deck's impact mesh when `layout` has no blocks, else the blocks.
+  MeshIo(const Problem& problem, const BlockLayout& layout);
   ~MeshIo();
   const FlatMesh& mesh() const;
 

@@ -1,6 +1,7 @@
 // The generated meshes and the element: masses (the lumped mass adds up to
 // ρ × area, or ρ × volume in axisymmetry), the initial gap, rigid motion
 // without stress, and a uniform compression patch test.
+#include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/material_library.hpp"
 
@@ -49,10 +50,8 @@ TEST(FemMesh, AxisymmetricMassIsTheSphere) {
 }
 
 TEST(FemMesh, RigidTranslationStaysStressFree) {
-  fem::Problem p = impact(deck::Geometry::plane_strain, 8);
-  p.fix_base = false;
-  p.blocks = {fem::Block{0.0, 0.0, 10e-6, 5e-6, 10, 5, 0, 300.0, -200.0}};
-  fem::ExplicitSolver s(p);
+  const mat::MaterialParams al = mat::find_material("aluminium-seed");
+  fem::ExplicitSolver s(fem::BlockProblem(al).block({0.0, 0.0, 10e-6, 5e-6, 10, 5, 0, 300.0, -200.0}));
   for (int i = 0; i < 50; ++i) ASSERT_TRUE(s.step());
   for (std::size_t e = 0; e < s.n_elements(); ++e) {
     EXPECT_NEAR(s.element_pressure(e), 0.0, 1.0);  // Pa: round-off only
@@ -65,17 +64,16 @@ TEST(FemMesh, UniformCompressionPatchTest) {
   // A distorted-free block driven at its left end with lateral motion held is
   // compressed uniformly behind the wave; in the elastic range the pressure
   // equals K ε_v (and the stress σxx = (K + 4G/3) ε) to first order.
-  fem::Problem p = impact(deck::Geometry::plane_strain, 8);
-  p.model.plasticity = false;
-  p.blocks = {fem::Block{0.0, 0.0, 400e-6, 2e-6, 200, 1, 0, 0.0, 0.0}};
-  p.uniaxial_x = true;
-  p.drive_left = true;
-  p.drive_velocity = 2.0;
-  fem::ExplicitSolver s(p);
-  const double cL = p.bodies[0].material.longitudinal_wave_speed();
+  const mat::MaterialParams al = mat::find_material("aluminium-seed");
+  fem::ExplicitSolver s(fem::BlockProblem(al)
+                            .elastic()
+                            .block({0.0, 0.0, 400e-6, 2e-6, 200, 1, 0, 0.0, 0.0})
+                            .uniaxial_strain()
+                            .drive_left_end(2.0));
+  const double cL = al.longitudinal_wave_speed();
   ASSERT_TRUE(s.advance_to(0.8 * 400e-6 / cL));
   // Behind the front: ε = v/cL, σxx = −ρ cL v.
-  const double rho = p.bodies[0].material.rho0;
+  const double rho = al.rho0;
   const double sxx = -rho * cL * 2.0;
   double sum = 0.0;
   int n = 0;

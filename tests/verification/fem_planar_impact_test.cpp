@@ -6,6 +6,7 @@
 // its strength removed (A = B = 0), so that the mean pressure is the whole
 // longitudinal stress as in the hydrodynamic Hugoniot table; with strength
 // the elastic precursor and the 2/3 Y offset would blur the comparison.
+#include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/hugoniot.hpp"
 #include "cs/mat/material_library.hpp"
@@ -23,15 +24,12 @@ double shocked_pressure(double v) {
   mat::MaterialParams al = mat::find_material("aluminium-seed");
   al.jc.A = 0.0;
   al.jc.B = 0.0;
-  fem::Problem p;
-  p.bodies[0] = {al, 300.0};
-  p.bodies[1] = {al, 300.0};
   const double L = 200.0e-6, h = 1.0e-6, gap = 0.05e-6;
-  p.blocks = {fem::Block{-L - gap, 0.0, -gap, h, 200, 1, 0, v, 0.0},
-              fem::Block{0.0, 0.0, L, h, 200, 1, 1, 0.0, 0.0}};
-  p.uniaxial_x = true;
-  p.threads = 1;
-  fem::ExplicitSolver s(p);
+  fem::ExplicitSolver s(fem::BlockProblem(al)
+                            .block({-L - gap, 0.0, -gap, h, 200, 1, 0, v, 0.0})  // flyer
+                            .block({0.0, 0.0, L, h, 200, 1, 1, 0.0, 0.0})        // target
+                            .uniaxial_strain()
+                            .threads(1));
   const double Us = mat::linear_us_up_shock(al, v).shock_velocity;
   // The shock has run 0.6 L into the target; sample 0.15 L … 0.45 L.
   EXPECT_TRUE(s.advance_to(gap / v + 0.6 * L / Us)) << s.failure();

@@ -3,6 +3,7 @@
 // arrival (the half-amplitude crossing of the particle velocity) at two
 // stations gives the speed, which must be sqrt((K + 4G/3)/ρ) = 6.50 km/s for
 // the seed aluminium (DESIGN.md) within 2 %.
+#include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/material_library.hpp"
 
@@ -19,17 +20,13 @@ TEST(FemWaveSpeed, LongitudinalSpeedInUniaxialStrainWithinTwoPercent) {
   const double c_L = al.longitudinal_wave_speed();
   EXPECT_NEAR(c_L, 6500.0, 30.0);  // DESIGN.md reference number
 
-  fem::Problem p;
-  p.bodies[0] = {al, 300.0};
-  p.bodies[1] = {al, 300.0};
-  p.model.plasticity = false;
   const double L = 1.0e-3, h = L / 200;
-  p.blocks = {fem::Block{0.0, 0.0, L, h, 200, 1, 0, 0.0, 0.0}};
-  p.uniaxial_x = true;
-  p.drive_left = true;
-  p.drive_velocity = 1.0;
-  p.threads = 1;
-  fem::ExplicitSolver s(p);
+  fem::ExplicitSolver s(fem::BlockProblem(al)
+                            .elastic()
+                            .block({0.0, 0.0, L, h, 200, 1, 0, 0.0, 0.0})
+                            .uniaxial_strain()
+                            .drive_left_end(1.0)
+                            .threads(1));
 
   const double x1 = 0.25 * L, x2 = 0.75 * L;
   const std::size_t n1 = s.nearest_node(x1, 0.0), n2 = s.nearest_node(x2, 0.0);

@@ -1,13 +1,13 @@
 // The explicit updated-Lagrangian FEM reference solver (issue 5).
 //
-// A Problem describes one run: two bodies (0 = particle or flyer, 1 =
-// substrate or target) with their materials, the mesh (either the deck's
-// particle-on-substrate impact or a set of rectangular blocks for the
-// verification problems), boundary conditions and the [fem] switches.
-// ExplicitSolver advances it step by step. Like run.hpp this header carries no
-// deal.II include: deal.II (mesh generation, topology, DoF numbering and
-// DataOut frames) lives behind a pimpl in src/, so tests and benchmarks
-// compile quickly.
+// A Problem describes one deck's impact: two bodies (0 = particle, 1 =
+// substrate) with their materials, the particle-on-substrate mesh, its
+// boundary conditions and the [fem] switches. The verification problems of
+// the tests (rectangular blocks, a bar under uniaxial strain) are built with
+// cs/fem/block_problem.hpp instead. ExplicitSolver advances either step by
+// step. Like run.hpp this header carries no deal.II include: deal.II (mesh
+// generation, topology, DoF numbering and DataOut frames) lives behind a
+// pimpl in src/, so tests and benchmarks compile quickly.
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
@@ -27,15 +27,6 @@
 
 namespace cs::fem {
 
-/// A structured rectangle [x0, x1] × [y0, y1] of nx × ny elements belonging
-/// to `body`, moving initially with (vx, vy). Used by the verification tests.
-struct Block {
-  double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
-  int nx = 1, ny = 1;
-  int body = 0;
-  double vx = 0.0, vy = 0.0;
-};
-
 struct BodySpec {
   mat::MaterialParams material;
   double temperature = 300.0;  ///< initial temperature [K]
@@ -47,7 +38,7 @@ struct Problem {
   mat::ModelOptions model;         ///< plasticity on/off, damage mode
   FemOptions options;
 
-  // --- the impact mesh (blocks empty): particle disc above a substrate block
+  // --- the impact mesh: particle disc above a substrate block
   double particle_diameter = 25.0e-6;  ///< [m]
   double gap = 0.25e-6;                ///< initial particle–substrate gap [m]
   double impact_velocity = 0.0;        ///< particle moves with −v along y [m/s]
@@ -56,12 +47,6 @@ struct Problem {
   double substrate_depth = 175.0e-6;   ///< [m]
   bool fix_base = true;                ///< substrate base held fixed
   bool fix_sides = false;              ///< substrate sides: no normal motion
-
-  // --- the block mesh (verification problems) when not empty
-  std::vector<Block> blocks;
-  bool uniaxial_x = false;       ///< v_y = 0 on every node (uniaxial strain along x)
-  bool drive_left = false;       ///< nodes at the smallest x move with v_x = drive_velocity
-  double drive_velocity = 0.0;   ///< [m/s]
 
   // --- interface
   bool cohesion = false;             ///< Dugdale–Barenblatt bonds on the contact pairs
@@ -101,9 +86,14 @@ struct Energies {
   double stored_elastic() const { return internal - (plastic + viscous - eroded_heat); }
 };
 
+class BlockProblem;  // cs/fem/block_problem.hpp
+
 class ExplicitSolver {
 public:
+  /// The deck's impact: the particle disc on the substrate block.
   explicit ExplicitSolver(const Problem& problem);
+  /// A verification problem of rectangular blocks (cs/fem/block_problem.hpp).
+  explicit ExplicitSolver(const BlockProblem& problem);
   ~ExplicitSolver();
   ExplicitSolver(const ExplicitSolver&) = delete;
   ExplicitSolver& operator=(const ExplicitSolver&) = delete;

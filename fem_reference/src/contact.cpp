@@ -1,0 +1,268 @@
+// Contact between the two bodies: the contact surfaces (from the mesh, and
+// rebuilt after erosion), frictionless penalty node-to-segment contact in two
+// passes, and Dugdale–Barenblatt cohesive bonds.
+//
+// Each pass takes one body's surface nodes as slaves against the other's
+// segments (pass 1: particle nodes on substrate segments; pass 2 the other
+// way, [fem] two_pass). A node behind a segment by g < 0 is pushed out by
+// f = −ε g A along the segment's normal, ε = f_s K/h (the master's bulk
+// modulus over its segment's initial length, f_s = [fem] contact_penalty;
+// Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
+// tributary area; the reaction goes to the segment's nodes by the linear
+// shape functions. The spring's energy ½ ε g² A is the ledger's "contact".
+// With cohesion, a particle node that touched carries a bond that pulls with
+// σc A while 0 < g < δc (cs/mat/cohesive_law.hpp); the work against it is
+// the law's work() over the opening increments.
+#include "solver_state.hpp"
+
+#include "q1_element.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace cs::fem {
+
+using internal::edge_key;
+using internal::q1_edges;
+using internal::two_pi;
+
+void ExplicitSolver::Impl::setup_contact() {
+  const internal::FlatMesh& m = mesh_io.mesh();
+  internal::ContactState& C = contact;
+  for (int b = 0; b < 2; ++b) {
+    C.segments[b] = m.segments[b];
+    std::vector<char> on(n_nodes, 0);
+    for (const auto& s : C.segments[b]) {
+      on[s[0]] = on[s[1]] = 1;
+      C.segment_h0[b].push_back(std::hypot(x[s[1]][0] - x[s[0]][0], x[s[1]][1] - x[s[0]][1]));
+    }
+    for (std::size_t i = 0; i < n_nodes; ++i)
+      if (on[i]) C.surface_nodes[b].push_back(static_cast<unsigned>(i));
+    C.bulk_modulus[b] = problem.bodies[b].material.bulk_modulus();
+  }
+  // The outer edges that are not contact surface: edges of one element only.
+  std::map<std::pair<unsigned, unsigned>, int> count;
+  for (const auto& c : conn)
+    for (const auto& ed : q1_edges) ++count[edge_key(c[ed[0]], c[ed[1]])];
+  std::set<std::pair<unsigned, unsigned>> on_contact;
+  for (int b = 0; b < 2; ++b)
+    for (const auto& sg : C.segments[b]) on_contact.insert(edge_key(sg[0], sg[1]));
+  for (const auto& [key, k] : count)
+    if (k == 1 && !on_contact.count(key)) C.outer_edges.insert(key);
+  C.bonds.assign(n_nodes, internal::Bond{});
+  for (int pass = 0; pass < 2; ++pass) {
+    C.penetrating[pass].assign(n_nodes, 0);
+    C.pen_offset[pass].assign(n_nodes, 0.0);
+    C.fresh_segment[pass].assign(C.segments[pass].size(), 0);
+  }
+  C.fresh_node.assign(n_nodes, 0);
+}
+
+/// Among the master's segments the node (px, py) projects onto: the
+/// penetrated one with the shallowest penetration, else the nearest one in
+/// front (for the cohesive bond). A node exactly on a segment's line is not
+/// inside. A node nearer to a face it is (strictly) in front of than to the
+/// one it is behind is outside: below a thin part of the other body (a
+/// flattened rim, a jet) it is behind that part's far face too. A node on a
+/// face's line (a block's corner) is not in front of it.
+internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px, double py) const {
+  const auto& segs = contact.segments[master];
+  const auto& h0s = contact.segment_h0[master];
+  internal::SegmentHit best, front;
+  for (std::size_t j = 0; j < segs.size(); ++j) {
+    const auto& s = segs[j];
+    if (orphan[s[0]] || orphan[s[1]]) continue;
+    const double ax = x[s[0]][0], ay = x[s[0]][1], bx = x[s[1]][0], by = x[s[1]][1];
+    const double h0 = h0s[j];
+    const double reach = std::max(h0, problem.critical_opening) * 1.5;
+    if (px < std::min(ax, bx) - reach || px > std::max(ax, bx) + reach ||
+        py < std::min(ay, by) - reach || py > std::max(ay, by) + reach)
+      continue;
+    const double tx = bx - ax, ty = by - ay, len2 = tx * tx + ty * ty;
+    if (len2 <= 0.0) continue;
+    const double xi = ((px - ax) * tx + (py - ay) * ty) / len2;
+    if (xi < 0.0 || xi > 1.0) continue;
+    const double len = std::sqrt(len2);
+    const double nx = ty / len, ny = -tx / len;
+    const double gap = (px - ax) * nx + (py - ay) * ny;
+    if (gap < -0.5 * h0 || gap > reach) continue;
+    if (gap < 0.0 && (best.segment < 0 || gap > best.gap))
+      best = {static_cast<long>(j), gap, xi, nx, ny};
+    else if (gap >= 0.0 && (front.segment < 0 || gap < front.gap))
+      front = {static_cast<long>(j), gap, xi, nx, ny};
+  }
+  const bool outside =
+      front.segment >= 0 && front.gap > 1e-6 * h0s[front.segment] && front.gap < -best.gap;
+  if (front.segment >= 0 && (best.segment < 0 || outside)) return front;
+  return best;
+}
+
+// 4. Contact: penalty node-to-segment, both bodies as slave in turn.
+void ExplicitSolver::Impl::contact_forces() {
+  internal::ContactState& C = contact;
+  for (auto& f : f_con) f = {0.0, 0.0};
+  C.energy = 0.0;
+  C.now = false;
+  C.n_pairs = 0;
+  C.n_compression = 0;
+  C.bonded_length = 0.0;
+  if (C.segments[0].empty() || C.segments[1].empty()) return;
+  // Tributary areas (half of the adjacent segments, × 2πr in axisymmetry).
+  std::array<std::vector<double>, 2> area, length;
+  for (int b = 0; b < 2; ++b) {
+    area[b].assign(n_nodes, 0.0);  // indexed by node; only surface nodes non-zero
+    length[b].assign(n_nodes, 0.0);
+    for (const auto& s : C.segments[b]) {
+      const double len = std::hypot(x[s[1]][0] - x[s[0]][0], x[s[1]][1] - x[s[0]][1]);
+      for (unsigned n : s) {
+        area[b][n] += 0.5 * len * (axi ? two_pi * std::max(x[n][0], 0.25 * len) : 1.0);
+        length[b][n] += 0.5 * len;
+      }
+    }
+  }
+  const int passes = problem.options.two_pass ? 2 : 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    const int slave = pass == 0 ? 0 : 1, master = 1 - slave;
+    const double K = C.bulk_modulus[master];
+    for (std::size_t si = 0; si < C.surface_nodes[slave].size(); ++si) {
+      const unsigned n = C.surface_nodes[slave][si];
+      if (orphan[n]) continue;
+      const internal::SegmentHit hit = nearest_segment(master, x[n][0], x[n][1]);
+      internal::Bond* bond = (pass == 0 && problem.cohesion) ? &C.bonds[n] : nullptr;
+      char& was_in = C.penetrating[pass][n];
+      double& offset = C.pen_offset[pass][n];
+      if (hit.segment < 0) {
+        if (bond && bond->created && !bond->state.broken) bond->state.broken = true;  // slid off
+        continue;  // was_in and offset kept: off a segment's end for a step, not out
+      }
+      const auto best = static_cast<std::size_t>(hit.segment);
+      const double best_g = hit.gap;
+      const auto& s = C.segments[master][best];
+      const double A = area[slave][n];
+      // With erosion, a pair that starts overlapped is penalised only for
+      // the penetration beyond that initial overlap, and the offset shrinks
+      // as the overlap does (LS-DYNA *CONTACT IGNORE = 1): a pair on a face
+      // (or of a node) exposed by the last erosion, or one created deeper
+      // than a quarter of the segment, which no approach within one step
+      // reaches (|v| Δt < 0.1 h at the Courant limit and 1000 m/s).
+      double g_pen = best_g;
+      if (best_g < 0.0 && problem.options.erosion) {
+        if (!was_in) {
+          const bool fresh = C.fresh_pending && (C.fresh_node[n] || C.fresh_segment[master][best]);
+          offset = (fresh || best_g < -0.25 * C.segment_h0[master][best]) ? best_g : 0.0;
+        }
+        offset = std::max(offset, best_g);  // never more than the overlap now
+        g_pen = best_g - offset;
+      }
+      was_in = best_g < 0.0 ? 1 : 0;
+      if (best_g >= 0.0) offset = 0.0;
+      double fn = 0.0;  // force on the slave along +n
+      if (best_g < 0.0) {
+        if (g_pen < 0.0) {
+          const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
+          fn = -eps * g_pen * A;
+          C.energy += 0.5 * eps * g_pen * g_pen * A;
+          C.max_pen = std::max(C.max_pen, -g_pen);
+        }
+        if (bond) {
+          bond->created = true;
+          bond->last_opening = 0.0;
+        }
+      } else if (bond && bond->created && !bond->state.broken) {
+        const double tr = cohesive_law.traction(best_g, bond->state);
+        fn = -tr * A;
+        C.cohesive_work += A * cohesive_law.work(bond->last_opening, best_g);
+        bond->last_opening = best_g;
+      }
+      if (bond && bond->created && !bond->state.broken) C.bonded_length += length[slave][n];
+      // Only a force makes contact: a forgiven overlap alone holds nothing.
+      if (fn == 0.0) continue;
+      C.now = true;
+      ++C.n_pairs;
+      if (fn > 0.0 && best_g < 0.0) ++C.n_compression;
+      const double fx = fn * hit.nx, fy = fn * hit.ny;
+      f_con[n][0] += fx;
+      f_con[n][1] += fy;
+      f_con[s[0]][0] -= (1.0 - hit.xi) * fx;
+      f_con[s[0]][1] -= (1.0 - hit.xi) * fy;
+      f_con[s[1]][0] -= hit.xi * fx;
+      f_con[s[1]][1] -= hit.xi * fy;
+    }
+  }
+  if (C.fresh_pending) {
+    C.fresh_pending = false;
+    std::fill(C.fresh_node.begin(), C.fresh_node.end(), 0);
+  }
+}
+
+/// After erosion the contact surfaces are the edges that belong to exactly
+/// one remaining element of a body (the newly exposed faces join, eroded
+/// ones leave), except the outer edges of the initial mesh that were not
+/// contact surface (base, sides, axis).
+void ExplicitSolver::Impl::rebuild_surfaces() {
+  internal::ContactState& C = contact;
+  std::vector<char> was_surface(n_nodes, 0);
+  for (int b = 0; b < 2; ++b)
+    for (unsigned nd : C.surface_nodes[b]) was_surface[nd] = 1;
+  for (int b = 0; b < 2; ++b) {
+    std::set<std::pair<unsigned, unsigned>> old_segments;
+    for (const auto& sg : C.segments[b]) old_segments.insert(edge_key(sg[0], sg[1]));
+    C.fresh_segment[b].clear();
+    std::map<std::pair<unsigned, unsigned>, std::pair<int, std::size_t>> count;
+    for (std::size_t e = 0; e < n_el; ++e) {
+      if (eroded[e] || el_body[e] != b) continue;
+      for (const auto& ed : q1_edges) {
+        auto& c = count[edge_key(conn[e][ed[0]], conn[e][ed[1]])];
+        ++c.first;
+        c.second = e;
+      }
+    }
+    C.segments[b].clear();
+    C.segment_h0[b].clear();
+    std::vector<char> on(n_nodes, 0);
+    for (const auto& [key, c] : count) {
+      if (c.first != 1 || C.outer_edges.count(key)) continue;
+      unsigned p = key.first, q = key.second;
+      const auto cc = centroid(c.second);
+      const double nx = x[q][1] - x[p][1], ny = -(x[q][0] - x[p][0]);
+      if ((cc[0] - x[p][0]) * nx + (cc[1] - x[p][1]) * ny > 0.0) std::swap(p, q);
+      C.segments[b].push_back({p, q});
+      C.segment_h0[b].push_back(std::hypot(x[q][0] - x[p][0], x[q][1] - x[p][1]));
+      C.fresh_segment[b].push_back(old_segments.count(key) ? 0 : 1);
+      on[p] = on[q] = 1;
+    }
+    C.surface_nodes[b].clear();
+    for (std::size_t i = 0; i < n_nodes; ++i)
+      if (on[i]) {
+        C.surface_nodes[b].push_back(static_cast<unsigned>(i));
+        C.fresh_node[i] = was_surface[i] ? 0 : 1;
+      }
+  }
+  C.fresh_pending = true;
+}
+
+// ---- the contact state as the outcome layer reads it ------------------------
+
+bool ExplicitSolver::in_contact() const { return impl_->contact.now; }
+std::size_t ExplicitSolver::contact_pairs() const { return impl_->contact.n_pairs; }
+std::size_t ExplicitSolver::pairs_in_compression() const { return impl_->contact.n_compression; }
+double ExplicitSolver::bonded_length() const { return impl_->contact.bonded_length; }
+std::size_t ExplicitSolver::intact_bonds() const {
+  std::size_t k = 0;
+  for (const auto& b : impl_->contact.bonds) k += (b.created && !b.state.broken) ? 1 : 0;
+  return k;
+}
+std::size_t ExplicitSolver::broken_bonds() const {
+  std::size_t k = 0;
+  for (const auto& b : impl_->contact.bonds) k += (b.created && b.state.broken) ? 1 : 0;
+  return k;
+}
+double ExplicitSolver::max_penetration() const { return impl_->contact.max_pen; }
+double ExplicitSolver::substrate_surface_min_y() const {
+  double y = 0.0;
+  for (unsigned n : impl_->contact.surface_nodes[1]) y = std::min(y, impl_->x[n][1]);
+  return y;
+}
+
+}  // namespace cs::fem

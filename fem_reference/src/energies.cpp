@@ -1,0 +1,43 @@
+// The energy ledger of the explicit solver (Energies, explicit_solver.hpp).
+//
+// What is held now: the kinetic energy ½ m|v|² of the lumped nodal masses,
+// the internal energy Σ m_q e_int of the live Gauss points (stored elastic and
+// EOS energy plus the heat of plastic work and viscosity), the elastic energy
+// of the penalty springs. What has been done, cumulative: the plastic work
+// (element_kernel.cpp, Σ m_q Δw_p), the bulk-viscosity work (−q tr D̄ Δt V),
+// the work against the cohesive tractions (contact.cpp), the energy carried
+// out by eroded elements (erosion.cpp) and the work of the prescribed
+// velocities (explicit_solver.cpp, finish_step()). With these,
+// kinetic + internal + contact + cohesive + eroded − external is conserved
+// to O(Δt²) (Belytschko, Liu & Moran 2000, §6.5 on energy balance checks).
+#include "solver_state.hpp"
+
+namespace cs::fem {
+
+Energies ExplicitSolver::Impl::energies() const {
+  Energies E;
+  for (std::size_t i = 0; i < n_nodes; ++i)
+    E.kinetic += 0.5 * mass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1]);
+  for (std::size_t k = 0; k < state.size(); ++k)
+    if (!eroded[k / 4]) E.internal += qp_mass[k] * state[k].e_int;
+  E.plastic = work.plastic;
+  E.viscous = work.viscous;
+  E.contact = contact.energy;
+  E.cohesive = contact.cohesive_work;
+  E.eroded = ledger.energy();
+  E.eroded_heat = ledger.dissipated;
+  return E;
+}
+
+Energies ExplicitSolver::energies() const { return impl_->energies(); }
+double ExplicitSolver::external_work() const { return impl_->work.external; }
+
+double ExplicitSolver::body_kinetic_energy(int body) const {
+  double e = 0.0;
+  for (std::size_t i = 0; i < impl_->n_nodes; ++i)
+    if (impl_->node_body[i] == body)
+      e += 0.5 * impl_->mass[i] * (impl_->v[i][0] * impl_->v[i][0] + impl_->v[i][1] * impl_->v[i][1]);
+  return e;
+}
+
+}  // namespace cs::fem

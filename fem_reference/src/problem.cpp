@@ -1,0 +1,70 @@
+// The problems the explicit solver runs: a deck's impact (make_problem) and
+// the verification problems of rectangular blocks (BlockProblem).
+#include "cs/fem/block_problem.hpp"
+#include "cs/fem/explicit_solver.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace cs::fem {
+
+Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
+  // The mesher builds a disc (sphere) on a deformable block; the peer decks'
+  // bars and rigid plates (benchmarks/peer/) are SPH-only.
+  if (c.particle.shape != deck::ParticleShape::disc)
+    throw std::invalid_argument("the FEM reference meshes a disc particle only, the deck's is a " +
+                                std::string(deck::to_string(c.particle.shape)));
+  if (c.substrate.rigid)
+    throw std::invalid_argument("the FEM reference has no rigid substrate (substrate.rigid = true)");
+  Problem p;
+  p.geometry = c.geometry;
+  p.bodies[0] = {deck::particle_material(c), c.particle.temperature};
+  p.bodies[1] = {deck::substrate_material(c), c.substrate.temperature};
+  p.model.plasticity = c.simulation.plasticity;
+  p.model.damage_mode =
+      c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
+  p.options = parse_fem_options(c);
+  p.particle_diameter = c.particle.diameter;
+  p.gap = c.impact.gap;
+  p.impact_velocity = request.velocity > 0.0 ? request.velocity : c.impact.velocity;
+  p.resolution = request.resolution > 0 ? request.resolution : c.simulation.resolution;
+  p.substrate_width = c.substrate.width;
+  p.substrate_depth = c.substrate.depth;
+  p.fix_base = c.substrate.fix_base;
+  p.fix_sides = c.substrate.fix_sides;
+  p.cohesion = request.cohesion;
+  p.cohesive_traction = c.cohesion.traction;
+  p.critical_opening = c.cohesion.critical_opening;
+  p.end_time = c.simulation.end_time;
+  p.max_end_time = c.simulation.max_end_time;
+  p.threads = request.threads;
+  return p;
+}
+
+BlockProblem::BlockProblem(const mat::MaterialParams& material, double temperature) {
+  problem_.bodies[0] = {material, temperature};
+  problem_.bodies[1] = {material, temperature};
+}
+BlockProblem& BlockProblem::block(const Block& b) {
+  layout_.blocks.push_back(b);
+  return *this;
+}
+BlockProblem& BlockProblem::uniaxial_strain() {
+  layout_.uniaxial_x = true;
+  return *this;
+}
+BlockProblem& BlockProblem::drive_left_end(double v_x) {
+  layout_.drive_left = true;
+  layout_.drive_velocity = v_x;
+  return *this;
+}
+BlockProblem& BlockProblem::elastic() {
+  problem_.model.plasticity = false;
+  return *this;
+}
+BlockProblem& BlockProblem::threads(int n) {
+  problem_.threads = n;
+  return *this;
+}
+
+}  // namespace cs::fem

@@ -1,0 +1,188 @@
+// The data of the explicit solver, ExplicitSolver::Impl, shared by the files
+// that advance it (private to src/). Impl plays the part of the class of a
+// deal.II tutorial program; its member functions live in one file per
+// responsibility:
+//
+//   explicit_solver.cpp  setup_system() and step(): the outline of one step,
+//                        the time integration (velocity Verlet)
+//   element_kernel.cpp   internal_forces(): the Q1/B-bar element, the material
+//                        update at the Gauss points, bulk viscosity
+//   contact.cpp          the contact surfaces, penalty node-to-segment, cohesion
+//   erosion.cpp          erode(), erode_elements() (and the criterion, ledger)
+//   time_step.cpp        the stable step, the Δt halvings of a step, the
+//                        failure diagnoses
+//   energies.cpp         the energy ledger (Energies)
+//   solver_queries.cpp   the public accessors
+//   solver_output.cpp    frames and material points
+//   problem.cpp          make_problem() and the BlockProblem builder
+#pragma once
+
+#include "cs/fem/block_problem.hpp"
+#include "cs/fem/erosion.hpp"
+#include "cs/fem/explicit_solver.hpp"
+#include "mesh_io.hpp"
+
+#include "cs/mat/cohesive_law.hpp"
+
+#include <array>
+#include <cstddef>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cs::fem {
+
+namespace internal {
+
+using NodeVectors = std::vector<std::array<double, 2>>;
+
+/// A contact surface node's cohesive bond (pass particle → substrate only).
+struct Bond {
+  bool created = false;
+  double last_opening = 0.0;
+  mat::CohesiveBond state;
+};
+
+/// The contact surfaces and the state of their node–segment pairs (contact.cpp).
+struct ContactState {
+  std::array<std::vector<std::array<unsigned, 2>>, 2> segments;
+  std::array<std::vector<unsigned>, 2> surface_nodes;
+  std::array<std::vector<double>, 2> segment_h0;  // initial segment lengths
+  // Outer edges of the initial mesh that are not contact surface (the
+  // substrate's base and sides, the axis): they never join it after erosion.
+  std::set<std::pair<unsigned, unsigned>> outer_edges;
+  std::array<double, 2> bulk_modulus{};
+  std::vector<Bond> bonds;                       // per node (used on body 0's surface)
+  double energy = 0.0;                           // held in the penalty springs now
+  double cohesive_work = 0.0, max_pen = 0.0;
+  bool now = false;                              // a force acted in the last step
+  std::size_t n_pairs = 0;                       // node–segment pairs with a force, last step
+  std::size_t n_compression = 0;                 // of which with a penalty force (in compression)
+  double bonded_length = 0.0;                    // tributary length of the intact bonds, last step
+  // Per pass and slave node: penetrating in the last step, and the overlap
+  // its pair was created with (≤ 0; penalised is only g − offset < 0).
+  std::array<std::vector<char>, 2> penetrating;
+  std::array<std::vector<double>, 2> pen_offset;
+  // Surface parts exposed by the last erosion, until the next contact pass.
+  bool fresh_pending = false;
+  std::vector<char> fresh_node;
+  std::array<std::vector<char>, 2> fresh_segment;
+};
+
+/// Time, the step and its control (time_step.cpp).
+struct StepControl {
+  double t = 0.0, dt = 0.0, dt_initial = 0.0;
+  double dt_stable0 = 0.0;   // the smallest initial stable step (without the Courant number)
+  long long steps = 0;
+  long last_inverting = -1;  // the last element that forced a smaller step
+  std::string failure;
+  NodeVectors x_save, v_save;  // the start of the step, for its retries
+};
+
+/// The cumulative works of the energy ledger (energies.cpp).
+struct Work {
+  double plastic = 0.0, viscous = 0.0;
+  double external = 0.0;  // done by the prescribed velocities
+};
+
+/// The nearest segment a slave node is in contact with (contact.cpp).
+struct SegmentHit {
+  long segment = -1;  // −1: none
+  double gap = 0.0, xi = 0.0, nx = 0.0, ny = 0.0;
+};
+
+}  // namespace internal
+
+struct ExplicitSolver::Impl {
+  using NodeVectors = internal::NodeVectors;
+
+  Problem problem;
+  BlockLayout layout;  // empty: the deck's impact mesh
+  bool axi;
+  internal::MeshIo mesh_io;
+  std::array<mat::MaterialModel, 2> models;
+  mat::DugdaleBarenblatt cohesive_law;
+  /// Threads only pay off above a few hundred elements: each step opens
+  /// five parallel regions, and their barriers cost more than a small mesh's work.
+  bool parallel = false;
+
+  // Nodes (vertex-indexed).
+  std::size_t n_nodes = 0;
+  NodeVectors x, v, a, f_int, f_con;
+  std::vector<double> mass;
+  std::vector<int> node_body;
+  std::vector<std::array<char, 2>> fixed;  // component held
+  NodeVectors v_fixed;                     // its prescribed velocity
+  std::vector<int> active_elements;        // adjacent elements not eroded
+  std::vector<char> orphan;                // no element left (eroded away)
+
+  // Elements.
+  std::size_t n_el = 0;
+  std::vector<std::array<unsigned, 4>> conn;
+  std::vector<int> el_body;
+  std::vector<double> el_mass, el_length, el_dt;
+  std::vector<std::array<double, 4>> el_node_mass;  // the element's share of each node's lumped mass
+  std::vector<double> el_heat;                      // plastic + viscous work done in it, cumulative
+  std::vector<double> el_jratio;                    // J_min/J_max of its Gauss points at x^{n+1}
+  std::vector<char> eroded;
+  std::vector<std::array<double, 8>> f_el;  // element nodal forces
+  std::vector<mat::PointState> state;       // 4 per element
+  std::vector<std::array<double, 4>> sigma; // xx, yy, xy, zz per point
+  std::vector<double> qp_mass;              // ρ dV per point
+  // Node → (element, local node) adjacency for the force gather.
+  std::vector<unsigned> adj_start, adj_item;
+
+  internal::ContactState contact;
+  internal::StepControl clock;
+  internal::Work work;
+  ErosionCriterion erosion_criterion;
+  ErosionLedger ledger;
+
+  Impl(const Problem& p, const BlockLayout& blocks);
+
+  // ---- setup (explicit_solver.cpp, contact.cpp, time_step.cpp)
+  void setup_system();
+  void setup_masses_and_states();
+  void setup_adjacency();
+  void setup_boundary_conditions();
+  void setup_contact();
+  void setup_time_step();
+
+  // ---- one step (explicit_solver.cpp) and its parts
+  bool step();
+  void integrate();                                 // 1. v^{n+½}, x^{n+1}
+  bool take_trial_positions();                      // 1–2 with the Δt halvings (time_step.cpp)
+  long check_geometry(double& worst_det) const;     // 2. (time_step.cpp)
+  double internal_forces();                         // 3. (element_kernel.cpp)
+  double element_forces(std::size_t e, double step_dt, double& w_plastic, double& w_visc);
+  void contact_forces();                            // 4. (contact.cpp)
+  internal::SegmentHit nearest_segment(int master, double px, double py) const;
+  void finish_step();                               // 5. a^{n+1}, v^{n+1}
+  void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
+  void erode(std::size_t e, ErosionCause cause);
+  void rebuild_surfaces();                          // (contact.cpp)
+  bool state_is_finite(double dt_stable);           // (time_step.cpp)
+  bool choose_next_step(double dt_stable);          // (time_step.cpp)
+
+  Energies energies() const;                        // (energies.cpp)
+
+  // ---- small helpers
+  void hold(unsigned n, int c, double value) {
+    fixed[n][c] = 1;
+    v_fixed[n][c] = value;
+  }
+  void gather(std::size_t e, const NodeVectors& pos, double (&ex)[4], double (&ey)[4]) const {
+    for (int k = 0; k < 4; ++k) {
+      ex[k] = pos[conn[e][k]][0];
+      ey[k] = pos[conn[e][k]][1];
+    }
+  }
+  std::array<double, 2> centroid(std::size_t e) const {
+    double cx = 0.0, cy = 0.0;
+    for (unsigned n : conn[e]) cx += 0.25 * x[n][0], cy += 0.25 * x[n][1];
+    return {cx, cy};
+  }
+};
+
+}  // namespace cs::fem
