@@ -6,84 +6,20 @@
 #include "cs/sph/run.hpp"
 
 #include "cs/impact/impact_run.hpp"
-#include "cs/sph/frame_writer.hpp"
 #include "cs/sph/impact_setup.hpp"
-#include "cs/sph/material_points.hpp"
-#include "cs/sph/solver.hpp"
 #include "cs/sph/sph_options.hpp"
+#include "sph_probe.hpp"
 
 #include <omp.h>
 
 #include <chrono>
-#include <memory>
 
 namespace cs::sph {
 
-namespace {
-
-/// The SPH solver as the outcome layer sees it.
-class SphProbe final : public impact::ImpactProbe {
-public:
-  SphProbe(Solver& s, int particle_body, const std::filesystem::path& out, int frames)
-      : s_(s), pb_(particle_body) {
-    if (!out.empty() && frames > 0) frames_ = std::make_unique<FrameWriter>(out);
-  }
-
-  bool advance() override { return s_.step(); }
-  std::string failure() const override { return s_.failure(); }
-  double time() const override { return s_.time(); }
-  double time_step() const override { return s_.dt(); }
-  long long steps() const override { return s_.steps(); }
-  std::array<double, 2> particle_com_velocity() const override { return s_.com_velocity(pb_); }
-  double particle_kinetic_energy() const override { return s_.kinetic_energy(pb_); }
-  impact::ContactState contact() const override {
-    const ContactInterface& c = s_.contact();
-    const std::size_t intact = c.intact_bonds();
-    return {c.touching_pairs(), intact, c.broken_bonds(),
-            static_cast<double>(intact) * s_.system().spacing()};
-  }
-  impact::EnergyLedger energy() const override {
-    const EnergyState E = s_.energy();
-    impact::EnergyLedger e;
-    e.kinetic = E.kinetic;
-    e.internal = E.stored;
-    e.plastic = E.plastic;
-    e.thermal = E.thermal;
-    e.viscous = E.viscous;
-    e.contact = E.contact;
-    e.cohesive = E.cohesive;
-    e.absorbed = E.absorbed;
-    e.in_model = E.total();
-    return e;
-  }
-  impact::MaterialPoints material_points() const override {
-    return sph::material_points(s_.system(), 2.0 * s_.smoothing_length());
-  }
-  void write_frame() override {
-    if (!frames_) return;
-    const ParticleSystem& sys = s_.system();
-    frames_->write(sys.particles, material_points(), s_.contact().bond_state(sys.size()), s_.time());
-  }
-
-private:
-  Solver& s_;
-  int pb_;
-  std::unique_ptr<FrameWriter> frames_;
-};
-
-}  // namespace
-
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
   const auto wall0 = std::chrono::steady_clock::now();
-  io::ResultRecord rec;
-  rec.method = "sph";
-  rec.case_name = c.name;
-  rec.velocity_m_s = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
-  rec.resolution = req.resolution > 0 ? req.resolution : c.simulation.resolution;
-  rec.cohesion = req.cohesion;
   if (req.threads > 0) omp_set_num_threads(req.threads);
-  rec.provenance = io::current_provenance(c.sha256);
-  rec.provenance.threads = omp_get_max_threads();
+  io::ResultRecord rec = impact::start_record("sph", c, req);
   io::TimeSeries series = impact::make_impact_series(c.geometry);
   try {
     if (c.geometry != deck::Geometry::plane_strain)

@@ -5,6 +5,8 @@
 #include "cs/impact/impact_outcome.hpp"
 #include "cs/impact/progress_display.hpp"
 
+#include <omp.h>
+
 #include <chrono>
 #include <string>
 
@@ -40,6 +42,19 @@ void fill_energies(io::EnergyBudget& b, const EnergyLedger& e, double e0) {
 std::string um(double x) { return std::to_string(x * 1e6) + " um"; }
 
 }  // namespace
+
+io::ResultRecord start_record(const std::string& method, const deck::Case& c,
+                              const io::RunRequest& request) {
+  io::ResultRecord rec;
+  rec.method = method;
+  rec.case_name = c.name;
+  rec.velocity_m_s = request.velocity > 0.0 ? request.velocity : c.impact.velocity;
+  rec.resolution = request.resolution > 0 ? request.resolution : c.simulation.resolution;
+  rec.cohesion = request.cohesion;
+  rec.provenance = io::current_provenance(c.sha256);
+  rec.provenance.threads = omp_get_max_threads();
+  return rec;
+}
 
 void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
                 io::TimeSeries& series) {

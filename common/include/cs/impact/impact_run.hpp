@@ -15,6 +15,7 @@
 #include "cs/impact/end_rule.hpp"
 #include "cs/impact/impact_probe.hpp"
 #include "cs/io/result_record.hpp"
+#include "cs/io/run_request.hpp"
 #include "cs/io/time_series.hpp"
 
 #include <filesystem>
@@ -32,6 +33,12 @@ struct RunSetup {
   bool progress = true;
   std::string method;    ///< prefix of the progress lines
 };
+
+/// A record with the run's identity: method, case, velocity and resolution
+/// (the request's, else the deck's), cohesion, provenance (threads as OpenMP
+/// has them now).
+io::ResultRecord start_record(const std::string& method, const deck::Case& c,
+                              const io::RunRequest& request);
 
 /// Runs the impact to its end and fills rec's outcome, metrics, energies,
 /// step count and speed; `series` receives the histories.
