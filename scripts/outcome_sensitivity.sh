@@ -4,7 +4,11 @@
 # impact speed changed in its 12th digit (and 10th). A build for another CPU
 # changes results by round-off too, so the regression tolerances of
 # tests/regression/outcome_regression_test.cpp are set a few times above the
-# spread this prints. Writes results/outcome_sensitivity.md; ~1 minute.
+# spread this prints. With a portable build in build/generic
+# (cmake -S . -B build/generic -G Ninja -DCMAKE_BUILD_TYPE=Release
+# -DCS_NATIVE_ARCH=OFF; cmake --build build/generic --target csbench) it also
+# runs SPH, the method CS_NATIVE_ARCH compiles differently, with that build.
+# Writes results/outcome_sensitivity.md; ~1 minute (+5 s with the build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=build/release/benchmarks/csbench
@@ -18,6 +22,11 @@ for m in sph fem; do
       --threads 1 --set output.frames=0 --out "$d" > /dev/null 2>&1 || true
   done
 done
+G=build/generic/benchmarks/csbench
+if [ -x "$G" ] && [ ! -f "$OUT/sph_800-generic/summary.json" ]; then
+  "$G" run "$DECK" --method sph --velocity 800 --resolution 12 --threads 1 \
+    --set output.frames=0 --out "$OUT/sph_800-generic" > /dev/null 2>&1 || true
+fi
 python3 - "$OUT" > results/outcome_sensitivity.md <<'PY'
 import json, sys, pathlib
 out = pathlib.Path(sys.argv[1])
@@ -32,8 +41,13 @@ print("Made by `scripts/outcome_sensitivity.sh`: each method at 800 m/s and at 8
 print("| method | v [m/s] | status | " + " | ".join(k[1] for k in keys) + " |")
 print("|---|---|---|" + "---|" * len(keys))
 for m in ("sph", "fem"):
-    runs = sorted(out.glob(f"{m}_*"), key=lambda p: float(p.name.split("_")[1]))
-    recs = [(p.name.split("_")[1], json.load(open(p / "summary.json"))) for p in runs]
+    runs = sorted((p for p in out.glob(f"{m}_*") if "generic" not in p.name),
+                  key=lambda p: float(p.name.split("_")[1]))
+    generic = out / f"{m}_800-generic"
+    if (generic / "summary.json").exists():
+        runs.append(generic)
+    recs = [(p.name.split("_")[1].replace("-generic", " (CS_NATIVE_ARCH=OFF build)"),
+             json.load(open(p / "summary.json"))) for p in runs]
     base = recs[0][1]
     for v, r in recs:
         print(f"| {m} | {v} | {r['status'][:30]} | " + " | ".join(f"{r[k] * s:.6g}" for k, _, s in keys) + " |")

@@ -65,11 +65,12 @@ std::string status_cell(const Row& r) {
 
 /// The metric cells of a row (empty strings where the run did not produce
 /// them): rounded for reading (md, LaTeX), or with 7 significant digits for
-/// machines (CSV: the regression tests pin the physics numbers from it).
+/// machines (CSV, 12 significant digits: the regression tests pin the physics
+/// numbers from it).
 std::vector<std::string> metric_cells(const Row& r, bool full_precision) {
   if (!r.record || !r.record->ok()) return std::vector<std::string>(11, "");
   const io::ResultRecord& x = *r.record;
-  const auto num = [&](const char* rounded, double v) { return fmt(full_precision ? "%.7g" : rounded, v); };
+  const auto num = [&](const char* rounded, double v) { return fmt(full_precision ? "%.12g" : rounded, v); };
   return {num("%.3f", x.cor),
           x.bonded ? "yes" : "no",
           num("%.3f", x.flattening_ratio),

@@ -7,10 +7,13 @@
 //     job, seed case, r = 12) are pinned per metric at 800 m/s without
 //     cohesion. Tolerances: the seed-case jet is chaotic, so a build for
 //     another CPU (CS_NATIVE_ARCH: other vector widths, FMA) moves every
-//     metric by round-off amplified through the run. That amplification was
-//     measured by perturbing the impact speed in its 12th digit
-//     (scripts/outcome_sensitivity.sh writes results/outcome_sensitivity.md);
-//     each tolerance is a few times the largest change seen there.
+//     metric by round-off carried through the run. Measured
+//     (scripts/outcome_sensitivity.sh, results/outcome_sensitivity.md): a
+//     portable build (CS_NATIVE_ARCH=OFF) moves the SPH metrics by at most
+//     8e-15 relative; the impact speed changed in its 12th digit moves them by
+//     at most 1.5e-11 (FEM contact time), linearly (the 10th digit: 1.5e-9),
+//     so no discrete event (an erosion, a contact pair, the stopping step)
+//     flips at r = 12. The tolerance, 1e-10, is seven times the second.
 #include "cs/fem/run.hpp"
 #include "cs/impact/impact_metrics.hpp"
 #include "cs/impact/material_point_frames.hpp"
@@ -115,9 +118,8 @@ std::map<std::string, std::string> committed_row(const std::string& method, int 
   return {};
 }
 
-/// Relative tolerance of the pinned metrics (see the file comment and
-/// results/outcome_sensitivity.md): TOLERANCE_NOTE
-constexpr double kPinnedTolerance = 1e-6;
+/// Relative tolerance of the pinned metrics (see the file comment).
+constexpr double kPinnedTolerance = 1e-10;
 
 TEST_P(OutcomeOfBothMethods, CommittedMainJobNumbersAt800) {
   const std::string method = GetParam();
@@ -135,14 +137,14 @@ TEST_P(OutcomeOfBothMethods, CommittedMainJobNumbersAt800) {
       {"max eqps", r.max_eqps},
       {"contact time [ns]", r.contact_time_s * 1e9}};
   for (const auto& [column, value] : now) {
-    // The table keeps 3-4 significant digits: the committed value stands for
-    // an interval of half its last digit, widened by the tolerance.
+    // The CSV keeps 12 significant digits: the committed value stands for an
+    // interval of half its last digit, widened by the tolerance.
     const std::string& text = row.at(column);
     const auto dot = text.find('.');
     const int decimals = dot == std::string::npos ? 0 : static_cast<int>(text.size() - dot - 1);
     const double committed = std::stod(text);
     const double half_digit = text.find('e') != std::string::npos
-                                  ? 5e-7 * std::abs(committed)  // %.7g in exponent form
+                                  ? 5e-12 * std::abs(committed)  // %.12g in exponent form
                                   : 0.5 * std::pow(10.0, -decimals);
     EXPECT_NEAR(value, committed, half_digit * (1.0 + 1e-9) + kPinnedTolerance * std::abs(committed))
         << method << " " << column;

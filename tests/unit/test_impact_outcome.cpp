@@ -1,6 +1,13 @@
 // The impact-outcome layer (common/include/cs/impact/): monitor, end rule,
 // outcome decision, the metrics on hand-built point sets whose answers are
 // known exactly, and the material points' round trip through frames.h5.
+//
+// Checked to fail under deliberate mutations of the layer: flattening without
+// the points' half size; crater depth over every substrate point instead of
+// the undeformed top; the splat without the cluster (ejected points widen
+// it); contact time counting bonds as contact; a COR read without
+// separation; max T over the particle only; settling while falling back;
+// an approaching particle at the end reported as bonded.
 #include "cs/impact/end_rule.hpp"
 #include "cs/impact/frame_schedule.hpp"
 #include "cs/impact/impact_metrics.hpp"
@@ -79,6 +86,12 @@ TEST(ImpactOutcome, ReboundBondedNeverTouchedUnresolved) {
   EXPECT_TRUE(b.bonded);
   EXPECT_EQ(b.cor, 0.0);
 
+  // Still attached at max_end_time but moving away: not separated, so bonded
+  // (DESIGN rule), whatever the velocity.
+  const Outcome held = decide_outcome(stays, 3.0, 700.0, 1e-7);
+  EXPECT_TRUE(held.bonded);
+  EXPECT_EQ(held.cor, 0.0);
+
   // Still ploughing in at 580 m/s: the run was too short, not a bond.
   const Outcome u = decide_outcome(stays, -580.0, 700.0, 1e-7);
   EXPECT_FALSE(u.bonded);
@@ -115,14 +128,16 @@ TEST(ImpactMetrics, FlatteningCraterAndPenetrationOfABlock) {
   }
   p.x.back() += 30e-6;
   p.temperature.back() = 900.0;
+  p.temperature[3] = 950.0;  // a substrate point: max T is over both bodies
+  p.eqps[3] = 0.7;
   const ImpactMetrics m = measure_impact(p, 0, 1, D, Geometry::plane_strain);
   EXPECT_NEAR(m.crater_depth, 2e-6, 1e-18);
   EXPECT_NEAR(m.penetration_depth, 2e-6, 1e-18);
   EXPECT_EQ(m.detached_points, 1u);
   EXPECT_EQ(m.splat_points, 99u);
   EXPECT_NEAR(m.flattening_ratio, 1.0, 1e-12);  // the ejected point does not widen the splat
-  EXPECT_DOUBLE_EQ(m.max_temperature, 900.0);   // max T is over every point
-  EXPECT_DOUBLE_EQ(m.max_eqps, 0.4);
+  EXPECT_DOUBLE_EQ(m.max_temperature, 950.0);   // max T is over every point
+  EXPECT_DOUBLE_EQ(m.max_eqps, 0.7);
 }
 
 TEST(ImpactMetrics, AxisymmetricFlatteningIsTwiceTheRadius) {

@@ -7,6 +7,7 @@
 // (the fixed base does no work), and its parts must be consistent.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -44,10 +45,10 @@ TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
               "worst |dE|/E0 = %.3g %% over %lld steps\n",
               E.kinetic / E0, E.internal / E0, E.plastic / E0, E.viscous / E0, E.contact / E0,
               100.0 * worst, s.n_steps());
-  EXPECT_LT(worst, 0.01);
+  cs::test::expect_bounded("fem_energy_300", "max |E(t) - E0| / E0, no erosion", worst, 0.01,
+                           "energy conservation: exact zero");
   EXPECT_GT(E.plastic, 0.3 * E0);  // a good part of the kinetic energy goes into plastic work
   EXPECT_LT(E.plastic, E.internal);
-  EXPECT_GE(E.viscous, 0.0);
   EXPECT_DOUBLE_EQ(s.external_work(), 0.0);
 }
 

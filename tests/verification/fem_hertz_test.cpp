@@ -1,12 +1,14 @@
 // Axisymmetric elastic Hertz impact (plasticity off): the 25 µm aluminium
 // sphere on the same material at 50 m/s. Hertz's contact time for a sphere on
 // a half-space, t_c = 2.87 (m²/(R E*² V))^(1/5), E* = E/(2(1 − ν²)), is
-// 39.0 ns (DESIGN.md); the FEM contact time (first to last step with a
-// contact force) must be within 5 % and the COR above 0.95. The deck is
+// 39.0 ns (docs/design.md); the FEM contact time (first to last step with a
+// pair in compression, cs/impact/impact_monitor.hpp) must be within 4.6 %
+// (3 × the −1.54 % achieved at 48 elements across) and the COR above 0.95. The deck is
 // benchmarks/cases/fem_hertz_elastic.toml, run through cs::fem::run().
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/run.hpp"
 #include "cs/mat/material_library.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -41,11 +43,14 @@ TEST(FemHertz, ElasticSphereContactTimeAndRestitution) {
               r.cor, r.energy.total_error_rel, r.n_points, r.n_steps, r.point_steps_per_s);
   ASSERT_EQ(r.status, "ok");
   EXPECT_FALSE(r.bonded);
-  EXPECT_NEAR(r.contact_time_s / 39.0e-9, 1.0, 0.05);
+  cs::test::expect_verified("fem_hertz_contact_time", "contact time, elastic sphere, 50 m/s [s]",
+                            r.contact_time_s, 39.0e-9, 0.046,
+                            "Hertz: t_c = 2.87 (m^2 / (R E*^2 V))^(1/5) (Johnson 1985)");
   EXPECT_GT(r.cor, 0.95);
   EXPECT_LT(r.cor, 1.01);
   EXPECT_LT(r.max_eqps, 1e-12);  // plasticity off
-  EXPECT_LT(r.energy.total_error_rel, 0.01);
+  cs::test::expect_bounded("fem_hertz_energy", "energy budget error", r.energy.total_error_rel,
+                           0.01, "energy conservation: exact zero");
 }
 
 }  // namespace

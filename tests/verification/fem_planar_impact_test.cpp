@@ -2,7 +2,8 @@
 // (plane strain, lateral motion held: uniaxial strain, penalty contact
 // between the slabs). Behind the shock the pressure must be the Hugoniot
 // state P = ρ0 (c + S up) up, up = v/2 (DESIGN.md: 3.88 GPa at 500 m/s,
-// 8.21 GPa at 1000 m/s), within 2 %. The material is the seed aluminium with
+// 8.21 GPa at 1000 m/s), within 0.6 % (3.3–3.75 × the +0.16 % and −0.18 %
+// achieved). The material is the seed aluminium with
 // its strength removed (A = B = 0), so that the mean pressure is the whole
 // longitudinal stress as in the hydrodynamic Hugoniot table; with strength
 // the elastic precursor and the 2/3 Y offset would blur the comparison.
@@ -10,6 +11,7 @@
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/hugoniot.hpp"
 #include "cs/mat/material_library.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -48,14 +50,16 @@ double shocked_pressure(double v) {
 
 class FemPlanarImpact : public ::testing::TestWithParam<double> {};
 
-TEST_P(FemPlanarImpact, ShockPressureMatchesHugoniotWithinTwoPercent) {
+TEST_P(FemPlanarImpact, ShockPressureMatchesHugoniotWithinSixTenthsOfAPercent) {
   const double v = GetParam();
   const mat::MaterialParams al = mat::find_material("aluminium-seed");
   const double P_ref = mat::linear_us_up_shock(al, v).pressure;
   const double P = shocked_pressure(v);
   std::printf("planar impact v = %.0f m/s: P = %.3f GPa, Hugoniot %.3f GPa, error %.2f %%\n", v,
               P * 1e-9, P_ref * 1e-9, 100.0 * (P / P_ref - 1.0));
-  EXPECT_NEAR(P / P_ref, 1.0, 0.02);
+  cs::test::expect_verified("fem_hugoniot_" + std::to_string(static_cast<int>(v)),
+                            "shocked pressure [Pa]", P, P_ref, 6e-3,
+                            "linear Us-up Hugoniot rho0 (c + S up) up, seed Table 1");
 }
 
 INSTANTIATE_TEST_SUITE_P(DesignTable, FemPlanarImpact, ::testing::Values(500.0, 1000.0));

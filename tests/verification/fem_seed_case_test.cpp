@@ -39,8 +39,7 @@ TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
               r.status.c_str(), r.flattening_ratio, r.crater_depth_m * 1e6,
               r.penetration_depth_m * 1e6, r.cor, r.bonded, r.max_temperature_K, r.max_eqps,
               r.energy.total_error_rel, r.n_points, r.n_steps, r.wall_s, r.point_steps_per_s);
-  ASSERT_TRUE(r.status == "ok" || r.status.rfind("failed: element distortion at t = ", 0) == 0)
-      << r.status;
+  ASSERT_EQ(r.status, "ok");  // with erosion (the default) every seed impact completes
   EXPECT_EQ(r.method, "fem");
   EXPECT_GT(r.flattening_ratio, 1.15);             // the disc has spread sideways
   EXPECT_GT(r.crater_depth_m, 0.08 * 25e-6);       // a crater deeper than 2 µm
@@ -51,7 +50,8 @@ TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
                     r.energy.contact;
   EXPECT_GT(r.energy.plastic, 0.1 * E0);
   EXPECT_LT(r.energy.total_error_rel, 0.05);
-  EXPECT_GE(r.cor, 0.0);
+  EXPECT_FALSE(r.bonded);    // no cohesion: it rebounds (seed Fig. 3)
+  EXPECT_GT(r.cor, 0.005);
   EXPECT_LT(r.cor, 0.5);
   for (const char* f : {"summary.json", "series.h5", "series.csv", "frames.xdmf", "frame_0000.h5",
                         "frames.h5", "points.xdmf"})

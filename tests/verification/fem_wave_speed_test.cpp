@@ -2,10 +2,11 @@
 // a plane-strain bar (lateral motion held) is driven at 1 m/s; the front's
 // arrival (the half-amplitude crossing of the particle velocity) at two
 // stations gives the speed, which must be sqrt((K + 4G/3)/ρ) = 6.50 km/s for
-// the seed aluminium (DESIGN.md) within 2 %.
+// the seed aluminium (docs/design.md) within 0.3 % (4 × the −0.07 % achieved).
 #include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/material_library.hpp"
+#include "verification_record.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,7 @@ namespace {
 
 using namespace cs;
 
-TEST(FemWaveSpeed, LongitudinalSpeedInUniaxialStrainWithinTwoPercent) {
+TEST(FemWaveSpeed, LongitudinalSpeedInUniaxialStrainWithinThreeTenthsOfAPercent) {
   const mat::MaterialParams al = mat::find_material("aluminium-seed");
   const double c_L = al.longitudinal_wave_speed();
   EXPECT_NEAR(c_L, 6500.0, 30.0);  // DESIGN.md reference number
@@ -45,7 +46,8 @@ TEST(FemWaveSpeed, LongitudinalSpeedInUniaxialStrainWithinTwoPercent) {
   RecordProperty("wave_speed_m_s", std::to_string(c));
   std::printf("FEM wave speed %.1f m/s, theory %.1f m/s, error %.2f %%\n", c, c_L,
               100.0 * (c / c_L - 1.0));
-  EXPECT_NEAR(c / c_L, 1.0, 0.02);
+  cs::test::expect_verified("fem_wave_speed", "c_L, uniaxial-strain bar [m/s]", c, c_L, 3e-3,
+                            "sqrt((K + 4G/3)/rho), seed Table 1");
 }
 
 }  // namespace
