@@ -33,14 +33,7 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
     rec.n_points = static_cast<long long>(solver.n_elements());
     FemProbe probe(solver, problem, request.out_dir, c.output.frames);
 
-    impact::RunSetup setup;
-    setup.end = impact::EndRule::from(c.simulation);
-    setup.frames = request.out_dir.empty() ? 0 : c.output.frames;
-    setup.series_every = c.output.series_every;
-    setup.diameter = problem.particle_diameter;
-    setup.geometry = problem.geometry;
-    setup.progress = request.progress;
-    setup.method = "fem";
+    const impact::RunSetup setup = impact::run_setup("fem", c, request);  // body 0 = particle
     const double e0 = probe.energy().in_model;
     impact::run_impact(probe, setup, rec, series);
     if (problem.options.erosion)

@@ -34,16 +34,9 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
     if (!req.out_dir.empty()) std::filesystem::create_directories(req.out_dir);
     SphProbe probe(solver, setup.particle_body, req.out_dir, c.output.frames);
 
-    impact::RunSetup run;
-    run.end = impact::EndRule::from(c.simulation);
-    run.frames = req.out_dir.empty() ? 0 : c.output.frames;
-    run.series_every = c.output.series_every;
+    impact::RunSetup run = impact::run_setup("sph", c, req);
     run.particle_body = setup.particle_body;
     run.substrate_body = setup.substrate_body;
-    run.diameter = setup.diameter;
-    run.geometry = c.geometry;
-    run.progress = req.progress;
-    run.method = "sph";
     impact::run_impact(probe, run, rec, series);
   } catch (const std::exception& ex) {
     rec.status = std::string("failed: ") + ex.what();

@@ -56,6 +56,18 @@ io::ResultRecord start_record(const std::string& method, const deck::Case& c,
   return rec;
 }
 
+RunSetup run_setup(const std::string& method, const deck::Case& c, const io::RunRequest& request) {
+  RunSetup s;
+  s.end = EndRule::from(c.simulation);
+  s.frames = request.out_dir.empty() ? 0 : c.output.frames;
+  s.series_every = c.output.series_every;
+  s.diameter = c.particle.diameter;
+  s.geometry = c.geometry;
+  s.progress = request.progress;
+  s.method = method;
+  return s;
+}
+
 void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
                 io::TimeSeries& series) {
   const EndRule& rule = setup.end;

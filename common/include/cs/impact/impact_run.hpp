@@ -40,6 +40,10 @@ struct RunSetup {
 io::ResultRecord start_record(const std::string& method, const deck::Case& c,
                               const io::RunRequest& request);
 
+/// The loop's settings from the deck and the request (no frames without an
+/// output directory; bodies 0 = particle, 1 = substrate; D from the deck).
+RunSetup run_setup(const std::string& method, const deck::Case& c, const io::RunRequest& request);
+
 /// Runs the impact to its end and fills rec's outcome, metrics, energies,
 /// step count and speed; `series` receives the histories.
 void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
