@@ -1,5 +1,7 @@
 #include "cs/io/text_output.hpp"
 
+#include <cstdio>
+
 #include <fstream>
 #include <stdexcept>
 
@@ -21,6 +23,12 @@ std::string csv_field(const std::string& s) {
   std::string q = "\"";
   for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return q + "\"";
+}
+
+std::string format(const char* printf_format, double value) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, printf_format, value);
+  return buf;
 }
 
 }  // namespace cs::io

@@ -103,8 +103,6 @@ void ExplicitSolver::Impl::contact_forces() {
   internal::ContactState& C = contact;
   for (auto& f : f_con) f = {0.0, 0.0};
   C.energy = 0.0;
-  C.now = false;
-  C.n_pairs = 0;
   C.n_compression = 0;
   C.bonded_length = 0.0;
   if (C.segments[0].empty() || C.segments[1].empty()) return;
@@ -163,7 +161,6 @@ void ExplicitSolver::Impl::contact_forces() {
           const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
           fn = -eps * g_pen * A;
           C.energy += 0.5 * eps * g_pen * g_pen * A;
-          C.max_pen = std::max(C.max_pen, -g_pen);
         }
         if (bond) {
           bond->created = true;
@@ -178,9 +175,7 @@ void ExplicitSolver::Impl::contact_forces() {
       if (bond && bond->created && !bond->state.broken) C.bonded_length += length[slave][n];
       // Only a force makes contact: a forgiven overlap alone holds nothing.
       if (fn == 0.0) continue;
-      C.now = true;
-      ++C.n_pairs;
-      if (fn > 0.0 && best_g < 0.0) ++C.n_compression;
+      if (fn > 0.0) ++C.n_compression;  // the penalty pushes; a bond pulls (fn < 0)
       const double fx = fn * hit.nx, fy = fn * hit.ny;
       f_con[n][0] += fx;
       f_con[n][1] += fy;
@@ -244,8 +239,6 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
 
 // ---- the contact state as the outcome layer reads it ------------------------
 
-bool ExplicitSolver::in_contact() const { return impl_->contact.now; }
-std::size_t ExplicitSolver::contact_pairs() const { return impl_->contact.n_pairs; }
 std::size_t ExplicitSolver::pairs_in_compression() const { return impl_->contact.n_compression; }
 double ExplicitSolver::bonded_length() const { return impl_->contact.bonded_length; }
 std::size_t ExplicitSolver::intact_bonds() const {
@@ -257,12 +250,6 @@ std::size_t ExplicitSolver::broken_bonds() const {
   std::size_t k = 0;
   for (const auto& b : impl_->contact.bonds) k += (b.created && b.state.broken) ? 1 : 0;
   return k;
-}
-double ExplicitSolver::max_penetration() const { return impl_->contact.max_pen; }
-double ExplicitSolver::substrate_surface_min_y() const {
-  double y = 0.0;
-  for (unsigned n : impl_->contact.surface_nodes[1]) y = std::min(y, impl_->x[n][1]);
-  return y;
 }
 
 }  // namespace cs::fem

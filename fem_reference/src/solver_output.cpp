@@ -10,6 +10,13 @@
 
 namespace cs::fem {
 
+std::vector<long> ExplicitSolver::Impl::live_node_index() const {
+  std::vector<long> index(n_nodes, -1);
+  for (std::size_t i = 0, k = 0; i < n_nodes; ++i)
+    if (!orphan[i]) index[i] = static_cast<long>(k++);
+  return index;
+}
+
 void ExplicitSolver::write_frame(const std::filesystem::path& dir) {
   const Impl& m = *impl_;
   std::vector<internal::CellField> f(7);
@@ -38,12 +45,9 @@ impact::MaterialPoints ExplicitSolver::material_points() const {
   // The live nodes (orphans of erosion left out), in node order. T and εp at
   // a node: the maximum over the quadrature points of its live elements, so
   // that the maximum over the nodes is the one over the material points.
-  std::vector<long> index(m.n_nodes, -1);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < m.n_nodes; ++i)
-    if (!m.orphan[i]) index[i] = static_cast<long>(n++);
+  const std::vector<long> index = m.live_node_index();
   impact::MaterialPoints p;
-  p.resize(n);
+  p.resize(static_cast<std::size_t>(std::count(m.orphan.begin(), m.orphan.end(), 0)));
   const internal::FlatMesh& mesh = m.mesh_io.mesh();
   for (std::size_t i = 0; i < m.n_nodes; ++i) {
     if (index[i] < 0) continue;
@@ -83,9 +87,7 @@ void ExplicitSolver::write_point_frame(io::PointFrameWriter& writer) const {
   // Besides the material points: the nodal velocity, and damage and pressure
   // averaged over each node's live elements (equal weights).
   const std::size_t n = pts.size();
-  std::vector<long> index(m.n_nodes, -1);
-  for (std::size_t i = 0, k = 0; i < m.n_nodes; ++i)
-    if (!m.orphan[i]) index[i] = static_cast<long>(k++);
+  const std::vector<long> index = m.live_node_index();
   io::PointField velocity{"velocity", 3, std::vector<double>(3 * n, 0.0), false};
   io::PointField damage{"damage", 1, std::vector<double>(n, 0.0), false};
   io::PointField pressure{"pressure", 1, std::vector<double>(n, 0.0), false};

@@ -79,16 +79,6 @@ std::array<double, 4> ExplicitSolver::body_bounds(int body) const {
     }
   return b;
 }
-double ExplicitSolver::max_temperature() const {
-  double T = 0.0;
-  for (const auto& s : impl_->state) T = std::max(T, s.T);
-  return T;
-}
-double ExplicitSolver::max_eqps() const {
-  double e = 0.0;
-  for (const auto& s : impl_->state) e = std::max(e, s.eqps);
-  return e;
-}
 
 // ---- probes for tests --------------------------------------------------------
 

@@ -55,10 +55,8 @@ struct ContactState {
   std::array<double, 2> bulk_modulus{};
   std::vector<Bond> bonds;                       // per node (used on body 0's surface)
   double energy = 0.0;                           // held in the penalty springs now
-  double cohesive_work = 0.0, max_pen = 0.0;
-  bool now = false;                              // a force acted in the last step
-  std::size_t n_pairs = 0;                       // node–segment pairs with a force, last step
-  std::size_t n_compression = 0;                 // of which with a penalty force (in compression)
+  double cohesive_work = 0.0;
+  std::size_t n_compression = 0;                 // node–segment pairs with a penalty force, last step
   double bonded_length = 0.0;                    // tributary length of the intact bonds, last step
   // Per pass and slave node: penetrating in the last step, and the overlap
   // its pair was created with (≤ 0; penalised is only g − offset < 0).
@@ -162,6 +160,10 @@ struct ExplicitSolver::Impl {
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
   void erode(std::size_t e, ErosionCause cause);
   void rebuild_surfaces();                          // (contact.cpp)
+  /// Node → its index among the live nodes (orphans of erosion: −1), in
+  /// node order: the order of material_points() and of the point frames
+  /// (solver_output.cpp).
+  std::vector<long> live_node_index() const;
   bool state_is_finite(double dt_stable);           // (time_step.cpp)
   bool choose_next_step(double dt_stable);          // (time_step.cpp)
 

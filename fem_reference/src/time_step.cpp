@@ -12,6 +12,8 @@
 
 #include "q1_element.hpp"
 
+#include "cs/io/text_output.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,16 +23,8 @@ namespace cs::fem {
 
 namespace {
 
-std::string micro(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v * 1e6);
-  return b;
-}
-std::string nano(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v * 1e9);
-  return b;
-}
+std::string micro(double v) { return io::format("%.3g", v * 1e6); }
+std::string nano(double v) { return io::format("%.4g", v * 1e9); }
 
 }  // namespace
 

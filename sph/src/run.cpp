@@ -31,7 +31,6 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
     Solver solver(std::move(setup.system), opt, setup.contact, setup.domain);
     if (opt.absorbing_width > 0.0) solver.set_absorbing_layer(std::move(damping));
     rec.n_points = static_cast<long long>(solver.system().size());
-    if (!req.out_dir.empty()) std::filesystem::create_directories(req.out_dir);
     SphProbe probe(solver, setup.particle_body, req.out_dir, c.output.frames);
 
     impact::RunSetup run = impact::run_setup("sph", c, req);

@@ -16,6 +16,7 @@ class SphProbe final : public impact::ImpactProbe {
 public:
   SphProbe(Solver& s, int particle_body, const std::filesystem::path& out, int frames)
       : s_(s), pb_(particle_body) {
+    if (!out.empty()) std::filesystem::create_directories(out);
     if (!out.empty() && frames > 0) frames_ = std::make_unique<FrameWriter>(out);
   }
 

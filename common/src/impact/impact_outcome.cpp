@@ -1,37 +1,22 @@
 #include "cs/impact/impact_outcome.hpp"
 
-#include <cstdio>
+#include "cs/io/text_output.hpp"
 
 namespace cs::impact {
-
-namespace {
-
-std::string ns(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f ns", t * 1e9);
-  return buf;
-}
-
-std::string speed(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g m/s", v);
-  return buf;
-}
-
-}  // namespace
 
 Outcome decide_outcome(const ImpactMonitor& m, double normal_velocity, double impact_velocity,
                        double end_time) {
   Outcome o;
   o.rebound_velocity = normal_velocity;
   if (!m.contacted()) {
-    o.status = "failed: the particle never touched the substrate before " + ns(end_time);
+    o.status =
+        "failed: the particle never touched the substrate before " + io::format("%.1f ns", end_time * 1e9);
     return o;
   }
   const bool approaching = normal_velocity < -kUnresolvedApproach * impact_velocity;
   if (approaching) {
     o.status = std::string("failed: unresolved: the particle still moves into the substrate at ") +
-               speed(-normal_velocity) + " at the end (" + (m.attached() ? "attached" : "separated") +
+               io::format("%.3g m/s", -normal_velocity) + " at the end (" + (m.attached() ? "attached" : "separated") +
                "); raise simulation.end_time";
     return o;
   }

@@ -4,6 +4,7 @@
 #include "cs/impact/impact_metrics.hpp"
 #include "cs/impact/impact_outcome.hpp"
 #include "cs/impact/progress_display.hpp"
+#include "cs/io/text_output.hpp"
 
 #include <omp.h>
 
@@ -39,7 +40,7 @@ void fill_energies(io::EnergyBudget& b, const EnergyLedger& e, double e0) {
   b.total_error_rel = e.error_rel(e0);
 }
 
-std::string um(double x) { return std::to_string(x * 1e6) + " um"; }
+std::string um(double x) { return io::format("%f um", x * 1e6); }
 
 }  // namespace
 

@@ -131,13 +131,7 @@ public:
   double body_kinetic_energy(int body) const;
   /// Bounding box {xmin, ymin, xmax, ymax} of one body's nodes now (orphans of erosion left out).
   std::array<double, 4> body_bounds(int body) const;
-  /// Lowest point of the substrate's (body 1) original top surface now.
-  double substrate_surface_min_y() const;
 
-  /// True when a penalty or cohesive force acted between the bodies in the last step.
-  bool in_contact() const;
-  /// Node–segment pairs (both passes) that carried a penalty or cohesive force in the last step.
-  std::size_t contact_pairs() const;
   /// Node–segment pairs with a penalty force (in compression) in the last step.
   std::size_t pairs_in_compression() const;
   /// Tributary length (half the adjacent segments) of the intact bonds in the last step [m].
@@ -146,11 +140,8 @@ public:
   std::size_t intact_bonds() const;
   /// Number of broken cohesive bonds.
   std::size_t broken_bonds() const;
-  /// Largest contact penetration seen so far [m].
-  double max_penetration() const;
-
-  double max_temperature() const;
-  double max_eqps() const;
+  // Max T, max εp, crater and penetration: measured by the outcome layer
+  // from material_points() (cs/impact/impact_metrics.hpp), as for SPH.
 
   // --- probes for tests
   std::size_t nearest_node(double x, double y) const;
