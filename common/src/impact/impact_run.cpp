@@ -29,17 +29,6 @@ Sample sample_of(const ImpactProbe& p) {
   return s;
 }
 
-void fill_energies(io::EnergyBudget& b, const EnergyLedger& e, double e0) {
-  b.kinetic = e.kinetic;
-  b.internal = e.internal;
-  b.plastic = e.plastic;
-  b.thermal = e.thermal;
-  b.viscous = e.viscous;
-  b.contact = e.contact;
-  b.cohesive = e.cohesive;
-  b.total_error_rel = e.error_rel(e0);
-}
-
 std::string um(double x) { return io::format("%f um", x * 1e6); }
 
 }  // namespace
@@ -105,7 +94,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   rec.point_steps_per_s = stepping_s > 0.0 ? static_cast<double>(rec.n_points) *
                                                  static_cast<double>(rec.n_steps) / stepping_s
                                            : 0.0;
-  fill_energies(rec.energy, probe.energy(), e0);
+  rec.energy = probe.energy().record(e0);
 
   const ImpactMetrics m = measure_impact(probe.material_points(), setup.particle_body,
                                          setup.substrate_body, setup.diameter, setup.geometry);

@@ -4,18 +4,17 @@
 // here, once.
 #pragma once
 
+#include "cs/io/result_record.hpp"
+
 #include <cmath>
 
 namespace cs::impact {
 
-struct EnergyLedger {
-  double kinetic = 0.0;
-  double internal = 0.0;   ///< stored elastic + volumetric (EOS) energy
-  double plastic = 0.0;    ///< plastic work, cumulative
-  double thermal = 0.0;    ///< Taylor–Quinney share of the plastic work
-  double viscous = 0.0;    ///< numerical dissipation (SPH AV + artificial stress, FEM bulk viscosity), cumulative
-  double contact = 0.0;    ///< energy stored in the penalty springs now
-  double cohesive = 0.0;   ///< work against the cohesive tractions, cumulative
+/// The record's energy terms (io::EnergyBudget: kinetic, internal, plastic,
+/// thermal, viscous, contact, cohesive; viscous is SPH's artificial viscosity
+/// and stress or FEM's bulk viscosity), and the sinks and external work that
+/// close the budget. Its total_error_rel is left to record().
+struct EnergyLedger : io::EnergyBudget {
   double absorbed = 0.0;   ///< taken out by an absorbing layer (SPH), cumulative
   double eroded = 0.0;     ///< carried out by eroded elements (FEM), cumulative
   double external = 0.0;   ///< work done on the model by held supports, cumulative
@@ -27,6 +26,13 @@ struct EnergyLedger {
   /// external work closed, what is left is the scheme's error.
   double error_rel(double e0) const {
     return e0 > 0.0 ? std::abs(in_model + absorbed + eroded - e0 - external) / e0 : 0.0;
+  }
+
+  /// The record's energies, with the budget error against E0 = e0.
+  io::EnergyBudget record(double e0) const {
+    io::EnergyBudget b = *this;
+    b.total_error_rel = error_rel(e0);
+    return b;
   }
 };
 
