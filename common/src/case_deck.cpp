@@ -3,10 +3,15 @@
 #include "cs/deck/case_deck.hpp"
 
 #include "cs/deck/deck_reader.hpp"
+#include "cs/mat/hugoniot.hpp"
 #include "cs/mat/material_library.hpp"
 
 #include <openssl/evp.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -41,7 +46,7 @@ void read_temperature(const DeckReader& r, const std::string& material, double& 
   r.require("temperature", T > 0.0, "temperature must be > 0 K");
   r.require("temperature", T < m.T_melt,
             "initial temperature must be below the melting temperature of " + material + " (" +
-                std::to_string(m.T_melt) + " K)");
+                std::to_string(static_cast<long>(std::lround(m.T_melt))) + " K)");
 }
 
 /// The reader of a required top-level section.
@@ -76,7 +81,44 @@ void apply_override(toml::table& root, const std::string& assignment,
   t->insert_or_assign(path.substr(start), *parsed.get("v"));
 }
 
+/// A case name becomes a directory name (runs/<case>/...): no separators,
+/// no "..", nothing hidden, a length any file system takes.
+bool is_plain_name(const std::string& name) {
+  if (name.empty() || name.size() > 64 || name.front() == '.') return false;
+  for (char ch : name)
+    if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-'))
+      return false;
+  return true;
+}
+
+bool has_duplicate(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return std::adjacent_find(v.begin(), v.end()) != v.end();
+}
+
 }  // namespace
+
+DeckError error_at(const Case& c, const std::string& dotted, const std::string& message) {
+  const toml::node* n = c.toml ? c.toml->at_path(dotted).node() : nullptr;
+  if (n) return DeckError(c.file, n->source(), dotted, message);
+  return DeckError(c.file, dotted, message);
+}
+
+std::string beyond_eos_fits(const Case& c, double v) {
+  const double v_max = max_impact_velocity(c);
+  if (v <= v_max) return {};
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "%.4g m/s is beyond the materials' Mie-Gruneisen fits (at most %.0f m/s, which "
+                "shocks to rho/rho0 = 1.5)",
+                v, v_max);
+  return buf;
+}
+
+double max_impact_velocity(const Case& c) {
+  return std::min(mat::max_symmetric_impact_velocity(mat::find_material(c.particle.material)),
+                  mat::max_symmetric_impact_velocity(mat::find_material(c.substrate.material)));
+}
 
 const char* to_string(Geometry g) {
   return g == Geometry::plane_strain ? "plane_strain" : "axisymmetric";
@@ -86,12 +128,13 @@ const char* to_string(ParticleShape s) { return s == ParticleShape::disc ? "disc
 
 Case parse_case(std::string_view text, const std::filesystem::path& file,
                 const std::vector<std::string>& overrides) {
-  toml::table root_table;
+  auto parsed = std::make_shared<toml::table>();
   try {
-    root_table = toml::parse(text, file.string());
+    *parsed = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw DeckError(file, e.source(), "(syntax)", std::string(e.description()));
   }
+  toml::table& root_table = *parsed;
   std::string hashed(text);
   for (const auto& o : overrides) {
     apply_override(root_table, o, file);
@@ -101,11 +144,14 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
   Case c;
   c.file = file;
   c.sha256 = sha256_hex(hashed);
+  c.toml = parsed;
 
   {
     const DeckReader r = section(root, "case");
     c.name = r.string("name");
-    r.require("name", !c.name.empty(), "name must not be empty");
+    r.require("name", is_plain_name(c.name),
+              "'" + c.name + "' cannot name a run directory: use 1-64 letters, digits, '.', "
+              "'_' or '-', not starting with '.'");
     c.description = r.string_or("description", "");
     const std::string g = r.choice_or("geometry", {"plane_strain", "axisymmetric"}, "plane_strain");
     c.geometry = g == "plane_strain" ? Geometry::plane_strain : Geometry::axisymmetric;
@@ -150,9 +196,15 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     const DeckReader r = section(root, "impact");
     c.impact.velocity = r.quantity("velocity", Dimension::velocity);
     r.require("velocity", c.impact.velocity > 0.0, "impact velocity must be > 0");
+    r.require("velocity", beyond_eos_fits(c, c.impact.velocity).empty(),
+              beyond_eos_fits(c, c.impact.velocity));
     c.impact.velocities = r.quantity_list_or("velocities", Dimension::velocity, {c.impact.velocity});
-    for (double v : c.impact.velocities)
+    for (double v : c.impact.velocities) {
       r.require("velocities", v > 0.0, "every sweep velocity must be > 0");
+      r.require("velocities", beyond_eos_fits(c, v).empty(), beyond_eos_fits(c, v));
+    }
+    r.require("velocities", !has_duplicate(c.impact.velocities),
+              "a velocity is listed twice");
     c.impact.gap = r.quantity_or("gap", Dimension::length, 0.01 * c.particle.diameter);
     r.require("gap", c.impact.gap >= 0.0, "gap must be >= 0");
     r.finish();
@@ -195,8 +247,9 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     r->require("series_every", c.output.series_every >= 0, "series_every must be >= 0");
     r->finish();
   }
-  if (root.table("sph")) c.sph = *root_table["sph"].as_table();
-  if (root.table("fem")) c.fem = *root_table["fem"].as_table();
+  // Views into the shared deck, not copies: a copy would lose the lines.
+  if (root.table("sph")) c.sph = std::shared_ptr<const toml::table>(parsed, root_table["sph"].as_table());
+  if (root.table("fem")) c.fem = std::shared_ptr<const toml::table>(parsed, root_table["fem"].as_table());
   root.finish();
   return c;
 }

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -70,6 +73,12 @@ std::string location(const std::filesystem::path& file, const toml::source_regio
   return os.str();
 }
 
+std::string format_count(double n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, n < 1e15 ? "%.0f" : "%.3g", n);
+  return buf;
+}
+
 /// Levenshtein distance, to spot a misspelt key.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -131,7 +140,14 @@ std::vector<double> parse_quantity_range(const std::string& text, Dimension dim)
   const double b = parse_quantity(parts[1], dim);
   const double step = parse_quantity(parts[2], dim);
   if (!(step > 0.0) || b < a) throw std::invalid_argument("range needs start <= stop and step > 0");
-  const auto count = static_cast<long>(std::floor((b - a) / step + 1e-9));
+  // Count first, in floating point, so that a huge range is refused before
+  // anything is allocated (and the conversion below cannot overflow).
+  const double intervals = std::floor((b - a) / step + 1e-9);
+  if (!(intervals + 1.0 <= static_cast<double>(kMaxRangeValues)))
+    throw std::invalid_argument("range '" + text + "' gives " + format_count(intervals + 1.0) +
+                                " values, more than the " + std::to_string(kMaxRangeValues) +
+                                " a deck may list");
+  const auto count = static_cast<long>(intervals);
   std::vector<double> out;
   for (long i = 0; i <= count; ++i) out.push_back(a + static_cast<double>(i) * step);
   return out;
@@ -171,7 +187,11 @@ double DeckReader::quantity(const std::string& key, Dimension dim) const {
   const toml::node* n = node(key);
   if (!n) fail_missing(key, dimension_name(dim));
   if (n->is_integer()) return static_cast<double>(n->as_integer()->get());
-  if (n->is_floating_point()) return n->as_floating_point()->get();
+  if (n->is_floating_point()) {
+    const double v = n->as_floating_point()->get();
+    if (!std::isfinite(v)) fail(key, "must be a finite number, not " + std::to_string(v));
+    return v;
+  }
   if (n->is_string()) {
     try {
       return parse_quantity(n->as_string()->get(), dim);
@@ -222,7 +242,12 @@ int DeckReader::integer(const std::string& key) const {
   const toml::node* n = node(key);
   if (!n) fail_missing(key, "an integer");
   if (!n->is_integer()) fail(key, "expected an integer");
-  return static_cast<int>(n->as_integer()->get());
+  const std::int64_t v = n->as_integer()->get();
+  // Refused, never truncated: 4294967300 must not become 4.
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    fail(key, std::to_string(v) + " is out of range (at most " +
+                  std::to_string(std::numeric_limits<int>::max()) + ")");
+  return static_cast<int>(v);
 }
 
 int DeckReader::integer_or(const std::string& key, int fallback) const {
@@ -271,7 +296,9 @@ void DeckReader::require(const std::string& key, bool ok, const std::string& wha
 void DeckReader::finish() const {
   for (const auto& [k, v] : *table_) {
     const std::string name(k.str());
-    if (!used_.count(name)) throw DeckError(file_, k.source(), dotted(name), "unknown key");
+    if (!used_.count(name))
+      throw DeckError(file_, k.source(), dotted(name),
+                      v.is_table() ? "unknown section [" + dotted(name) + "]" : "unknown key");
   }
 }
 

@@ -22,7 +22,7 @@ cs::deck::Case seed_case(const std::string& sph_section = "") {
   auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
                                "benchmarks/cases/al_on_al_seed.toml");
   if (!sph_section.empty()) {
-    c.sph = toml::parse(sph_section);
+    c.sph = std::make_shared<toml::table>(toml::parse(sph_section));
   }
   return c;
 }

@@ -55,7 +55,7 @@ TEST(SphOptions, DefaultsWithoutSection) {
 TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   const auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
                                      "benchmarks/cases/sph_seed_options.toml");
-  ASSERT_TRUE(c.sph.has_value());
+  ASSERT_NE(c.sph, nullptr);
   const auto o = cs::sph::parse_sph_options(c);
   auto without_section = c;
   without_section.sph.reset();

@@ -2,6 +2,7 @@
 // deck fails with a one-line "file:line:col: key: message" error.
 #include "cs/deck/case_deck.hpp"
 #include "cs/deck/deck_reader.hpp"
+#include "cs/mat/hugoniot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -101,7 +102,7 @@ TEST(DeckParsing, UnknownKeyNamesFileLineAndKey) {
 
 TEST(DeckParsing, UnknownSectionIsAnError) {
   const std::string msg = error_of(seed_text() + "\n[partcle]\nmaterial = \"x\"\n");
-  EXPECT_NE(msg.find("partcle: unknown key"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("partcle: unknown section [partcle]"), std::string::npos) << msg;
 }
 
 TEST(DeckParsing, WrongTypeNamesKey) {
@@ -226,4 +227,75 @@ TEST(DeckParsing, MaxEndTimeDefaultsToTwiceEndTimeAndMayNotBeShorter) {
   EXPECT_DOUBLE_EQ(c.simulation.max_end_time, 2.0 * c.simulation.end_time);
   const std::string e = error_of(replace_line("end_time", "end_time = \"150 ns\"\nmax_end_time = \"100 ns\""));
   EXPECT_NE(e.find("simulation.max_end_time: max_end_time must be >= end_time"), std::string::npos) << e;
+}
+
+// Issue 16: values that were truncated, paths, copies that lost their lines.
+
+TEST(DeckParsing, IntegersOutOfRangeAreRefusedNotTruncated) {
+  // static_cast<int>(4294967300) is 4: the deck must say so instead.
+  const std::string e = error_of(replace_line("resolution", "resolution = 4294967300"));
+  EXPECT_NE(e.find("bad.toml:" + std::to_string(seed_line_of("resolution")) +
+                   ":14: simulation.resolution: 4294967300 is out of range (at most 2147483647)"),
+            std::string::npos)
+      << e;
+  const std::string f = error_of(replace_line("frames", "frames = 4294967297"));
+  EXPECT_NE(f.find("output.frames: 4294967297 is out of range"), std::string::npos) << f;
+}
+
+TEST(DeckParsing, CaseNameCannotBeAPath) {
+  for (const char* name : {"../../../x", "/tmp/abs", "a/b", ".hidden", ""}) {
+    const std::string e = error_of(replace_line("name", std::string("name = \"") + name + "\""));
+    EXPECT_NE(e.find("case.name: '" + std::string(name) + "' cannot name a run directory"),
+              std::string::npos)
+        << e;
+  }
+  EXPECT_EQ(error_of(replace_line("name", "name = \"Al-6061_v2.1\"")), "");
+}
+
+TEST(DeckParsing, SolverSectionsKeepTheirLinesThroughCopies) {
+  // toml++ drops source positions when it copies a node: the sections are
+  // views into the one parsed deck, so a copied Case still names the line.
+  const Case parsed = parse_case(seed_text() + "\n[sph]\ncfl = 0.25\n", "s.toml");
+  const Case copy = parsed;  // NOLINT(performance-unnecessary-copy-initialization): the point
+  ASSERT_NE(copy.sph, nullptr);
+  const toml::node* cfl = copy.sph->get("cfl");
+  ASSERT_NE(cfl, nullptr);
+  EXPECT_EQ(cfl->source().begin.line, static_cast<unsigned>(seed_line_of("[output]") + 4));
+  EXPECT_EQ(error_at(copy, "case.geometry", "x").line(), seed_line_of("geometry"));
+}
+
+TEST(DeckParsing, RangesAreCountedBeforeTheyAreAllocated) {
+  // 5e8 values would take 4 GB: refused from the count alone.
+  EXPECT_THROW(parse_quantity_range("500:1000:1e-6", Dimension::velocity), std::invalid_argument);
+  EXPECT_THROW(parse_quantity_range("1:1e300:1", Dimension::velocity), std::invalid_argument);
+  EXPECT_EQ(parse_quantity_range("1:10000:1", Dimension::velocity).size(), 10000u);
+  try {
+    parse_quantity_range("1:10001:1", Dimension::velocity);
+    ADD_FAILURE() << "10001 values accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "range '1:10001:1' gives 10001 values, more than the 10000 a deck may list");
+  }
+  const std::string dup = error_of(replace_line("velocities", "velocities = [500, 600, 500]"));
+  EXPECT_NE(dup.find("impact.velocities: a velocity is listed twice"), std::string::npos) << dup;
+}
+
+TEST(DeckParsing, ImpactsBeyondTheEosFitAreRefusedWithTheirLine) {
+  // The bound is where the symmetric Hugoniot solve reaches ρ/ρ0 = 1.5.
+  const Case c = parse_case(seed_text(), "seed.toml");
+  const double v_max = max_impact_velocity(c);
+  const cs::mat::MaterialParams m = particle_material(c);
+  EXPECT_NEAR(cs::mat::symmetric_impact_shock(m, 0.999999 * v_max).compression, 0.5, 1e-5);
+  EXPECT_THROW(cs::mat::symmetric_impact_shock(m, 1.000001 * v_max), std::domain_error);
+  const std::string e = error_of(replace_line("velocity ", "velocity = 1e7"));
+  EXPECT_NE(e.find("bad.toml:" + std::to_string(seed_line_of("velocity ")) +
+                   ":12: impact.velocity: 1e+07 m/s is beyond the materials' Mie-Gruneisen fits"),
+            std::string::npos)
+      << e;
+}
+
+TEST(DeckParsing, NonFiniteNumbersAreRefused) {
+  const std::string e = error_of(replace_line("diameter", "diameter = nan"));
+  EXPECT_NE(e.find("particle.diameter: must be a finite number, not nan"), std::string::npos) << e;
+  const std::string i = error_of(replace_line("end_time", "end_time = inf"));
+  EXPECT_NE(i.find("simulation.end_time: must be a finite number, not inf"), std::string::npos) << i;
 }

@@ -4,10 +4,11 @@
 // are errors naming file, line and key.
 #pragma once
 
+#include "cs/deck/deck_reader.hpp"
 #include "cs/mat/material_params.hpp"
 
 #include <filesystem>
-#include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -96,11 +97,30 @@ struct Case {
   CohesionSpec cohesion;
   SimulationSpec simulation;
   OutputSpec output;
-  /// Method sections ([sph], [fem]) kept as parsed TOML: each solver reads its
-  /// own with the same strict DeckReader, and `csbench check` validates them.
-  std::optional<toml::table> sph;
-  std::optional<toml::table> fem;
+  /// The parsed deck (overrides applied), shared and never copied: toml++
+  /// drops source positions when it copies a node, and every later error
+  /// (a solver section's, a method's refusal) must still name the line.
+  std::shared_ptr<const toml::table> toml;
+  /// Method sections ([sph], [fem]), views into `toml` (null when absent):
+  /// each solver reads its own with the same strict DeckReader, and
+  /// `csbench check` validates them.
+  std::shared_ptr<const toml::table> sph;
+  std::shared_ptr<const toml::table> fem;
 };
+
+/// A DeckError at the deck key `dotted` ("case.geometry"): file:line:col when
+/// the key is in the deck, "(--set)" when it came from the command line, the
+/// file alone when the key is absent (a default).
+DeckError error_at(const Case& c, const std::string& dotted, const std::string& message);
+
+/// Largest impact speed the Mie–Grüneisen fits of the case's materials hold
+/// for: the symmetric Hugoniot solve (cs/mat/hugoniot.hpp) needs the shocked
+/// compression ρ/ρ0 − 1 below 0.5 [m/s].
+double max_impact_velocity(const Case& c);
+
+/// Empty when impact speed `v` is within max_impact_velocity(c); otherwise
+/// why not ("1e+07 m/s is beyond ...").
+std::string beyond_eos_fits(const Case& c, double v);
 
 /// Loads and validates a deck; throws DeckError ("file:line:col: key: message").
 /// `overrides` are "section.key=value" assignments (csbench --set) applied

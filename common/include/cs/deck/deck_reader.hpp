@@ -39,8 +39,12 @@ enum class Dimension { dimensionless, length, velocity, stress, time, temperatur
 /// with the accepted units when the unit does not fit `dim`.
 double parse_quantity(const std::string& text, Dimension dim);
 
+/// Most values a range may expand to (a sweep of more is a typo).
+inline constexpr long kMaxRangeValues = 10000;
+
 /// Parses a range "start:stop:step" (stop included; units allowed) into SI
-/// values; throws std::invalid_argument when it is not one.
+/// values; throws std::invalid_argument when it is not one or when it would
+/// give more than kMaxRangeValues values (counted before allocating).
 std::vector<double> parse_quantity_range(const std::string& text, Dimension dim);
 
 /// Human-readable list of the units accepted for `dim`.

@@ -18,6 +18,10 @@ struct ShockState {
 /// (seed Eqs. 7–9) for a slab of `m` hitting an identical slab at `impact_velocity`.
 ShockState symmetric_impact_shock(const MaterialParams& m, double impact_velocity);
 
+/// Largest impact speed symmetric_impact_shock solves for: the one that
+/// shocks `m` to the fit's compression limit η = 0.5 [m/s].
+double max_symmetric_impact_velocity(const MaterialParams& m);
+
 /// The linear Us–up relation itself, P = ρ0 (c + S up) up (DESIGN.md reference table).
 ShockState linear_us_up_shock(const MaterialParams& m, double impact_velocity);
 
