@@ -13,7 +13,12 @@ void write_text_atomically(const std::filesystem::path& file, const std::string&
   {
     std::ofstream out(tmp);
     out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out.close();  // a full disk shows only once the buffer is flushed
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + file.string() + " (disk full or not writable?)");
+    }
   }
   std::filesystem::rename(tmp, file);
 }

@@ -1,7 +1,7 @@
 // Time-series table and its HDF5/CSV writers (see time_series.hpp).
 #include "cs/io/time_series.hpp"
 
-#include <hdf5.h>
+#include "io/hdf5_handle.hpp"
 
 #include <fstream>
 #include <iomanip>
@@ -39,31 +39,37 @@ void TimeSeries::set_units(const std::string& column, const std::string& units) 
 }
 
 void TimeSeries::write_hdf5(const std::filesystem::path& file) const {
-  const hid_t f = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot create " + file.string());
-  const hid_t g = H5Gcreate2(f, "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const hsize_t n = rows_;
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    const std::vector<double> col = column(columns_[c]);
-    const hid_t space = H5Screate_simple(1, &n, nullptr);
-    const hid_t ds = H5Dcreate2(g, columns_[c].c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
-                                H5P_DEFAULT, H5P_DEFAULT);
-    if (n > 0) H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data());
-    if (!units_[c].empty()) {
-      const hid_t str = H5Tcopy(H5T_C_S1);
-      H5Tset_size(str, units_[c].size());
-      const hid_t aspace = H5Screate(H5S_SCALAR);
-      const hid_t attr = H5Acreate2(ds, "units", str, aspace, H5P_DEFAULT, H5P_DEFAULT);
-      H5Awrite(attr, str, units_[c].c_str());
-      H5Aclose(attr);
-      H5Sclose(aspace);
-      H5Tclose(str);
+  hdf5::init();
+  const std::string name = file.string();
+  hdf5::Handle f = hdf5::owned(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                               H5Fclose, "create " + name);
+  {
+    const hdf5::Handle g =
+        hdf5::owned(H5Gcreate2(f.get(), "series", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Gclose, "create /series in " + name);
+    const hsize_t n = rows_;
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const std::string what = "write /series/" + columns_[c] + " in " + name;
+      const std::vector<double> col = column(columns_[c]);
+      const hdf5::Handle space = hdf5::owned(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
+      const hdf5::Handle ds =
+          hdf5::owned(H5Dcreate2(g.get(), columns_[c].c_str(), H5T_NATIVE_DOUBLE, space.get(),
+                                 H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                      H5Dclose, what);
+      if (n > 0)
+        hdf5::check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, col.data()),
+                    what);
+      if (units_[c].empty()) continue;
+      const hdf5::Handle str = hdf5::owned(H5Tcopy(H5T_C_S1), H5Tclose, what);
+      hdf5::check(H5Tset_size(str.get(), units_[c].size()), what);
+      const hdf5::Handle aspace = hdf5::owned(H5Screate(H5S_SCALAR), H5Sclose, what);
+      const hdf5::Handle attr =
+          hdf5::owned(H5Acreate2(ds.get(), "units", str.get(), aspace.get(), H5P_DEFAULT, H5P_DEFAULT),
+                      H5Aclose, what);
+      hdf5::check(H5Awrite(attr.get(), str.get(), units_[c].c_str()), what);
     }
-    H5Dclose(ds);
-    H5Sclose(space);
   }
-  H5Gclose(g);
-  H5Fclose(f);
+  if (!f.close()) throw std::runtime_error("HDF5 cannot finish " + name + " (disk full?)");
 }
 
 void TimeSeries::write_csv(const std::filesystem::path& file) const {
@@ -76,6 +82,8 @@ void TimeSeries::write_csv(const std::filesystem::path& file) const {
       out << (c ? "," : "") << data_[r * columns_.size() + c];
     out << '\n';
   }
+  out.close();  // the stream's state after the last flush is what tells a full disk
+  if (!out) throw std::runtime_error("cannot write " + file.string() + " (disk full?)");
 }
 
 }  // namespace cs::io

@@ -9,6 +9,8 @@
 #include <omp.h>
 
 #include <chrono>
+#include <filesystem>
+#include <system_error>
 #include <string>
 
 namespace cs::impact {
@@ -129,7 +131,19 @@ void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
   } catch (const std::exception& ex) {
     if (rec.ok()) rec.status = std::string("failed: writing outputs: ") + ex.what();
   }
-  io::write_run_summary(rec, dir);  // last: marks a finished run
+  write_summary_making_room(rec, dir);  // last: marks a finished run
+}
+
+void write_summary_making_room(io::ResultRecord& rec, const std::filesystem::path& dir) {
+  try {
+    io::write_run_summary(rec, dir);
+  } catch (const std::exception& ex) {
+    std::error_code ignored;
+    for (const char* bulk : {"frames.h5", "frames.xdmf", "frames.xdmf.tmp", "series.h5", "series.csv"})
+      std::filesystem::remove(dir / bulk, ignored);
+    if (rec.ok()) rec.status = std::string("failed: ") + ex.what();
+    io::write_run_summary(rec, dir);
+  }
 }
 
 }  // namespace cs::impact

@@ -4,11 +4,12 @@
 // single precision unless asked (half the file size).
 #include "cs/io/point_frames.hpp"
 
-#include <hdf5.h>
+#include "hdf5_handle.hpp"
 
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 
 namespace cs::io {
@@ -26,30 +27,30 @@ void write_dataset(hid_t group, const std::string& name, const std::vector<doubl
   if (data.size() != rows * cols)
     throw std::invalid_argument("point frame field " + name + ": " + std::to_string(data.size()) +
                                 " values for " + std::to_string(rows) + " × " + std::to_string(cols));
+  const std::string what = "write the frame field " + name;
   const hsize_t dims[2] = {rows, cols};
-  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hdf5::Handle space =
+      hdf5::owned(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), H5Sclose, what);
   const hid_t type = single ? H5T_NATIVE_FLOAT : H5T_NATIVE_DOUBLE;
-  const hid_t set = H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) {
-    H5Sclose(space);
-    throw std::runtime_error("cannot create frame dataset " + name);
-  }
+  const hdf5::Handle set = hdf5::owned(
+      H5Dcreate2(group, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose, what);
   if (single) {
     const std::vector<float> f(data.begin(), data.end());
-    H5Dwrite(set, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data());
+    hdf5::check(H5Dwrite(set.get(), H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data()), what);
   } else {
-    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+    hdf5::check(H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()),
+                what);
   }
-  H5Dclose(set);
-  H5Sclose(space);
 }
 
 void write_attribute(hid_t group, const std::string& name, double value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(attr);
-  H5Sclose(space);
+  const std::string what = "write the frame attribute " + name;
+  const hdf5::Handle space = hdf5::owned(H5Screate(H5S_SCALAR), H5Sclose, what);
+  const hdf5::Handle attr = hdf5::owned(
+      H5Acreate2(group, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+      H5Aclose, what);
+  hdf5::check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value), what);
 }
 
 herr_t collect_attribute(hid_t loc, const char* name, const H5A_info_t*, void* out) {
@@ -82,6 +83,7 @@ const char* xdmf_type(std::size_t components) {
 // helper process inherits the writer's descriptor, and with it the lock, for
 // the life of the process.
 hid_t open_for_reading(const std::filesystem::path& file) {
+  hdf5::init();
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_file_locking(fapl, false, true);
   const hid_t f = H5Fopen(file.string().c_str(), H5F_ACC_RDONLY, fapl);
@@ -137,9 +139,10 @@ PointFrame read_point_frame(const std::filesystem::path& file, std::size_t k) {
 PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string h5_name,
                                    std::string xdmf_name)
     : dir_(dir), h5_name_(std::move(h5_name)), xdmf_name_(std::move(xdmf_name)) {
+  hdf5::init();
   const std::string file = (dir_ / h5_name_).string();
   file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + file);
+  hdf5::check(file_, "create " + file);
   write_xdmf();
 }
 
@@ -152,24 +155,21 @@ void PointFrameWriter::write(double time, const std::vector<double>& position,
                              const std::vector<std::pair<std::string, double>>& attributes) {
   const std::size_t n = position.size() / 3;
   const std::string name = frame_name(times_.size());
-  const hid_t group =
-      H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (group < 0) throw std::runtime_error("cannot create frame group " + name);
-  write_attribute(group, "time", time);
-  for (const auto& [key, value] : attributes) write_attribute(group, key, value);
   FrameInfo info{n, {}};
-  try {
-    write_dataset(group, "position", position, n, 3, false);
+  {
+    const hdf5::Handle group = hdf5::owned(
+        H5Gcreate2(static_cast<hid_t>(file_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+        H5Gclose, "create the frame group " + name);
+    write_attribute(group.get(), "time", time);
+    for (const auto& [key, value] : attributes) write_attribute(group.get(), key, value);
+    write_dataset(group.get(), "position", position, n, 3, false);
     for (const PointField& f : fields) {
-      write_dataset(group, f.name, f.values, n, f.components, !f.double_precision);
+      write_dataset(group.get(), f.name, f.values, n, f.components, !f.double_precision);
       info.fields.push_back({f.name, f.components, f.double_precision});
     }
-  } catch (...) {
-    H5Gclose(group);
-    throw;
   }
-  H5Gclose(group);
-  H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL);
+  hdf5::check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL),
+              "flush " + (dir_ / h5_name_).string());
   times_.push_back(time);
   info_.push_back(std::move(info));
   write_xdmf();
@@ -205,6 +205,12 @@ void PointFrameWriter::write_xdmf() const {
       x << "   </Grid>\n";
     }
     x << "  </Grid>\n </Domain>\n</Xdmf>\n";
+    x.close();
+    if (!x) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + (dir_ / xdmf_name_).string() + " (disk full?)");
+    }
   }
   std::filesystem::rename(tmp, dir_ / xdmf_name_);
 }

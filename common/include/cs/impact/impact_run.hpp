@@ -50,7 +50,15 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
                 io::TimeSeries& series);
 
 /// series.h5, series.csv and, last, summary.json (which marks a finished run)
-/// into dir; a failure to write turns an ok record into a failed one.
+/// into dir; a failure to write turns an ok record into a failed one, and
+/// the summary is written with write_summary_making_room.
+/// Writes rec's summary.json into dir. When the disk refuses it (full), the
+/// run's bulk (frames.h5, frames.xdmf, series.h5, series.csv) is removed,
+/// the record marked failed with the reason if it was ok, and the small
+/// summary written again: a run on a full disk still leaves its record.
+/// Throws only if even that fails.
+void write_summary_making_room(io::ResultRecord& rec, const std::filesystem::path& dir);
+
 void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
                           const std::filesystem::path& dir);
 
