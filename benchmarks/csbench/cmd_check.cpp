@@ -1,5 +1,7 @@
-// `csbench check CASE`: validates a deck (strictly, solver sections included)
-// and prints what it describes; runs nothing.
+// `csbench check CASE [--methods sph,fem]`: validates a deck strictly and
+// refuses whatever `run` would refuse before starting (check_runnable: the
+// methods' sections and limits, the EOS fits, the run size); prints what the
+// deck describes; runs nothing.
 #include "commands.hpp"
 
 #include "cs/deck/case_deck.hpp"
@@ -32,12 +34,17 @@ void print_material(const char* role, const mat::MaterialParams& m, double T0) {
 void add_check_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto overrides = std::make_shared<std::vector<std::string>>();
-  CLI::App* cmd = app.add_subcommand("check", "Validate a case deck and print what it describes");
+  auto methods = std::make_shared<std::vector<std::string>>(available_methods());
+  CLI::App* cmd = app.add_subcommand(
+      "check", "Validate a case deck, refusing what `run` would refuse, and print what it describes");
   cmd->add_option("CASE", *file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--methods", *methods, "the methods that must run it (default: every one built)")
+      ->delimiter(',')
+      ->check(CLI::IsMember(available_methods()));
   add_set_option(cmd, *overrides);
-  cmd->callback([file, overrides] {
+  cmd->callback([file, overrides, methods] {
     const deck::Case c = deck::load_case(*file, *overrides);
-    validate_solver_sections(c);
+    for (const auto& m : *methods) check_runnable(m, c, io::RunRequest{});
     const auto& p = c.particle;
     const auto& s = c.substrate;
     const mat::MaterialParams mp = deck::particle_material(c);
@@ -86,8 +93,10 @@ void add_check_command(CLI::App& app) {
                 c.simulation.damage_degradation ? "degrades stress" : "indicator",
                 c.simulation.taylor_quinney);
     std::printf("output    %d frames\n", c.output.frames);
-    std::printf("solvers   [sph] %s, [fem] %s\n", c.sph ? "given" : "defaults",
+    std::printf("solvers   [sph] %s, [fem] %s; runnable by", c.sph ? "given" : "defaults",
                 c.fem ? "given" : "defaults");
+    for (const auto& m : *methods) std::printf(" %s", m.c_str());
+    std::printf("\n");
   });
 }
 

@@ -28,6 +28,7 @@ struct RunArgs {
   std::string out;
   bool json = false;
   int threads = 0;
+  bool force = false;
   std::vector<std::string> overrides;
 };
 
@@ -36,6 +37,17 @@ std::filesystem::path default_run_dir(const deck::Case& c, const std::string& me
                                       const io::RunRequest& req) {
   return std::filesystem::path("runs") / c.name /
          run_name(method, req.velocity, req.resolution, req.cohesion);
+}
+
+double parse_cli_velocity(const std::string& text) {
+  double v = 0.0;
+  try {
+    v = deck::parse_quantity(text, deck::Dimension::velocity);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--velocity: ") + e.what());
+  }
+  if (!(v > 0.0)) throw std::invalid_argument("--velocity: must be > 0");
+  return v;
 }
 
 }  // namespace
@@ -54,20 +66,23 @@ void add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--out,-o", a->out, "run directory (default runs/<case>/<method>_v…_r…_coh-…)");
   cmd->add_flag("--json", a->json, "print the result record as JSON on stdout");
-  cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)");
+  cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_flag("--force", a->force, "run beyond the memory, work and disk limits");
   add_set_option(cmd, a->overrides);
   cmd->callback([a] {
     const deck::Case c = deck::load_case(a->file, a->overrides);
     io::RunRequest req;
     req.velocity = a->velocity.empty()
                        ? c.impact.velocity
-                       : deck::parse_quantity(a->velocity, deck::Dimension::velocity);
-    if (!(req.velocity > 0.0)) throw std::invalid_argument("--velocity must be > 0");
+                       : parse_cli_velocity(a->velocity);
     req.resolution = a->resolution > 0 ? a->resolution : c.simulation.resolution;
     req.cohesion = a->cohesion.empty() ? c.cohesion.enabled : a->cohesion == "on";
     req.out_dir = a->out.empty() ? default_run_dir(c, a->method, req) : std::filesystem::path(a->out);
     req.progress = !a->json;  // the solver picks a live line (terminal) or log lines itself
     req.threads = a->threads;
+    req.force = a->force;
+    check_runnable(a->method, c, req);  // a refusal is one line, before any directory is touched
     const io::ResultRecord r = run_method(a->method, c, req);
     if (a->json) std::cout << io::to_json(r).dump(2) << '\n';
     else

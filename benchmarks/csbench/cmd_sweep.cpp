@@ -5,6 +5,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "mpi_context.hpp"
+#include "output_lock.hpp"
 #include "solver_dispatch.hpp"
 #include "sweep.hpp"
 
@@ -35,8 +36,28 @@ struct SweepArgs {
   double bracket = 10.0;
   std::string out;
   int threads = 0;
+  bool force = false;
   std::vector<std::string> overrides;
 };
+
+/// Refuses the sweep before it runs anything if any planned grid point would
+/// be refused (a deck a method cannot run, a resolution beyond the machine):
+/// one located line instead of a sweep of failed records.
+void check_grid(const deck::Case& c, const SweepOptions& opt) {
+  const std::vector<double>& velocities = opt.velocities.empty() ? c.impact.velocities : opt.velocities;
+  const std::vector<int> resolutions =
+      opt.resolutions.empty() ? std::vector<int>{c.simulation.resolution} : opt.resolutions;
+  for (const auto& m : opt.methods)
+    for (int r : resolutions)
+      for (double v : velocities) {
+        io::RunRequest req;
+        req.velocity = v;
+        req.resolution = r;
+        req.out_dir = opt.out_dir;
+        req.force = opt.force;
+        check_runnable(m, c, req);
+      }
+}
 
 }  // namespace
 
@@ -56,11 +77,12 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--out,-o", a->out, "sweep directory (default runs/<case>/sweep)");
-  cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)");
+  cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)")
+      ->check(CLI::Range(0, 4096));
+  cmd->add_flag("--force", a->force, "run points beyond the memory, work and disk limits");
   add_set_option(cmd, a->overrides);
   cmd->callback([a, &mpi] {
     const deck::Case c = deck::load_case(a->file, a->overrides);
-    validate_solver_sections(c);
     SweepOptions opt;
     opt.methods = split(a->methods);
     const auto built = available_methods();
@@ -73,16 +95,27 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
       if (s != "on" && s != "off") throw std::invalid_argument("--cohesion: expected on, off or on,off");
       opt.cohesion.push_back(s == "on");
     }
-    for (const auto& s : split(a->resolutions)) {
-      const int r = std::stoi(s);
-      if (r < 4) throw std::invalid_argument("--resolutions: each must be >= 4");
-      opt.resolutions.push_back(r);
-    }
+    if (!a->resolutions.empty()) opt.resolutions = parse_resolution_list(a->resolutions);
     opt.refine = a->refine;
     opt.bracket_width = a->bracket;
     opt.out_dir = a->out.empty() ? std::filesystem::path("runs") / c.name / "sweep"
                                  : std::filesystem::path(a->out);
     opt.threads = a->threads;
+    opt.force = a->force;
+    check_grid(c, opt);
+    // One sweep per directory: rank 0 holds the lock for all ranks, to the
+    // last table written; a second sweep into it stops here, having run nothing.
+    std::unique_ptr<OutputLock> lock;
+    std::string lock_error;
+    if (mpi.rank() == 0) {
+      try {
+        lock = std::make_unique<OutputLock>(opt.out_dir);
+      } catch (const std::exception& e) {
+        lock_error = e.what();
+      }
+    }
+    if (mpi.sum(lock_error.empty() ? 0 : 1) > 0)
+      throw std::runtime_error(mpi.rank() == 0 ? lock_error : "rank 0 could not lock the sweep");
     const SweepOutcome out = run_sweep(c, opt, mpi);
     if (mpi.rank() != 0) return;
     write_sweep_tables(c, opt, out);

@@ -1,19 +1,30 @@
 #include "solver_dispatch.hpp"
 
+#include "cs/impact/impact_run.hpp"
+#include "cs/impact/run_size.hpp"
+#include "output_lock.hpp"
+
+#include <fcntl.h>   // AT_FDCWD
+#include <stdio.h>   // renameat2, RENAME_EXCHANGE (glibc ≥ 2.28)
+
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
+#include <memory>
+#include <system_error>
 
 #if CS_HAVE_SPH
 #include "cs/sph/run.hpp"
-#include "cs/sph/sph_options.hpp"
 #endif
 #if CS_HAVE_FEM
-#include "cs/fem/fem_options.hpp"
 #include "cs/fem/run.hpp"
 #endif
 
 namespace cs::bench {
+
+namespace fs = std::filesystem;
 
 std::vector<std::string> available_methods() {
   std::vector<std::string> m;
@@ -26,7 +37,36 @@ std::vector<std::string> available_methods() {
   return m;
 }
 
+void check_runnable(const std::string& method, const deck::Case& c, const io::RunRequest& req) {
+  double bytes_per_point = 0.0;
+#if CS_HAVE_SPH
+  if (method == "sph") {
+    sph::check_deck(c);
+    bytes_per_point = impact::kSphBytesPerPoint;
+  }
+#endif
+#if CS_HAVE_FEM
+  if (method == "fem") {
+    fem::check_deck(c);
+    bytes_per_point = impact::kFemBytesPerPoint;
+  }
+#endif
+  if (bytes_per_point == 0.0)
+    throw std::invalid_argument("method '" + method + "' is not built into this csbench");
+  const double v = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
+  if (const std::string why = deck::beyond_eos_fits(c, v); !why.empty())
+    throw std::invalid_argument("velocity " + why);
+  if (req.force) return;
+  const std::string why =
+      impact::exceeds(impact::estimate_run_size(c, req, bytes_per_point), impact::machine_limits(req));
+  if (why.empty()) return;
+  if (req.resolution == 0 || req.resolution == c.simulation.resolution)
+    throw deck::error_at(c, "simulation.resolution", why);
+  throw std::invalid_argument("resolution " + std::to_string(req.resolution) + ": " + why);
+}
+
 namespace {
+
 io::ResultRecord failed_record(const std::string& method, const deck::Case& c,
                                const io::RunRequest& req, const std::string& why) {
   io::ResultRecord r;
@@ -39,25 +79,37 @@ io::ResultRecord failed_record(const std::string& method, const deck::Case& c,
   r.provenance = io::current_provenance(c.sha256);
   return r;
 }
-}  // namespace
 
-namespace {
 io::ResultRecord run_in(const std::string& method, const deck::Case& c, const io::RunRequest& req) {
-  io::ResultRecord r;
   try {
+    check_runnable(method, c, req);
 #if CS_HAVE_SPH
     if (method == "sph") return sph::run(c, req);
 #endif
 #if CS_HAVE_FEM
     if (method == "fem") return fem::run(c, req);
 #endif
-    r = failed_record(method, c, req, "method '" + method + "' is not built into this csbench");
   } catch (const std::exception& e) {
-    r = failed_record(method, c, req, e.what());
+    // Refused before the start, or the solver could not write its record.
+    io::ResultRecord r = failed_record(method, c, req, e.what());
+    if (!req.out_dir.empty()) impact::write_summary_making_room(r, req.out_dir);
+    return r;
   }
-  // The solver never got to write a record: write this one.
-  if (!req.out_dir.empty()) io::write_run_summary(r, req.out_dir);
-  return r;
+  return failed_record(method, c, req, "unreachable");
+}
+
+/// Puts the finished `staging` directory at `target` in one step: a kill at
+/// any moment leaves either the old complete target or the new one there,
+/// never neither (the old one ends up in `staging`, removed on the next run).
+void replace_atomically(const fs::path& staging, const fs::path& target) {
+  if (!fs::exists(target)) {
+    fs::rename(staging, target);
+    return;
+  }
+  if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0)
+    throw std::runtime_error("cannot move " + staging.string() + " into place: " +
+                             std::strerror(errno));
+  fs::remove_all(staging);
 }
 
 }  // namespace
@@ -65,31 +117,38 @@ io::ResultRecord run_in(const std::string& method, const deck::Case& c, const io
 io::ResultRecord run_method(const std::string& method, const deck::Case& c,
                             const io::RunRequest& req) {
   if (req.out_dir.empty()) return run_in(method, c, req);
+  // One writer per run directory; a second one gets a failed record, written
+  // nowhere (the directory is the first one's).
+  std::unique_ptr<OutputLock> lock;
+  try {
+    lock = std::make_unique<OutputLock>(req.out_dir);
+  } catch (const std::exception& e) {
+    return failed_record(method, c, req, e.what());
+  }
   // Run into DIR.partial and move it into place only at the end, so that a
   // failed run never overwrites a complete one (summary, series or frames):
   // its files then go to DIR.failed instead.
-  namespace fs = std::filesystem;
   const fs::path target = req.out_dir;
   const fs::path staging = target.string() + ".partial";
-  fs::remove_all(staging);
-  io::RunRequest staged = req;
-  staged.out_dir = staging;
-  const io::ResultRecord r = run_in(method, c, staged);
-  const fs::path destination =
-      !r.ok() && io::is_complete_run(target) ? fs::path(target.string() + ".failed") : target;
-  fs::remove_all(destination);
-  if (fs::exists(staging)) fs::rename(staging, destination);
+  io::ResultRecord r;
+  try {
+    fs::remove_all(staging);
+    io::RunRequest staged = req;
+    staged.out_dir = staging;
+    r = run_in(method, c, staged);
+    if (!fs::exists(staging)) return r;
+    if (!r.ok() && io::is_complete_run(target)) {
+      const fs::path kept = target.string() + ".failed";
+      fs::remove_all(kept);
+      fs::rename(staging, kept);
+    } else {
+      replace_atomically(staging, target);
+    }
+  } catch (const std::exception& e) {
+    // The disk refused the move itself: the record says so, the target is untouched.
+    r = failed_record(method, c, req, e.what());
+  }
   return r;
-}
-
-void validate_solver_sections(const deck::Case& c) {
-#if CS_HAVE_SPH
-  (void)sph::parse_sph_options(c);
-#endif
-#if CS_HAVE_FEM
-  (void)fem::parse_fem_options(c);
-#endif
-  (void)c;
 }
 
 std::string run_name(const std::string& method, double velocity, int resolution, bool cohesion) {

@@ -13,15 +13,21 @@ namespace cs::bench {
 /// Methods built into this csbench ("sph", "fem").
 std::vector<std::string> available_methods();
 
-/// Runs one impact with `method`. Never throws for a failure inside the run:
-/// an exception from the solver (bad parameter, I/O error) comes back as a
-/// record with status "failed: <what>", so sweeps go on.
+/// Everything `run_method` would refuse before the solver starts, thrown as
+/// one located line: a method not built, the method's own deck refusals
+/// (its section, a geometry or shape it cannot run), an impact beyond the
+/// EOS fits, a run-size estimate beyond this machine's limits (unless
+/// req.force). `csbench check` and `sweep` call it before running anything.
+void check_runnable(const std::string& method, const deck::Case& c, const io::RunRequest& req);
+
+/// Runs one impact with `method`. Never throws: a refusal (check_runnable),
+/// an exception from the solver (bad parameter, I/O error) or a directory
+/// another csbench is writing comes back as a record with status
+/// "failed: <what>", so sweeps go on. With req.out_dir set, the run goes to
+/// DIR.partial and replaces DIR atomically at the end; a failed run never
+/// replaces a complete one (its files go to DIR.failed).
 io::ResultRecord run_method(const std::string& method, const deck::Case& c,
                             const io::RunRequest& req);
-
-/// Validates the deck's solver sections ([sph], [fem]) of the built methods;
-/// throws DeckError naming file, line and key.
-void validate_solver_sections(const deck::Case& c);
 
 /// <method>_v<V>_r<N>_coh-<on|off>: the run directory name of one combination.
 std::string run_name(const std::string& method, double velocity, int resolution, bool cohesion);

@@ -30,16 +30,38 @@ std::filesystem::path run_dir(const SweepOptions& opt, const SweepPoint& p) {
   return opt.out_dir / run_name(p.series.method, p.velocity, p.series.resolution, p.series.cohesion);
 }
 
-/// The record on disk for `p`, if its summary.json exists and parses.
-bool load_record(const SweepOptions& opt, const SweepPoint& p, io::ResultRecord& r) {
+io::RunIdentity identity(const deck::Case& c, const SweepPoint& p) {
+  return {p.series.method, c.sha256, p.velocity, p.series.resolution, p.series.cohesion};
+}
+
+/// The record on disk for `p`, if its summary.json exists, parses and was
+/// run with this deck and request (a record of another deck is not `p`'s).
+bool load_record(const deck::Case& c, const SweepOptions& opt, const SweepPoint& p,
+                 io::ResultRecord& r) {
   const auto file = run_dir(opt, p) / "summary.json";
   if (!std::filesystem::exists(file)) return false;
   try {
     r = io::read_result(file);
-    return true;
+    return io::is_run_of(r, identity(c, p));
   } catch (const std::exception&) {
     return false;
   }
+}
+
+/// A complete run of another deck (or request) in `p`'s directory is stale:
+/// it moves aside to <dir>.stale-<its deck hash>, so that `p` runs afresh
+/// and nothing already written is lost.
+void set_aside_if_stale(const deck::Case& c, const SweepOptions& opt, const SweepPoint& p) {
+  const auto dir = run_dir(opt, p);
+  if (!io::is_complete_run(dir)) return;
+  const io::ResultRecord r = io::read_result(dir / "summary.json");
+  if (io::is_run_of(r, identity(c, p))) return;
+  const auto aside = std::filesystem::path(
+      dir.string() + ".stale-" + r.provenance.deck_sha256.substr(0, 12));
+  std::filesystem::remove_all(aside);
+  std::filesystem::rename(dir, aside);
+  std::fprintf(stderr, "sweep: %s holds a run of another deck or request; moved to %s\n",
+               dir.string().c_str(), aside.filename().string().c_str());
 }
 
 std::string describe(const SweepPoint& p) {
@@ -67,7 +89,8 @@ public:
   void execute(const std::vector<SweepPoint>& todo, const char* stage) {
     std::vector<SweepPoint> pending;
     for (const auto& p : todo) {
-      if (io::is_complete_run(run_dir(opt_, p))) ++out_.runs_skipped;
+      io::ResultRecord r;
+      if (load_record(case_, opt_, p, r) && r.ok()) ++out_.runs_skipped;
       else pending.push_back(p);
     }
     mpi_.barrier();  // every rank has decided what is pending before anyone writes
@@ -88,9 +111,11 @@ public:
       req.out_dir = run_dir(opt_, p);
       req.progress = mpi_.size() == 1 && isatty(STDERR_FILENO);
       req.threads = threads;
+      req.force = opt_.force;
       std::fprintf(stderr, "sweep %s [rank %d: %d/%d]: %s ...\n", stage, mpi_.rank(), done + 1,
                    mine, describe(p).c_str());
       const auto t0 = std::chrono::steady_clock::now();
+      set_aside_if_stale(case_, opt_, p);
       const io::ResultRecord r = run_method(p.series.method, case_, req);
       spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       ++done;
@@ -125,15 +150,43 @@ std::vector<SweepSeries> plan_series(const deck::Case& c, const SweepOptions& op
 
 std::vector<double> parse_velocity_list(const std::string& text) {
   std::vector<double> out;
-  if (text.find(':') != std::string::npos) {
-    out = deck::parse_quantity_range(text, deck::Dimension::velocity);
-  } else {
-    std::stringstream ss(text);
-    for (std::string p; std::getline(ss, p, ',');)
-      out.push_back(deck::parse_quantity(p, deck::Dimension::velocity));
+  try {
+    if (text.find(':') != std::string::npos) {
+      out = deck::parse_quantity_range(text, deck::Dimension::velocity);
+    } else {
+      std::stringstream ss(text);
+      for (std::string p; std::getline(ss, p, ',');)
+        out.push_back(deck::parse_quantity(p, deck::Dimension::velocity));
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--velocities: ") + e.what());
   }
+  if (out.empty()) throw std::invalid_argument("--velocities '" + text + "' lists no velocity");
   for (double v : out)
-    if (!(v > 0.0)) throw std::invalid_argument("velocities must be > 0");
+    if (!(v > 0.0)) throw std::invalid_argument("--velocities: every velocity must be > 0");
+  std::vector<double> sorted = out;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+    throw std::invalid_argument("--velocities: " + io::format("%g", *twice) +
+                                " m/s is listed twice");
+  return out;
+}
+
+std::vector<int> parse_resolution_list(const std::string& text) {
+  std::vector<int> out;
+  std::stringstream ss(text);
+  for (std::string p; std::getline(ss, p, ',');) {
+    // Every character a digit: "8x" and "abc" are errors, not 8 and stoi's complaint.
+    const bool digits = !p.empty() && p.size() <= 9 &&
+                        std::all_of(p.begin(), p.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+    if (!digits) throw std::invalid_argument("--resolutions: '" + p + "' is not a whole number");
+    const int r = std::stoi(p);
+    if (r < 4) throw std::invalid_argument("--resolutions: " + p + " is below the minimum, 4");
+    if (std::find(out.begin(), out.end(), r) != out.end())
+      throw std::invalid_argument("--resolutions: " + p + " is listed twice");
+    out.push_back(r);
+  }
+  if (out.empty()) throw std::invalid_argument("--resolutions '" + text + "' lists no resolution");
   return out;
 }
 
@@ -178,7 +231,7 @@ SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiCo
     std::vector<io::ResultRecord> rs;
     for (const auto& p : points) {
       io::ResultRecord r;
-      if (load_record(opt, p, r)) rs.push_back(r);
+      if (load_record(c, opt, p, r)) rs.push_back(r);
     }
     return rs;
   };
@@ -189,7 +242,7 @@ SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiCo
       if (t.hi - t.lo <= opt.bracket_width) continue;
       const SweepPoint mid{t.series, 0.5 * (t.lo + t.hi)};
       io::ResultRecord r;
-      if (load_record(opt, mid, r) && !r.ok() &&
+      if (load_record(c, opt, mid, r) && !r.ok() &&
           failed_midpoints.count({t.series.method, t.series.cohesion, t.series.resolution, mid.velocity}))
         continue;  // already tried this round and failed: leave the bracket as it is
       midpoints.push_back(mid);
@@ -198,7 +251,7 @@ SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiCo
     exec.execute(midpoints, "refine");
     for (const auto& p : midpoints) {
       io::ResultRecord r;
-      if (load_record(opt, p, r) && !r.ok())
+      if (load_record(c, opt, p, r) && !r.ok())
         failed_midpoints[{p.series.method, p.series.cohesion, p.series.resolution, p.velocity}] = r.status;
     }
     all.insert(all.end(), midpoints.begin(), midpoints.end());

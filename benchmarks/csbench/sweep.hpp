@@ -41,6 +41,7 @@ struct SweepOptions {
   double bracket_width = 10.0;         ///< refine until hi − lo ≤ this [m/s]
   std::filesystem::path out_dir;
   int threads = 0;                     ///< OpenMP threads per run; 0 = cores / ranks
+  bool force = false;                  ///< run beyond the size limits (cs/impact/run_size.hpp)
 };
 
 struct SweepOutcome {
@@ -59,6 +60,11 @@ std::vector<Transition> find_transitions(const std::vector<io::ResultRecord>& re
 void write_sweep_tables(const deck::Case& c, const SweepOptions& opt, const SweepOutcome& out);
 
 /// "500:1000:50" or "500,650,700" (units allowed: "0.5 km/s:1 km/s:50").
+/// Throws std::invalid_argument for an empty list, a duplicate, a value that
+/// is not a velocity, or a range of more than deck::kMaxRangeValues.
 std::vector<double> parse_velocity_list(const std::string& text);
+
+/// "12,20,40": whole numbers >= 4, each once.
+std::vector<int> parse_resolution_list(const std::string& text);
 
 }  // namespace cs::bench

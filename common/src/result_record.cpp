@@ -118,6 +118,12 @@ bool is_complete_run(const std::filesystem::path& run_dir) {
   }
 }
 
+bool is_run_of(const ResultRecord& r, const RunIdentity& id) {
+  return r.method == id.method && r.provenance.deck_sha256 == id.deck_sha256 &&
+         r.velocity_m_s == id.velocity_m_s && r.resolution == id.resolution &&
+         r.cohesion == id.cohesion;
+}
+
 std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir) {
   const std::filesystem::path file =
       !r.ok() && is_complete_run(run_dir) ? run_dir / "summary_failed.json" : run_dir / "summary.json";

@@ -2,20 +2,27 @@
 // the verification problems of rectangular blocks (BlockProblem).
 #include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "cs/fem/run.hpp"
 
 #include <stdexcept>
 #include <string>
 
 namespace cs::fem {
 
-Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
+void check_deck(const deck::Case& c) {
+  (void)parse_fem_options(c);
   // The mesher builds a disc (sphere) on a deformable block; the peer decks'
   // bars and rigid plates (benchmarks/peer/) are SPH-only.
   if (c.particle.shape != deck::ParticleShape::disc)
-    throw std::invalid_argument("the FEM reference meshes a disc particle only, the deck's is a " +
-                                std::string(deck::to_string(c.particle.shape)));
+    throw deck::error_at(c, "particle.shape",
+                         "the FEM reference meshes a disc particle only, the deck's is a " +
+                             std::string(deck::to_string(c.particle.shape)));
   if (c.substrate.rigid)
-    throw std::invalid_argument("the FEM reference has no rigid substrate (substrate.rigid = true)");
+    throw deck::error_at(c, "substrate.rigid", "the FEM reference has no rigid substrate");
+}
+
+Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
+  check_deck(c);
   Problem p;
   p.geometry = c.geometry;
   p.bodies[0] = {deck::particle_material(c), c.particle.temperature};

@@ -16,15 +16,21 @@
 
 namespace cs::sph {
 
+void check_deck(const deck::Case& c) {
+  (void)parse_sph_options(c);
+  if (c.geometry != deck::Geometry::plane_strain)
+    throw deck::error_at(c, "case.geometry",
+                         std::string("the SPH solver is plane strain only, the deck asks for ") +
+                             deck::to_string(c.geometry) + " (the FEM reference runs it)");
+}
+
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (req.threads > 0) omp_set_num_threads(req.threads);
   io::ResultRecord rec = impact::start_record("sph", c, req);
   io::TimeSeries series = impact::make_impact_series(c.geometry);
   try {
-    if (c.geometry != deck::Geometry::plane_strain)
-      throw std::invalid_argument(std::string("the SPH solver is plane strain only, the deck asks for ") +
-                                  deck::to_string(c.geometry));
+    check_deck(c);
     const SphOptions opt = parse_sph_options(c);
     ImpactSetup setup = build_impact(c, opt, rec.velocity_m_s, rec.resolution, rec.cohesion);
     std::vector<double> damping = std::move(setup.damping_rate);

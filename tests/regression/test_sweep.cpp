@@ -114,3 +114,60 @@ TEST(Sweep, VelocityLists) {
   EXPECT_THROW(bench::parse_velocity_list("500:400:50"), std::invalid_argument);
   EXPECT_THROW(bench::parse_velocity_list("-5"), std::invalid_argument);
 }
+
+// Issue 16, item 1: a changed deck must not reuse the records of the old one.
+TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
+  const deck::Case old_deck = coarse_seed_case();
+  bench::SweepOptions opt;
+  opt.methods = {"sph"};
+  opt.velocities = {600.0};
+  opt.out_dir = fs::temp_directory_path() / "cs_test_sweep_stale";
+  opt.threads = 1;
+  fs::remove_all(opt.out_dir);
+  const bench::MpiContext mpi;
+  const bench::SweepOutcome first = bench::run_sweep(old_deck, opt, mpi);
+  ASSERT_EQ(first.runs_executed, 1);
+
+  deck::Case new_deck = deck::load_case(
+      std::string(CS_SOURCE_DIR) + "/benchmarks/cases/al_on_al_seed.toml",
+      {"simulation.resolution=8", "simulation.end_time=40 ns", "substrate.width=75 um",
+       "substrate.depth=50 um", "output.frames=2", "impact.gap=0.5 um"});
+  ASSERT_NE(new_deck.sha256, old_deck.sha256);
+  const bench::SweepOutcome second = bench::run_sweep(new_deck, opt, mpi);
+  EXPECT_EQ(second.runs_skipped, 0);
+  EXPECT_EQ(second.runs_executed, 1);
+  ASSERT_EQ(second.records.size(), 1u);
+  EXPECT_EQ(second.records[0].provenance.deck_sha256, new_deck.sha256);
+  // The old deck's complete run is moved aside, not lost.
+  const fs::path aside =
+      opt.out_dir / ("sph_v600_r8_coh-off.stale-" + old_deck.sha256.substr(0, 12));
+  ASSERT_TRUE(fs::exists(aside / "summary.json"));
+  EXPECT_EQ(io::read_result(aside / "summary.json").provenance.deck_sha256, old_deck.sha256);
+  // And the new deck's run is reused from then on.
+  EXPECT_EQ(bench::run_sweep(new_deck, opt, mpi).runs_skipped, 1);
+  fs::remove_all(opt.out_dir);
+}
+
+// Issue 16, item 2: a run refused before the solver starts still leaves a
+// failed record where its directory is, and replacing a run leaves no staging.
+TEST(Sweep, RefusedRunLeavesAFailedRecordAndReplacingLeavesNoStaging) {
+  const deck::Case c = coarse_seed_case();
+  io::RunRequest req;
+  req.velocity = 600.0;
+  req.resolution = 100000;  // refused by the memory bound before any allocation
+  req.out_dir = fs::temp_directory_path() / "cs_test_refused_run";
+  req.threads = 1;
+  fs::remove_all(req.out_dir);
+  const io::ResultRecord refused = bench::run_method("sph", c, req);
+  EXPECT_EQ(refused.status.rfind("failed: resolution 100000: the run needs about", 0), 0u)
+      << refused.status;
+  ASSERT_TRUE(fs::exists(req.out_dir / "summary.json"));
+  EXPECT_EQ(io::read_result(req.out_dir / "summary.json").status, refused.status);
+
+  req.resolution = 8;
+  ASSERT_TRUE(bench::run_method("sph", c, req).ok());
+  ASSERT_TRUE(bench::run_method("sph", c, req).ok());  // over a complete run: exchanged
+  EXPECT_TRUE(io::read_result(req.out_dir / "summary.json").ok());
+  EXPECT_FALSE(fs::exists(req.out_dir.string() + ".partial"));
+  fs::remove_all(req.out_dir);
+}

@@ -70,6 +70,19 @@ ResultRecord read_result(const std::filesystem::path& file);
 /// True when run_dir/summary.json exists, parses and says "ok".
 bool is_complete_run(const std::filesystem::path& run_dir);
 
+/// What a record must have been run with to stand for a sweep point.
+struct RunIdentity {
+  std::string method;
+  std::string deck_sha256;  ///< the deck's bytes and its --set overrides
+  double velocity_m_s = 0.0;
+  int resolution = 0;
+  bool cohesion = false;
+};
+
+/// True when `r` was run with exactly `id`: same deck hash, method, speed,
+/// resolution and cohesion (a complete record of another deck is stale).
+bool is_run_of(const ResultRecord& r, const RunIdentity& id);
+
 /// Writes the record of a run into its directory as summary.json, except that
 /// a failed record never replaces a complete ("ok") one: it then goes to
 /// summary_failed.json beside it. Returns the file written.

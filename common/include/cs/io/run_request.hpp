@@ -14,6 +14,7 @@ struct RunRequest {
   std::filesystem::path out_dir;   ///< run directory (summary.json, series.h5, frames.h5/.xdmf); empty = write nothing
   bool progress = true;            ///< progress display (terminal) or log lines
   int threads = 0;                 ///< OpenMP threads; 0 = the OpenMP default
+  bool force = false;              ///< run even beyond the size limits (cs/impact/run_size.hpp)
 };
 
 }  // namespace cs::io

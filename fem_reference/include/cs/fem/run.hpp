@@ -17,4 +17,9 @@ namespace cs::fem {
 /// summary.json (atomically).
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& request);
 
+/// Throws the located deck::DeckError for the first thing in `c` the FEM
+/// reference refuses before it starts (the [fem] section, a particle shape or
+/// substrate it cannot mesh), so that `csbench check` says what `run` would.
+void check_deck(const deck::Case& c);
+
 }  // namespace cs::fem

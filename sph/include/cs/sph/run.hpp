@@ -17,4 +17,9 @@ namespace cs::sph {
 /// summary_failed.json beside it instead.
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req);
 
+/// Throws the located deck::DeckError for the first thing in `c` the SPH
+/// solver refuses before it starts (the [sph] section, the geometry), so that
+/// `csbench check` says what `run` would.
+void check_deck(const deck::Case& c);
+
 }  // namespace cs::sph

@@ -1,0 +1,45 @@
+// How big a run is, estimated from the deck before anything is allocated:
+// points, steps, memory and output. A deck value (resolution = 100000, an
+// end time of a second) must give a one-line refusal, not 3 GB of allocation
+// and a bad_alloc, or a run that would take a year. Both solvers are bounded
+// by the same estimate; each says how many bytes one of its points holds.
+#pragma once
+
+#include "cs/deck/case_deck.hpp"
+#include "cs/io/run_request.hpp"
+
+#include <string>
+
+namespace cs::impact {
+
+struct RunSize {
+  double points = 0.0;        ///< particles or nodes, both bodies (a uniform lattice: an upper bound)
+  double steps = 0.0;         ///< explicit steps to max_end_time at a CFL-limited time step
+  double memory_bytes = 0.0;  ///< points × the method's bytes per point
+  double output_bytes = 0.0;  ///< frames and series on disk
+  double point_steps() const { return points * steps; }
+};
+
+/// Limits a run must stay within unless forced (`csbench run/sweep --force`).
+struct RunLimits {
+  double memory_bytes = 0.0;  ///< half this machine's physical memory
+  double point_steps = 1e12;  ///< about a week at 1.6 M point-steps/s (sph/README.md)
+  double output_bytes = 0.0;  ///< free space where the run writes (0: not checked)
+};
+
+/// Bytes of memory one point of each method holds, all state and scratch
+/// included; measured as peak RSS / points at r = 40 (sph/README.md,
+/// fem_reference/README.md, "Memory").
+inline constexpr double kSphBytesPerPoint = 3000.0;
+inline constexpr double kFemBytesPerPoint = 6000.0;
+
+RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, double bytes_per_point);
+
+/// The limits of this machine for a run writing into `out_dir`.
+RunLimits machine_limits(const io::RunRequest& req);
+
+/// Empty when `size` is within `limits`; otherwise the one-line reason,
+/// naming the deck value to change and the `--force` escape.
+std::string exceeds(const RunSize& size, const RunLimits& limits);
+
+}  // namespace cs::impact
