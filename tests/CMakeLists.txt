@@ -35,7 +35,7 @@ cs_add_gtest(test_impact_outcome
   LIBS cs_common LABELS unit)
 
 cs_add_gtest(test_harness
-  SOURCES unit/test_compare.cpp
+  SOURCES unit/test_compare.cpp unit/test_run_guards.cpp
   LIBS cs_harness LABELS unit)
 
 if(TARGET cs_sph)
@@ -54,6 +54,11 @@ if(TARGET cs_sph)
     FIXTURES_REQUIRED sweep_mpi LABELS regression
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     PASS_REGULAR_EXPRESSION "2 runs \\(2 run now, 0 already complete, 0 failed\\)")
+  # A full disk and a locked --out (issue 16): clean failed records, one-line errors.
+  add_test(NAME csbench.faults
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/faults_test.sh $<TARGET_FILE:csbench>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faults)
+  set_tests_properties(csbench.faults PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
 foreach(solver sph fem)
@@ -78,10 +83,15 @@ set_tests_properties(SweepFigures.Richardson PROPERTIES LABELS unit)
 
 add_test(NAME csbench.check_seed_deck
   COMMAND csbench check ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml)
-add_test(NAME csbench.check_bad_deck_fails
-  COMMAND csbench check ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_decks/unknown_key.toml)
-set_tests_properties(csbench.check_bad_deck_fails PROPERTIES
-  PASS_REGULAR_EXPRESSION "unknown_key.toml:[0-9]+:[0-9]+: particle.diametre: unknown key")
+# Every deck of the bad-deck corpus is refused with the exact line it states.
+add_test(NAME csbench.bad_deck_corpus
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_decks.py --csbench $<TARGET_FILE:csbench>)
+set_tests_properties(csbench.bad_deck_corpus PROPERTIES LABELS unit)
+# Mutation fuzzing of `csbench check`: 60 seeded cases, no crash, hang or
+# unlocated rejection (the 10-minute run: results/README.md, "Deck fuzzing").
+add_test(NAME csbench.deck_fuzz
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_decks.py --csbench $<TARGET_FILE:csbench> --seed 1 --cases 60)
+set_tests_properties(csbench.deck_fuzz PROPERTIES LABELS unit)
 add_test(NAME csbench.hugoniot_seed
   COMMAND csbench hugoniot --material aluminium-seed --velocity 780)
 set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "pressure +P +6\\.24[0-9] GPa")
