@@ -8,6 +8,12 @@
 
 namespace cs::sph {
 
+namespace {
+// √0.1: the bound of the earlier det M > 0.1 test for an isotropic M, now in
+// every direction (see update_stress).
+constexpr double kMinCorrectionEigenvalue = 0.31622776601683794;
+}  // namespace
+
 bool Solver::update_stress(double dt) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
@@ -62,10 +68,22 @@ bool Solver::update_stress(double dt) {
       rho_sum += p.mass[j] * w;
     }
     // L = G B, B = M⁻¹ where M is well conditioned (else the plain gradient).
+    // Well conditioned: the smallest eigenvalue of M above √0.1, so that every
+    // eigenvalue of B stays below √10 ≈ 3.2. B scales the particle's pair terms
+    // twice (in L and again in the momentum equation, Bonet & Lok 1999), so its
+    // largest eigenvalue multiplies the local wave speed that the CFL step
+    // Δt = CFL h/c (Monaghan 1992 Eq. 4.12) does not see. A determinant test
+    // (det M > 0.1) bounds B only for an isotropic M: at a jet tip with 6–7
+    // neighbours it passed with eigenvalues of M of 0.05 and 3 (B ≈ 18 along
+    // one direction; 1000 m/s, r = 40), the tip went unstable and a particle
+    // left at 10⁶ m/s (issue 16 item 12; results/README.md). Where both tests
+    // pass, B is unchanged.
     double b00 = 1.0, b01 = 0.0, b11 = 1.0;
     if (correct) {
       const double det = m00 * m11 - m01 * m01;
-      if (det > 0.1) {
+      const double half_diff = 0.5 * (m00 - m11);
+      const double lambda_min = 0.5 * (m00 + m11) - std::sqrt(half_diff * half_diff + m01 * m01);
+      if (lambda_min > kMinCorrectionEigenvalue) {
         b00 = m11 / det;
         b01 = -m01 / det;
         b11 = m00 / det;
