@@ -13,5 +13,5 @@ cs_add_gtest(test_sph_verification
 
   LIBS cs_sph LABELS verification)
 cs_add_gtest(test_sph_regression
-  SOURCES regression/sph_seed_impact_test.cpp
+  SOURCES regression/sph_seed_impact_test.cpp regression/sph_jet_tip_test.cpp
   LIBS cs_sph LABELS regression)
