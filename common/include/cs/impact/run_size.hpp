@@ -13,7 +13,7 @@
 namespace cs::impact {
 
 struct RunSize {
-  double points = 0.0;        ///< particles or nodes, both bodies (a uniform lattice: an upper bound)
+  double points = 0.0;        ///< both bodies on a uniform lattice of spacing D / resolution
   double steps = 0.0;         ///< explicit steps to max_end_time at a CFL-limited time step
   double memory_bytes = 0.0;  ///< points × the method's bytes per point
   double output_bytes = 0.0;  ///< frames and series on disk
@@ -27,11 +27,14 @@ struct RunLimits {
   double output_bytes = 0.0;  ///< free space where the run writes (0: not checked)
 };
 
-/// Bytes of memory one point of each method holds, all state and scratch
-/// included; measured as peak RSS / points at r = 40 (sph/README.md,
-/// fem_reference/README.md, "Memory").
-inline constexpr double kSphBytesPerPoint = 3000.0;
-inline constexpr double kFemBytesPerPoint = 6000.0;
+/// Bytes of memory per estimated point, all state and scratch included.
+/// Measured as the growth of peak RSS between r = 20 and r = 40 (seed case,
+/// 2 ns, no frames, /usr/bin/time -f %M): SPH 82.6 MB for 60 163 more
+/// particles, 1.37 kB each; FEM 5.1 MB for 3 676 more elements, 1.4 kB each,
+/// on a graded mesh with about 14 times fewer elements than the uniform
+/// lattice the estimate counts. Both are rounded up to 2 kB per point.
+inline constexpr double kSphBytesPerPoint = 2000.0;
+inline constexpr double kFemBytesPerPoint = 2000.0;
 
 RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, double bytes_per_point);
 
