@@ -153,10 +153,13 @@ ComparisonInput collect_runs(const std::vector<fs::path>& paths) {
       continue;
     }
     // A sweep directory or any directory of run directories: every child
-    // with a summary.json is a run (sweep.json lists the same records).
+    // with a summary.json is a run (sweep.json lists the same records),
+    // except the ones csbench keeps beside a run (is_kept_aside).
     std::vector<fs::path> children;
     for (const auto& e : fs::directory_iterator(p))
-      if (e.is_directory() && fs::exists(e.path() / "summary.json")) children.push_back(e.path());
+      if (e.is_directory() && fs::exists(e.path() / "summary.json") &&
+          !io::is_kept_aside(e.path()))
+        children.push_back(e.path());
     std::sort(children.begin(), children.end());
     if (children.empty())
       throw std::invalid_argument(p.string() + ": no summary.json in it or in its subdirectories");

@@ -26,6 +26,7 @@ import csv
 import glob
 import json
 import os
+import re
 
 import numpy as np
 
@@ -46,6 +47,12 @@ def read_record(run_dir):
     return _read_json(run_dir, "summary.json")
 
 
+# Directories csbench keeps beside a run directory DIR that are not runs:
+# DIR.partial, DIR.failed, DIR.stale-<hash> (io::is_kept_aside in
+# common/include/cs/io/result_record.hpp is the same rule).
+KEPT_ASIDE = re.compile(r"(\.partial|\.failed)$|\.stale-")
+
+
 def find_runs(paths, on_error=None):
     """[(run_dir, record)] of every path that is a run directory (has a
     summary.json) and, for the others, of their child run directories in name
@@ -58,7 +65,8 @@ def find_runs(paths, on_error=None):
             candidates = [p]
         else:
             candidates = sorted(os.path.join(p, d) for d in os.listdir(p)
-                                if os.path.isfile(os.path.join(p, d, "summary.json")))
+                                if os.path.isfile(os.path.join(p, d, "summary.json"))
+                                and not KEPT_ASIDE.search(d))
         for d in candidates:
             try:
                 rec = read_record(d)

@@ -118,6 +118,14 @@ bool is_complete_run(const std::filesystem::path& run_dir) {
   }
 }
 
+bool is_kept_aside(const std::filesystem::path& dir) {
+  const std::string name = dir.filename().string();
+  const auto ends_with = [&](const std::string& tail) {
+    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  return ends_with(".partial") || ends_with(".failed") || name.find(".stale-") != std::string::npos;
+}
+
 bool is_run_of(const ResultRecord& r, const RunIdentity& id) {
   return r.method == id.method && r.provenance.deck_sha256 == id.deck_sha256 &&
          r.velocity_m_s == id.velocity_m_s && r.resolution == id.resolution &&

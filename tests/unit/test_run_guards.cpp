@@ -5,6 +5,7 @@
 #include "cs/impact/run_size.hpp"
 #include "cs/mat/material_library.hpp"
 #include "cs/io/result_record.hpp"
+#include "compare.hpp"
 #include "output_lock.hpp"
 #include "sweep.hpp"
 
@@ -110,4 +111,22 @@ TEST(RunIdentity, AStaleRecordIsNotReused) {
                        io::RunIdentity{"sph", "abc", 600.0, 16, false},
                        io::RunIdentity{"sph", "abc", 600.0, 12, true}})
     EXPECT_FALSE(io::is_run_of(r, changed));
+}
+
+TEST(KeptAside, CompareSkipsTheDirectoriesKeptBesideARun) {
+  const fs::path sweep = fs::temp_directory_path() / "cs_test_kept_aside";
+  fs::remove_all(sweep);
+  io::ResultRecord r;
+  r.method = "sph";
+  r.case_name = "seed";
+  r.velocity_m_s = 600.0;
+  r.resolution = 8;
+  r.status = "ok";
+  for (const char* d : {"sph_v600_r8_coh-off", "sph_v600_r8_coh-off.partial",
+                        "sph_v600_r8_coh-off.failed", "sph_v600_r8_coh-off.stale-0123456789ab"})
+    io::write_result(r, sweep / d / "summary.json");
+  EXPECT_EQ(bench::collect_runs({sweep}).runs.size(), 1u);
+  EXPECT_FALSE(io::is_kept_aside("a/sph_v600_r8_coh-off"));
+  EXPECT_TRUE(io::is_kept_aside("a/b.partial"));
+  fs::remove_all(sweep);
 }

@@ -70,6 +70,13 @@ ResultRecord read_result(const std::filesystem::path& file);
 /// True when run_dir/summary.json exists, parses and says "ok".
 bool is_complete_run(const std::filesystem::path& run_dir);
 
+/// True for the directories csbench keeps beside a run directory DIR, which
+/// are not runs of their own: DIR.partial (a run in progress or killed),
+/// DIR.failed (a failed rerun over a complete run), DIR.stale-<hash> (a run
+/// of another deck, moved aside by a sweep). benchmarks/plots/csbench_runs.py
+/// (KEPT_ASIDE) applies the same rule to the names.
+bool is_kept_aside(const std::filesystem::path& dir);
+
 /// What a record must have been run with to stand for a sweep point.
 struct RunIdentity {
   std::string method;
