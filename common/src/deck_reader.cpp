@@ -79,6 +79,20 @@ std::string format_count(double n) {
   return buf;
 }
 
+/// The text with control characters escaped: an error is one line even when
+/// it quotes a deck's cut line ("saw 'fals\n'", from toml++).
+std::string one_line(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '\n') out += "\\n";
+    else if (ch == '\r') out += "\\r";
+    else if (ch == '\t') out += "\\t";
+    else if (static_cast<unsigned char>(ch) < 0x20) out += '?';
+    else out += ch;
+  }
+  return out;
+}
+
 /// Levenshtein distance, to spot a misspelt key.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -99,12 +113,13 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 DeckError::DeckError(const std::filesystem::path& file, const toml::source_region& where,
                      const std::string& key, const std::string& message)
-    : std::runtime_error(location(file, where) + ": " + key + ": " + message), key_(key),
-      line_(static_cast<int>(where.begin.line)) {}
+    : std::runtime_error(location(file, where) + ": " + one_line(key) + ": " + one_line(message)),
+      key_(key), line_(static_cast<int>(where.begin.line)) {}
 
 DeckError::DeckError(const std::filesystem::path& file, const std::string& key,
                      const std::string& message)
-    : std::runtime_error(file.string() + ": " + key + ": " + message), key_(key) {}
+    : std::runtime_error(file.string() + ": " + one_line(key) + ": " + one_line(message)),
+      key_(key) {}
 
 std::string accepted_units(Dimension dim) {
   std::string out;
