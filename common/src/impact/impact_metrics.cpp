@@ -36,7 +36,12 @@ std::vector<std::size_t> splat_cluster(const MaterialPoints& p, int body) {
   const double L = p.link_length, L2 = L * L;
   double x_lo = std::numeric_limits<double>::max(), y_lo = x_lo;
   for (std::size_t i : pts) x_lo = std::min(x_lo, p.x[i]), y_lo = std::min(y_lo, p.y[i]);
-  const auto key = [](std::int64_t cx, std::int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); };
+  // In unsigned arithmetic: a neighbour cell's index can be −1, and shifting a
+  // negative signed value is undefined (UBSan); the bits are the same.
+  const auto key = [](std::int64_t cx, std::int64_t cy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) ^
+                                     (static_cast<std::uint64_t>(cy) & 0xffffffffu));
+  };
   std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
   std::vector<std::int64_t> cx(pts.size()), cy(pts.size());
   for (std::size_t k = 0; k < pts.size(); ++k) {
