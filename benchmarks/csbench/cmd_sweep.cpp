@@ -40,25 +40,6 @@ struct SweepArgs {
   std::vector<std::string> overrides;
 };
 
-/// Refuses the sweep before it runs anything if any planned grid point would
-/// be refused (a deck a method cannot run, a resolution beyond the machine):
-/// one located line instead of a sweep of failed records.
-void check_grid(const deck::Case& c, const SweepOptions& opt) {
-  const std::vector<double>& velocities = opt.velocities.empty() ? c.impact.velocities : opt.velocities;
-  const std::vector<int> resolutions =
-      opt.resolutions.empty() ? std::vector<int>{c.simulation.resolution} : opt.resolutions;
-  for (const auto& m : opt.methods)
-    for (int r : resolutions)
-      for (double v : velocities) {
-        io::RunRequest req;
-        req.velocity = v;
-        req.resolution = r;
-        req.out_dir = opt.out_dir;
-        req.force = opt.force;
-        check_runnable(m, c, req);
-      }
-}
-
 }  // namespace
 
 void add_sweep_command(CLI::App& app, const MpiContext& mpi) {

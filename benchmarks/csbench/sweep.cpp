@@ -53,9 +53,13 @@ bool load_record(const deck::Case& c, const SweepOptions& opt, const SweepPoint&
 /// and nothing already written is lost.
 void set_aside_if_stale(const deck::Case& c, const SweepOptions& opt, const SweepPoint& p) {
   const auto dir = run_dir(opt, p);
-  if (!io::is_complete_run(dir)) return;
-  const io::ResultRecord r = io::read_result(dir / "summary.json");
-  if (io::is_run_of(r, identity(c, p))) return;
+  io::ResultRecord r;
+  try {
+    r = io::read_result(dir / "summary.json");
+  } catch (const std::exception&) {
+    return;  // no record, or an unreadable one: nothing complete to keep
+  }
+  if (!r.ok() || io::is_run_of(r, identity(c, p))) return;
   const auto aside = std::filesystem::path(
       dir.string() + ".stale-" + r.provenance.deck_sha256.substr(0, 12));
   std::filesystem::remove_all(aside);
@@ -211,13 +215,32 @@ std::vector<Transition> find_transitions(const std::vector<io::ResultRecord>& re
   return out;
 }
 
+namespace {
+/// Every grid point of the sweep (before any refinement).
+std::vector<SweepPoint> plan_grid(const deck::Case& c, const SweepOptions& opt) {
+  const std::vector<double>& velocities = opt.velocities.empty() ? c.impact.velocities : opt.velocities;
+  std::vector<SweepPoint> all;
+  for (const auto& s : plan_series(c, opt))
+    for (double v : velocities) all.push_back({s, v});
+  return all;
+}
+}  // namespace
+
+void check_grid(const deck::Case& c, const SweepOptions& opt) {
+  for (const SweepPoint& p : plan_grid(c, opt)) {
+    io::RunRequest req;
+    req.velocity = p.velocity;
+    req.resolution = p.series.resolution;
+    req.cohesion = p.series.cohesion;
+    req.out_dir = run_dir(opt, p);
+    req.force = opt.force;
+    check_runnable(p.series.method, c, req);
+  }
+}
+
 SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiContext& mpi) {
   SweepOutcome out;
-  const std::vector<double> velocities = opt.velocities.empty() ? c.impact.velocities : opt.velocities;
-  const std::vector<SweepSeries> series = plan_series(c, opt);
-  std::vector<SweepPoint> all;
-  for (const auto& s : series)
-    for (double v : velocities) all.push_back({s, v});
+  std::vector<SweepPoint> all = plan_grid(c, opt);
   if (mpi.rank() == 0) std::filesystem::create_directories(opt.out_dir);
   mpi.barrier();
 

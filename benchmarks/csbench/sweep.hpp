@@ -53,6 +53,10 @@ struct SweepOutcome {
 
 SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiContext& mpi);
 
+/// Throws check_runnable's one located line for the first grid point of the
+/// sweep that would be refused, so that a bad grid runs nothing.
+void check_grid(const deck::Case& c, const SweepOptions& opt);
+
 /// Transitions of each series found in `records` (failed runs ignored).
 std::vector<Transition> find_transitions(const std::vector<io::ResultRecord>& records);
 

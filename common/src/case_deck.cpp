@@ -196,12 +196,13 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     const DeckReader r = section(root, "impact");
     c.impact.velocity = r.quantity("velocity", Dimension::velocity);
     r.require("velocity", c.impact.velocity > 0.0, "impact velocity must be > 0");
-    r.require("velocity", beyond_eos_fits(c, c.impact.velocity).empty(),
-              beyond_eos_fits(c, c.impact.velocity));
+    const std::string too_fast = beyond_eos_fits(c, c.impact.velocity);
+    r.require("velocity", too_fast.empty(), too_fast);
     c.impact.velocities = r.quantity_list_or("velocities", Dimension::velocity, {c.impact.velocity});
     for (double v : c.impact.velocities) {
       r.require("velocities", v > 0.0, "every sweep velocity must be > 0");
-      r.require("velocities", beyond_eos_fits(c, v).empty(), beyond_eos_fits(c, v));
+      const std::string why = beyond_eos_fits(c, v);
+      r.require("velocities", why.empty(), why);
     }
     r.require("velocities", !has_duplicate(c.impact.velocities),
               "a velocity is listed twice");
