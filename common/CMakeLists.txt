@@ -11,7 +11,9 @@ add_library(cs_common
   src/result_record.cpp
   src/time_series.cpp
   src/text_output.cpp
+  src/io/checkpoint.cpp
   src/io/point_frames.cpp
+  src/impact/impact_checkpoint.cpp
   src/impact/impact_metrics.cpp
   src/impact/impact_outcome.cpp
   src/impact/impact_run.cpp

@@ -17,6 +17,7 @@ add_library(cs_fem STATIC
   src/energies.cpp
   src/solver_queries.cpp
   src/solver_output.cpp
+  src/checkpoint.cpp
   src/mesh_io.cpp
   src/run.cpp
 )

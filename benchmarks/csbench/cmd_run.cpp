@@ -3,6 +3,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "cs/deck/deck_reader.hpp"
+#include "cs/impact/impact_checkpoint.hpp"
 #include "cs/io/result_record.hpp"
 #include "cs/io/run_request.hpp"
 
@@ -29,6 +30,8 @@ struct RunArgs {
   bool json = false;
   int threads = 0;
   bool force = false;
+  std::string checkpoint_every;
+  std::string restart;
   std::vector<std::string> overrides;
 };
 
@@ -50,12 +53,79 @@ double parse_cli_velocity(const std::string& text) {
   return v;
 }
 
+/// `--restart DIR`: the run a checkpoint in DIR.partial (or DIR, when it
+/// is the .partial directory itself) belongs to, rebuilt from its header:
+/// the deck with its overrides, the method and the request. The deck must
+/// still hash as it did.
+struct PlannedRun {
+  std::string method;
+  deck::Case c;
+  io::RunRequest req;
+};
+
+PlannedRun restart_of(const RunArgs& a) {
+  namespace fs = std::filesystem;
+  fs::path target = a.restart;
+  while (!target.empty() && !target.has_filename()) target = target.parent_path();  // "DIR/"
+  if (target.extension() == ".partial") target.replace_extension();
+  const fs::path file = fs::path(target.string() + ".partial") / impact::kCheckpointFile;
+  if (!fs::exists(file))
+    throw std::invalid_argument("--restart " + a.restart + ": no " + file.string() +
+                                " (the run finished, or was not run with --checkpoint-every)");
+  if (!a.file.empty() || !a.overrides.empty() || !a.velocity.empty() || a.resolution > 0 ||
+      !a.cohesion.empty())
+    throw std::invalid_argument("--restart " + a.restart + ": the checkpoint fixes the deck, "
+                                "--set, --velocity, --resolution and --cohesion; give none of them");
+  const impact::CheckpointHeader h = impact::read_checkpoint_header(file);
+  PlannedRun r{h.run.method, deck::load_case(h.deck_file, h.overrides), {}};
+  if (r.c.sha256 != h.run.deck_sha256)
+    throw std::invalid_argument("--restart " + a.restart + ": the deck " + h.deck_file.string() +
+                                " (with its --set) has changed since the checkpoint was written");
+  r.req.velocity = h.run.velocity_m_s;
+  r.req.resolution = h.run.resolution;
+  r.req.cohesion = h.run.cohesion;
+  r.req.out_dir = target;
+  r.req.threads = a.threads > 0 ? a.threads : h.threads;
+  r.req.force = h.force || a.force;
+  r.req.checkpoint_every = a.checkpoint_every.empty() ? h.every
+                                                      : parse_checkpoint_interval(a.checkpoint_every);
+  return r;
+}
+
+PlannedRun planned_run(const RunArgs& a) {
+  if (a.file.empty()) throw std::invalid_argument("run: a CASE deck, or --restart DIR, is required");
+  PlannedRun r{a.method, deck::load_case(a.file, a.overrides), {}};
+  const deck::Case& c = r.c;
+  io::RunRequest& req = r.req;
+  req.velocity = a.velocity.empty() ? c.impact.velocity : parse_cli_velocity(a.velocity);
+  req.resolution = a.resolution > 0 ? a.resolution : c.simulation.resolution;
+  req.cohesion = a.cohesion.empty() ? c.cohesion.enabled : a.cohesion == "on";
+  req.out_dir = a.out.empty() ? default_run_dir(c, a.method, req) : std::filesystem::path(a.out);
+  req.threads = a.threads;
+  req.force = a.force;
+  req.checkpoint_every = parse_checkpoint_interval(a.checkpoint_every);
+  return r;
+}
+
 }  // namespace
+
+double parse_checkpoint_interval(const std::string& text) {
+  if (text.empty()) return 0.0;
+  double t = 0.0;
+  try {
+    t = deck::parse_quantity(text, deck::Dimension::time);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("--checkpoint-every: ") + e.what());
+  }
+  if (!(t > 0.0) || !std::isfinite(t))
+    throw std::invalid_argument("--checkpoint-every: must be a time > 0, e.g. \"20 ns\"");
+  return t;
+}
 
 void add_run_command(CLI::App& app) {
   auto a = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "Run one impact of a case deck");
-  cmd->add_option("CASE", a->file, "case deck (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("CASE", a->file, "case deck (TOML); not with --restart")->check(CLI::ExistingFile);
   cmd->add_option("--method", a->method, "sph or fem")
       ->check(CLI::IsMember({"sph", "fem"}))
       ->capture_default_str();
@@ -69,21 +139,20 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)")
       ->check(CLI::Range(0, 4096));
   cmd->add_flag("--force", a->force, "run beyond the memory, work and disk limits");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every,
+                  "simulated time between checkpoints, e.g. \"20 ns\" (DIR.partial/checkpoint.h5); "
+                  "the same command, or --restart DIR, continues a killed run from the last one");
+  cmd->add_option("--restart", a->restart,
+                  "continue the killed run of DIR from its last checkpoint (deck and options "
+                  "come from the checkpoint)");
   add_set_option(cmd, a->overrides);
   cmd->callback([a] {
-    const deck::Case c = deck::load_case(a->file, a->overrides);
-    io::RunRequest req;
-    req.velocity = a->velocity.empty()
-                       ? c.impact.velocity
-                       : parse_cli_velocity(a->velocity);
-    req.resolution = a->resolution > 0 ? a->resolution : c.simulation.resolution;
-    req.cohesion = a->cohesion.empty() ? c.cohesion.enabled : a->cohesion == "on";
-    req.out_dir = a->out.empty() ? default_run_dir(c, a->method, req) : std::filesystem::path(a->out);
+    PlannedRun plan = a->restart.empty() ? planned_run(*a) : restart_of(*a);
+    const deck::Case& c = plan.c;
+    io::RunRequest& req = plan.req;
     req.progress = !a->json;  // the solver picks a live line (terminal) or log lines itself
-    req.threads = a->threads;
-    req.force = a->force;
-    check_runnable(a->method, c, req);  // a refusal is one line, before any directory is touched
-    const io::ResultRecord r = run_method(a->method, c, req);
+    check_runnable(plan.method, c, req);  // a refusal is one line, before any directory is touched
+    const io::ResultRecord r = run_method(plan.method, c, req);
     if (a->json) std::cout << io::to_json(r).dump(2) << '\n';
     else
       std::printf("%s %s v=%.0f m/s r=%d cohesion=%s: %s, COR %.3f, bonded %s, %lld steps, "

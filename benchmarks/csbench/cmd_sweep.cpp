@@ -37,6 +37,7 @@ struct SweepArgs {
   std::string out;
   int threads = 0;
   bool force = false;
+  std::string checkpoint_every;
   std::vector<std::string> overrides;
 };
 
@@ -61,6 +62,9 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)")
       ->check(CLI::Range(0, 4096));
   cmd->add_flag("--force", a->force, "run points beyond the memory, work and disk limits");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every,
+                  "simulated time between run checkpoints, e.g. \"20 ns\"; a killed point "
+                  "resumes from its last one when the sweep runs again");
   add_set_option(cmd, a->overrides);
   cmd->callback([a, &mpi] {
     const deck::Case c = deck::load_case(a->file, a->overrides);
@@ -83,6 +87,7 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
                                  : std::filesystem::path(a->out);
     opt.threads = a->threads;
     opt.force = a->force;
+    opt.checkpoint_every = parse_checkpoint_interval(a->checkpoint_every);
     check_grid(c, opt);
     // One sweep per directory: rank 0 holds the lock for all ranks, to the
     // last table written; a second sweep into it stops here, having run nothing.

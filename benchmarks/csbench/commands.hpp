@@ -19,6 +19,10 @@ inline void add_set_option(CLI::App* cmd, std::vector<std::string>& overrides) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+/// --checkpoint-every "20 ns": simulated time between run checkpoints [s];
+/// empty gives 0 (none).
+double parse_checkpoint_interval(const std::string& text);
+
 void add_check_command(CLI::App& app);
 void add_hugoniot_command(CLI::App& app);
 void add_materials_command(CLI::App& app);

@@ -1,5 +1,6 @@
 #include "solver_dispatch.hpp"
 
+#include "cs/impact/impact_checkpoint.hpp"
 #include "cs/impact/impact_run.hpp"
 #include "cs/impact/run_size.hpp"
 #include "output_lock.hpp"
@@ -98,6 +99,30 @@ io::ResultRecord run_in(const std::string& method, const deck::Case& c, const io
   return failed_record(method, c, req, "unreachable");
 }
 
+/// The checkpoint in `staging` when it belongs to this very run and the run
+/// asks for checkpoints; empty otherwise (the staging directory is then
+/// cleared). One of another run is reported and not used.
+fs::path resumable_checkpoint(const std::string& method, const deck::Case& c,
+                              const io::RunRequest& req, const fs::path& staging) {
+  const fs::path file = staging / impact::kCheckpointFile;
+  if (!(req.checkpoint_every > 0.0) || !fs::exists(file)) return {};
+  try {
+    const impact::CheckpointHeader h = impact::read_checkpoint_header(file);
+    if (impact::is_checkpoint_of(h, {method, c.sha256, req.velocity, req.resolution, req.cohesion})) {
+      if (h.commit != io::current_provenance(c.sha256).git_commit)
+        std::fprintf(stderr, "warning: %s was written by csbench %s, this is %s: the result may "
+                     "differ from an uninterrupted run in the last bits\n", file.c_str(),
+                     h.commit.c_str(), io::current_provenance(c.sha256).git_commit.c_str());
+      return file;
+    }
+    std::fprintf(stderr, "%s: a checkpoint of another run (deck, speed, resolution or cohesion "
+                 "changed); starting over\n", file.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: not usable (%s); starting over\n", file.c_str(), e.what());
+  }
+  return {};
+}
+
 /// Puts the finished `staging` directory at `target` in one step: a kill at
 /// any moment leaves either the old complete target or the new one there,
 /// never neither (the old one ends up in `staging`, removed on the next run).
@@ -132,9 +157,13 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
   const fs::path staging = target.string() + ".partial";
   io::ResultRecord r;
   try {
-    fs::remove_all(staging);
     io::RunRequest staged = req;
     staged.out_dir = staging;
+    // A run with checkpoints continues from the last one its killed
+    // predecessor left in the staging directory (with its frames so far);
+    // anything else there is the debris of an earlier attempt.
+    staged.resume_from = resumable_checkpoint(method, c, req, staging);
+    if (staged.resume_from.empty()) fs::remove_all(staging);
     r = run_in(method, c, staged);
     if (!fs::exists(staging)) return r;
     if (!r.ok() && io::is_complete_run(target)) {

@@ -116,6 +116,7 @@ public:
       req.progress = mpi_.size() == 1 && isatty(STDERR_FILENO);
       req.threads = threads;
       req.force = opt_.force;
+      req.checkpoint_every = opt_.checkpoint_every;
       std::fprintf(stderr, "sweep %s [rank %d: %d/%d]: %s ...\n", stage, mpi_.rank(), done + 1,
                    mine, describe(p).c_str());
       const auto t0 = std::chrono::steady_clock::now();

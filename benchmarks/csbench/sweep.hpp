@@ -42,6 +42,7 @@ struct SweepOptions {
   std::filesystem::path out_dir;
   int threads = 0;                     ///< OpenMP threads per run; 0 = cores / ranks
   bool force = false;                  ///< run beyond the size limits (cs/impact/run_size.hpp)
+  double checkpoint_every = 0.0;       ///< [s] between run checkpoints; 0 = none (a killed run starts over)
 };
 
 struct SweepOutcome {

@@ -75,8 +75,13 @@ void apply_override(toml::table& root, const std::string& assignment,
   for (std::size_t dot; (dot = path.find('.', start)) != std::string::npos; start = dot + 1) {
     const std::string part = path.substr(start, dot - start);
     if (!t->contains(part)) t->insert(part, toml::table{});
-    t = (*t)[part].as_table();
-    if (!t) throw DeckError(file, "--set " + path, "'" + part + "' is not a section");
+    toml::node& n = *t->get(part);
+    t = n.as_table();
+    // Where the deck defines it as something else, the line says where.
+    if (!t)
+      throw DeckError(file, n.source(), path.substr(0, dot),
+                      std::string("is ") + (n.is_array() ? "an array" : "a value") +
+                          " here, not a section: --set " + path + " cannot go into it");
   }
   t->insert_or_assign(path.substr(start), *parsed.get("v"));
 }
@@ -143,6 +148,7 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
   const DeckReader root(root_table, file, "");
   Case c;
   c.file = file;
+  c.overrides = overrides;
   c.sha256 = sha256_hex(hashed);
   c.toml = parsed;
 

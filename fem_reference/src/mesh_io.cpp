@@ -34,6 +34,8 @@
 #include <cstdlib>
 #include <map>
 #include <stdexcept>
+#include <string>
+#include <system_error>
 
 namespace cs::fem::internal {
 
@@ -238,6 +240,14 @@ struct MeshIo::Impl {
   FlatMesh flat;
   std::vector<dealii::XDMFEntry> xdmf_entries;
   int frame = 0;
+  std::vector<double> times;  // of the frames written
+  bool entries_pending = false;  // after a restart: the kept frames' entries
+
+  static std::string frame_file(int k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.h5", k);
+    return name;
+  }
 
   Impl(const Problem& p, const BlockLayout& layout) : dof_handler(triangulation) {
     make_grid(p, layout);
@@ -395,9 +405,16 @@ struct MeshIo::Impl {
     // of one of its cells only).
     dealii::DataOutBase::DataOutFilter filter(dealii::DataOutBase::DataOutFilterFlags(false, true));
     data_out.write_filtered_data(filter);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.h5", frame++);
+    // The mesh and the fields are the same in every frame (eroded cells stay,
+    // flagged), so the kept frames' entries of a restarted run are made with
+    // this frame's filter.
+    if (entries_pending)
+      for (int k = 0; k < frame; ++k)
+        xdmf_entries.push_back(data_out.create_xdmf_entry(filter, frame_file(k), times[static_cast<std::size_t>(k)], MPI_COMM_SELF));
+    entries_pending = false;
+    const std::string name = frame_file(frame++);
     data_out.write_hdf5_parallel(filter, (dir / name).string(), MPI_COMM_SELF);
+    times.push_back(time);
     xdmf_entries.push_back(data_out.create_xdmf_entry(filter, name, time, MPI_COMM_SELF));
     data_out.write_xdmf_file(xdmf_entries, (dir / "frames.xdmf").string(), MPI_COMM_SELF);
   }
@@ -407,6 +424,18 @@ MeshIo::MeshIo(const Problem& problem, const BlockLayout& layout)
     : impl_(std::make_unique<Impl>(problem, layout)) {}
 MeshIo::~MeshIo() = default;
 const FlatMesh& MeshIo::mesh() const { return impl_->flat; }
+const std::vector<double>& MeshIo::frame_times() const { return impl_->times; }
+
+void MeshIo::resume_frames(const std::filesystem::path& dir, const std::vector<double>& times) {
+  impl_->times = times;
+  impl_->frame = static_cast<int>(times.size());
+  impl_->xdmf_entries.clear();
+  impl_->entries_pending = !times.empty();
+  std::error_code ignored;
+  for (int k = impl_->frame; std::filesystem::exists(dir / Impl::frame_file(k)); ++k)
+    std::filesystem::remove(dir / Impl::frame_file(k), ignored);
+}
+
 void MeshIo::write_frame(const std::filesystem::path& dir, double time,
                          const std::vector<std::array<double, 2>>& x,
                          const std::vector<std::array<double, 2>>& v,

@@ -57,6 +57,12 @@ public:
                    const std::vector<std::array<double, 2>>& v,
                    const std::vector<CellField>& fields);
 
+  /// Times of the frames written so far (run checkpoints).
+  const std::vector<double>& frame_times() const;
+  /// After a restart: the frames at `times` are kept, later frame files in
+  /// dir are deleted, and the next frame's index lists the kept ones again.
+  void resume_frames(const std::filesystem::path& dir, const std::vector<double>& times);
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

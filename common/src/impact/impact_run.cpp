@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <system_error>
 #include <string>
@@ -57,40 +58,131 @@ RunSetup run_setup(const std::string& method, const deck::Case& c, const io::Run
   s.geometry = c.geometry;
   s.progress = request.progress;
   s.method = method;
+  if (request.checkpoint_every > 0.0 && !request.out_dir.empty()) {
+    s.checkpoints.every = request.checkpoint_every;
+    s.checkpoints.file = request.out_dir / kCheckpointFile;
+    CheckpointHeader& h = s.checkpoints.header;
+    h.run = {method, c.sha256,
+             request.velocity > 0.0 ? request.velocity : c.impact.velocity,
+             request.resolution > 0 ? request.resolution : c.simulation.resolution,
+             request.cohesion};
+    h.deck_file = c.file;
+    h.overrides = c.overrides;
+    h.threads = omp_get_max_threads();
+    h.force = request.force;
+    h.every = request.checkpoint_every;
+    h.commit = io::current_provenance(c.sha256).git_commit;
+  }
+  s.checkpoints.resume_from = request.resume_from;
   return s;
 }
+
+namespace {
+
+/// The time loop's own state: with the probe's and the series, what a
+/// checkpoint holds (impact_checkpoint.hpp).
+struct LoopState {
+  ImpactMonitor monitor;
+  FrameSchedule frames;
+  long long every = 1;          ///< series sample interval [steps]
+  double e0 = 0.0;              ///< energy in the model at t = 0
+  double vn = 0.0;              ///< normal centre-of-mass velocity of the particle
+  double stepping_s = 0.0;      ///< wall time spent in steps (not part of the result)
+  double next_checkpoint = 0.0; ///< simulated time of the next checkpoint
+
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    monitor.checkpoint(ar, "loop.monitor.");
+    frames.checkpoint(ar, "loop.frames.");
+    ar("loop.every", every), ar("loop.e0", e0), ar("loop.vn", vn);
+    ar("loop.stepping_s", stepping_s), ar("loop.next_checkpoint", next_checkpoint);
+  }
+};
+
+void save_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& series,
+                     ImpactProbe& probe) {
+  CheckpointHeader header = setup.checkpoints.header;
+  header.time = probe.time();
+  header.steps = probe.steps();
+  io::CheckpointWriter ar(setup.checkpoints.file);
+  header.checkpoint(ar);
+  loop.checkpoint(ar);
+  series.checkpoint(ar, "series.");
+  probe.save(ar);
+  ar.commit();
+}
+
+void restore_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& series,
+                        ImpactProbe& probe) {
+  io::CheckpointReader ar(setup.checkpoints.resume_from);
+  CheckpointHeader header;
+  header.checkpoint(ar);
+  loop.checkpoint(ar);
+  series.checkpoint(ar, "series.");
+  probe.restore(ar);
+  if (probe.steps() != header.steps)
+    ar.fail("run.steps", "disagrees with the solver's step count");
+  std::fprintf(stderr, "%s: resuming from %s at %.3f ns (step %lld)\n", setup.method.c_str(),
+               setup.checkpoints.resume_from.string().c_str(), header.time * 1e9, header.steps);
+}
+
+/// After a step: a checkpoint when its time has come. A checkpoint that cannot
+/// be written (a full disk) costs the run its restart point, not its result.
+void checkpoint_if_due(const RunSetup& setup, LoopState& loop, io::TimeSeries& series,
+                       ImpactProbe& probe) {
+  const double every = setup.checkpoints.every;
+  if (!(every > 0.0) || probe.time() < loop.next_checkpoint) return;
+  while (loop.next_checkpoint <= probe.time()) loop.next_checkpoint += every;
+  try {
+    save_checkpoint(setup, loop, series, probe);
+  } catch (const std::exception& ex) {
+    std::fprintf(stderr, "%s: no checkpoint at %.3f ns: %s\n", setup.method.c_str(),
+                 probe.time() * 1e9, ex.what());
+  }
+}
+
+}  // namespace
 
 void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec,
                 io::TimeSeries& series) {
   const EndRule& rule = setup.end;
-  FrameSchedule frames(setup.frames, rule.end_time);
   ProgressDisplay progress(setup.method, setup.progress, rule.end_time);
-  ImpactMonitor monitor;
-  const long long every = series_interval(setup.series_every, rule.end_time, probe.time_step());
-  const double e0 = probe.energy().in_model;
+  LoopState loop{ImpactMonitor{}, FrameSchedule(setup.frames, rule.end_time)};
+  if (!setup.checkpoints.resume_from.empty()) {
+    restore_checkpoint(setup, loop, series, probe);
+  } else {
+    loop.every = series_interval(setup.series_every, rule.end_time, probe.time_step());
+    loop.e0 = probe.energy().in_model;
+    loop.vn = probe.particle_com_velocity()[1];
+    loop.next_checkpoint = setup.checkpoints.every;
+    append(series, sample_of(probe), loop.e0);
+    if (loop.frames.due(probe.time())) probe.write_frame();
+  }
+  const long long every = loop.every;
+  const double e0 = loop.e0;
+  ImpactMonitor& monitor = loop.monitor;
+  FrameSchedule& frames = loop.frames;
 
-  append(series, sample_of(probe), e0);
-  if (frames.due(probe.time())) probe.write_frame();
-
-  double stepping_s = 0.0, vn = probe.particle_com_velocity()[1];
   bool failed = false;
-  while (rule.go_on(probe.time(), monitor, vn)) {
+  while (rule.go_on(probe.time(), monitor, loop.vn)) {
     const auto t0 = Clock::now();
     const bool ok = probe.advance();
-    stepping_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    loop.stepping_s += std::chrono::duration<double>(Clock::now() - t0).count();
     if (!ok) {
       failed = true;
       break;
     }
     monitor.observe(probe.time(), probe.contact());
-    vn = probe.particle_com_velocity()[1];
+    loop.vn = probe.particle_com_velocity()[1];
     if (probe.steps() % every == 0) append(series, sample_of(probe), e0);
     if (frames.due(probe.time())) probe.write_frame();
     progress.update(probe.steps(), probe.time(), probe.time_step());
+    checkpoint_if_due(setup, loop, series, probe);
   }
   progress.finish(probe.steps(), probe.time());
   if (probe.steps() % every != 0 || failed) append(series, sample_of(probe), e0);
   if (frames.final_due(probe.time(), failed)) probe.write_frame();
+  const double vn = loop.vn, stepping_s = loop.stepping_s;
 
   rec.n_steps = probe.steps();
   rec.point_steps_per_s = stepping_s > 0.0 ? static_cast<double>(rec.n_points) *
@@ -126,6 +218,7 @@ void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
                           const std::filesystem::path& dir) {
   try {
     std::filesystem::create_directories(dir);
+    std::filesystem::remove(dir / kCheckpointFile);  // the run is over: nothing to resume
     series.write_hdf5(dir / "series.h5");
     series.write_csv(dir / "series.csv");
   } catch (const std::exception& ex) {

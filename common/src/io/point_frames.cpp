@@ -4,10 +4,12 @@
 // single precision unless asked (half the file size).
 #include "cs/io/point_frames.hpp"
 
+#include "cs/io/checkpoint.hpp"
 #include "hdf5_handle.hpp"
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -144,6 +146,58 @@ PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string
   file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   hdf5::check(file_, "create " + file);
   write_xdmf();
+}
+
+PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string h5_name,
+                                   std::string xdmf_name, CheckpointReader& ar, const std::string& at)
+    : dir_(dir), h5_name_(std::move(h5_name)), xdmf_name_(std::move(xdmf_name)) {
+  hdf5::init();
+  // The frame list, one line per frame: "n name:components:double …".
+  std::string list;
+  ar(at + "times", times_);
+  ar(at + "list", list);
+  std::istringstream lines(list);
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    FrameInfo info{0, {}};
+    words >> info.n;
+    for (std::string w; words >> w;) {
+      const auto a = w.rfind(':', w.rfind(':') - 1), b = w.rfind(':');
+      info.fields.push_back({w.substr(0, a), std::stoul(w.substr(a + 1, b - a - 1)), w.substr(b + 1) == "1"});
+    }
+    info_.push_back(std::move(info));
+  }
+  if (info_.size() != times_.size()) ar.fail(at + "list", "does not list one entry per frame time");
+  const std::string file = (dir_ / h5_name_).string();
+  if (times_.empty()) {
+    file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    hdf5::check(file_, "create " + file);
+  } else {
+    file_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error("cannot reopen the frames " + file + " to resume them");
+    for (std::size_t k = 0; k < times_.size(); ++k)
+      if (H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) <= 0)
+        throw std::runtime_error("the frames " + file + " lack " + frame_name(k) +
+                                 ", which the checkpoint lists");
+    for (std::size_t k = times_.size();
+         H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
+      hdf5::check(H5Ldelete(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT),
+                  "delete " + frame_name(k) + " (written after the checkpoint) from " + file);
+    hdf5::check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush " + file);
+  }
+  write_xdmf();
+}
+
+void PointFrameWriter::save(CheckpointWriter& ar, const std::string& at) const {
+  std::string list;
+  for (const FrameInfo& info : info_) {
+    list += std::to_string(info.n);
+    for (const FrameInfo::Field& f : info.fields)
+      list += ' ' + f.name + ':' + std::to_string(f.components) + ':' + (f.double_precision ? '1' : '0');
+    list += '\n';
+  }
+  ar(at + "times", times_);
+  ar(at + "list", list);
 }
 
 PointFrameWriter::~PointFrameWriter() {

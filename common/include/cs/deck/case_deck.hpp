@@ -87,7 +87,8 @@ struct OutputSpec {
 /// Everything a deck describes.
 struct Case {
   std::filesystem::path file;     ///< the deck's path
-  std::string sha256;             ///< of the deck's bytes, for provenance
+  std::vector<std::string> overrides;  ///< the --set assignments applied to it
+  std::string sha256;             ///< of the deck's bytes and the overrides, for provenance
   std::string name;
   std::string description;
   Geometry geometry = Geometry::plane_strain;

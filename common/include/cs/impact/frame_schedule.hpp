@@ -3,6 +3,8 @@
 // the run ended early by failure or went on past end_time.
 #pragma once
 
+#include <string>
+
 namespace cs::impact {
 
 class FrameSchedule {
@@ -25,6 +27,11 @@ public:
     return needed;
   }
   int written() const { return written_; }
+
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "written", written_);
+  }
 
 private:
   int frames_;

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace cs::impact {
 
@@ -50,6 +51,13 @@ public:
   double separated_for(double time) const { return separated() ? time - separated_since_ : 0.0; }
   /// First to last step with a pair in compression [s].
   double contact_time() const { return contacted_ ? last_contact_ - first_contact_ : 0.0; }
+
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "contacted", contacted_), ar(at + "attached", attached_);
+    ar(at + "first_contact", first_contact_), ar(at + "last_contact", last_contact_);
+    ar(at + "separated_since", separated_since_);
+  }
 
 private:
   bool contacted_ = false, attached_ = false;

@@ -6,6 +6,7 @@
 
 #include "cs/impact/impact_series.hpp"
 #include "cs/impact/material_points.hpp"
+#include "cs/io/checkpoint.hpp"
 
 #include <array>
 #include <string>
@@ -36,6 +37,13 @@ public:
   virtual MaterialPoints material_points() const = 0;
   /// Appends the state now to the run's frames.
   virtual void write_frame() = 0;
+
+  /// Run checkpoints (cs/io/checkpoint.hpp): save() writes the solver's whole
+  /// state and that of its frame writers; restore(), on a probe built from the
+  /// same deck, reads it back, drops the frames written after the checkpoint
+  /// and continues the frame files from there.
+  virtual void save(io::CheckpointWriter& ar) = 0;
+  virtual void restore(io::CheckpointReader& ar) = 0;
 };
 
 }  // namespace cs::impact

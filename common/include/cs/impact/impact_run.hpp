@@ -13,6 +13,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "cs/impact/end_rule.hpp"
+#include "cs/impact/impact_checkpoint.hpp"
 #include "cs/impact/impact_probe.hpp"
 #include "cs/io/result_record.hpp"
 #include "cs/io/run_request.hpp"
@@ -32,6 +33,13 @@ struct RunSetup {
   deck::Geometry geometry = deck::Geometry::plane_strain;
   bool progress = true;
   std::string method;    ///< prefix of the progress lines
+  /// Checkpoints (impact_checkpoint.hpp): none while `every` is 0.
+  struct Checkpoints {
+    double every = 0.0;                 ///< [s] of simulated time
+    std::filesystem::path file;         ///< DIR/checkpoint.h5
+    std::filesystem::path resume_from;  ///< continue from this checkpoint
+    CheckpointHeader header;            ///< the run's identity, written into each
+  } checkpoints;
 };
 
 /// A record with the run's identity: method, case, velocity and resolution

@@ -24,6 +24,9 @@
 
 namespace cs::io {
 
+class CheckpointReader;
+class CheckpointWriter;
+
 /// One named point field of a frame: `components` values per point (1, 3 or 6).
 struct PointField {
   std::string name;
@@ -51,6 +54,11 @@ public:
   /// rewritten after each frame unless xdmf_name is empty.
   explicit PointFrameWriter(const std::filesystem::path& dir, std::string h5_name = "frames.h5",
                             std::string xdmf_name = "frames.xdmf");
+  /// Continues dir/h5_name after a restart: the frames listed in the
+  /// checkpoint `ar` under `at` (save()) are kept, those written after the
+  /// checkpoint are deleted, and the XDMF index is rewritten.
+  PointFrameWriter(const std::filesystem::path& dir, std::string h5_name, std::string xdmf_name,
+                   CheckpointReader& ar, const std::string& at);
   ~PointFrameWriter();
   PointFrameWriter(const PointFrameWriter&) = delete;
   PointFrameWriter& operator=(const PointFrameWriter&) = delete;
@@ -61,6 +69,8 @@ public:
              const std::vector<std::pair<std::string, double>>& attributes = {});
 
   std::size_t frames() const { return times_.size(); }
+  /// The frame list (times, sizes, fields) into a checkpoint under `at`.
+  void save(CheckpointWriter& ar, const std::string& at) const;
 
 private:
   void write_xdmf() const;

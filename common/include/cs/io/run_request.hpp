@@ -15,6 +15,8 @@ struct RunRequest {
   bool progress = true;            ///< progress display (terminal) or log lines
   int threads = 0;                 ///< OpenMP threads; 0 = the OpenMP default
   bool force = false;              ///< run even beyond the size limits (cs/impact/run_size.hpp)
+  double checkpoint_every = 0.0;   ///< [s] of simulated time between checkpoints; 0 = none
+  std::filesystem::path resume_from;  ///< a checkpoint of this run to continue from (impact_checkpoint.hpp)
 };
 
 }  // namespace cs::io

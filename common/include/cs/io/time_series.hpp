@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,16 @@ public:
   void write_csv(const std::filesystem::path& file) const;
 
   void set_units(const std::string& column, const std::string& units);
+
+  /// The rows so far (run checkpoints); the columns are the run's own.
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "data", data_), ar(at + "rows", rows_);
+    if (data_.size() != rows_ * columns_.size())
+      throw std::runtime_error("checkpoint: the series has " + std::to_string(data_.size()) +
+                               " values for " + std::to_string(rows_) + " rows of " +
+                               std::to_string(columns_.size()) + " columns");
+  }
 
 private:
   std::size_t index(const std::string& name) const;

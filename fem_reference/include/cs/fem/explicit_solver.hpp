@@ -13,6 +13,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/fem_options.hpp"
 #include "cs/impact/material_points.hpp"
+#include "cs/io/checkpoint.hpp"
 #include "cs/io/point_frames.hpp"
 #include "cs/io/run_request.hpp"
 #include "cs/mat/material_model.hpp"
@@ -161,6 +162,14 @@ public:
   /// (cs/impact/material_point_frames.hpp), the nodal velocity, and damage and
   /// pressure averaged over each node's live elements.
   void write_point_frame(io::PointFrameWriter& writer) const;
+
+  /// Run checkpoints (cs/io/checkpoint.hpp, checkpoint.cpp): every state and
+  /// history variable of the nodes, elements, contact and bonds, erosion and
+  /// the clock, and the element frames written so far. restore() on a solver
+  /// built from the same deck continues bitwise as the saved one; the frame
+  /// files in `frames_dir` written after the checkpoint are deleted.
+  void save(io::CheckpointWriter& ar);
+  void restore(io::CheckpointReader& ar, const std::filesystem::path& frames_dir);
 
 private:
   struct Impl;

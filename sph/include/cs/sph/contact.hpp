@@ -40,6 +40,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace cs::sph {
@@ -77,6 +78,16 @@ struct ContactPairs {
   std::size_t departed_bonds = 0;    ///< bonds that left the list (broken)
 
   std::size_t size() const { return a.size(); }
+
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "a", a), ar(at + "b", b), ar(at + "fx", fx), ar(at + "fy", fy);
+    ar(at + "energy", energy), ar(at + "cohesive", cohesive), ar(at + "touching", touching);
+    ar(at + "bonded", bonded), ar(at + "proposed", proposed), ar(at + "distance", distance);
+    ar(at + "bond", bond), ar(at + "a_offset", a_offset), ar(at + "b_offset", b_offset);
+    ar(at + "b_pairs", b_pairs), ar(at + "dissipated_cohesive", dissipated_cohesive);
+    ar(at + "departed_bonds", departed_bonds);
+  }
 };
 
 /// Which particles may hold an intact bond (see the file comment).
@@ -124,6 +135,14 @@ public:
   double penalty_energy() const;
   /// Work of the cohesive tractions: stored in intact bonds + dissipated by broken ones [J/m].
   double cohesive_energy() const;
+
+  /// The pairs and bond histories (run checkpoints).
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    pairs_.checkpoint(ar, at + "pairs.");
+    ar(at + "ever_bonded", ever_bonded_), ar(at + "b_intact", b_intact_);
+    ar(at + "a_begin", a_begin_), ar(at + "b_begin", b_begin_);
+  }
 
 private:
   void mark_substrate_particles_with_intact_bonds();

@@ -14,6 +14,7 @@
 #include "cs/sph/particle_system.hpp"
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace cs::sph {
@@ -22,6 +23,10 @@ class FrameWriter {
 public:
   /// Creates (truncates) dir/frames.h5 and dir/frames.xdmf.
   explicit FrameWriter(const std::filesystem::path& dir) : out_(dir) {}
+  /// Continues the frames of a checkpointed run (io::PointFrameWriter).
+  FrameWriter(const std::filesystem::path& dir, io::CheckpointReader& ar, const std::string& at)
+      : out_(dir, "frames.h5", "frames.xdmf", ar, at) {}
+  void save(io::CheckpointWriter& ar, const std::string& at) const { out_.save(ar, at); }
 
   /// Appends a frame of every particle; `points` are the particles' material
   /// points (sph/material_points.hpp), `bond_state` has one value per particle.

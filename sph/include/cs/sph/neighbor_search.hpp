@@ -10,6 +10,7 @@
 #include "cs/sph/particle_system.hpp"
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace cs::sph {
@@ -39,6 +40,21 @@ public:
   long long builds() const { return builds_; }
   /// Mean same-body neighbour count of the last build.
   double mean_count() const { return mean_count_; }
+
+  /// The lists and the positions they were built at (run checkpoints): a
+  /// restart continues with the same lists, so with the same summation order.
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "stride", stride_), ar(at + "pair_stride", pair_stride_);
+    ar(at + "count", count_), ar(at + "list", list_);
+    ar(at + "pair_count", pair_count_), ar(at + "pair_list", pair_list_);
+    ar(at + "x_min", x_min_), ar(at + "y_min", y_min_), ar(at + "cell", cell_);
+    ar(at + "ncx", ncx_), ar(at + "ncy", ncy_);
+    ar(at + "cell_of", cell_of_), ar(at + "cell_start", cell_start_);
+    ar(at + "cell_particles", cell_particles_);
+    ar(at + "x_build", x_build_), ar(at + "y_build", y_build_);
+    ar(at + "mean_count", mean_count_), ar(at + "builds", builds_);
+  }
 
 private:
   bool fill(const ParticleData& p, double r2_list, double r2_pair, int body_a, int body_b);

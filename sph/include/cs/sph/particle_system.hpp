@@ -36,6 +36,17 @@ struct ParticleData {
   std::vector<mat::PointState> state;     ///< material state (deviatoric stress, p, εp, T, D, e)
 
   std::size_t size() const { return x.size(); }
+
+  /// Every field, for run checkpoints (cs/io/checkpoint.hpp).
+  template <class Archive>
+  void checkpoint(Archive& ar, const std::string& at) {
+    ar(at + "x", x), ar(at + "y", y), ar(at + "vx", vx), ar(at + "vy", vy);
+    ar(at + "ax", ax), ar(at + "ay", ay), ar(at + "x0", x0), ar(at + "y0", y0);
+    ar(at + "mass", mass), ar(at + "rho", rho), ar(at + "sound_speed", sound_speed);
+    ar(at + "sxx", sxx), ar(at + "sxy", sxy), ar(at + "syy", syy), ar(at + "szz", szz);
+    ar(at + "plastic_work", plastic_work), ar(at + "viscous_work", viscous_work);
+    ar(at + "body", body), ar(at + "constraint", constraint), ar(at + "state", state);
+  }
 };
 
 /// A body: a contiguous range of particles made of one material.

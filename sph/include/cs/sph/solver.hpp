@@ -30,6 +30,8 @@
 #include "cs/sph/sph_options.hpp"
 
 #include <array>
+#include <initializer_list>
+#include <utility>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +93,29 @@ public:
   std::array<double, 2> com_velocity(int body) const;
   /// Kinetic energy of one body [J/m].
   double kinetic_energy(int body) const;
+
+  /// Every state and history variable (run checkpoints, cs/io/checkpoint.hpp):
+  /// the particles in their order, the neighbour lists and the build
+  /// positions, the contact pairs and bonds, the per-particle work arrays
+  /// that carry over from one step to the next, time and step. A solver built
+  /// from the same deck and then restored continues bitwise as the saved one.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    sys_.particles.checkpoint(ar, "sph.particles.");
+    nbr_.checkpoint(ar, "sph.neighbors.");
+    contact_.checkpoint(ar, "sph.contact.");
+    const char* at = "sph.solver.";
+    for (const auto& [name, v] : std::initializer_list<std::pair<const char*, std::vector<double>*>>{
+             {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
+             {"corr00", &corr00_}, {"corr01", &corr01_}, {"corr11", &corr11_},
+             {"axx", &axx_}, {"axy", &axy_}, {"ayx", &ayx_}, {"ayy", &ayy_},
+             {"rxx", &rxx_}, {"rxy", &rxy_}, {"ryy", &ryy_}, {"mu_max", &mu_max_},
+             {"balsara", &balsara_}, {"xsph_vx", &xsph_vx_}, {"xsph_vy", &xsph_vy_},
+             {"damping_rate", &damping_rate_}, {"absorbed", &absorbed_}, {"beta", &beta_}})
+      ar(at + std::string(name), *v);
+    ar("sph.solver.t", t_), ar("sph.solver.dt", dt_), ar("sph.solver.dt_first", dt_first_);
+    ar("sph.solver.steps", steps_), ar("sph.solver.failure", failure_);
+  }
 
 private:
   void rebuild_neighbors();

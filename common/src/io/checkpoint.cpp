@@ -1,0 +1,163 @@
+// Checkpoint files (see checkpoint.hpp): one HDF5 dataset per variable,
+// written into a temporary file that replaces the last checkpoint in one
+// rename, so that a kill while writing leaves the previous one intact.
+#include "cs/io/checkpoint.hpp"
+
+#include "hdf5_handle.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace cs::io {
+
+namespace {
+
+using checkpoint_detail::Kind;
+
+hid_t file_type(Kind k) {
+  switch (k) {
+    case Kind::f64: return H5T_NATIVE_DOUBLE;
+    case Kind::i64: return H5T_NATIVE_INT64;
+    case Kind::i32: return H5T_NATIVE_INT32;
+    case Kind::u8:
+    case Kind::bytes: return H5T_NATIVE_UINT8;
+  }
+  return H5T_NATIVE_UINT8;
+}
+
+void write_int_attribute(hid_t obj, const char* name, long long value, const std::string& what) {
+  const hdf5::Handle space = hdf5::owned(H5Screate(H5S_SCALAR), H5Sclose, what);
+  const hdf5::Handle attr = hdf5::owned(
+      H5Acreate2(obj, name, H5T_NATIVE_LLONG, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+  hdf5::check(H5Awrite(attr.get(), H5T_NATIVE_LLONG, &value), what);
+}
+
+long long read_int_attribute(hid_t obj, const char* name) {
+  if (H5Aexists(obj, name) <= 0) return -1;
+  const hdf5::Handle attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
+  long long value = -1;
+  if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_LLONG, &value) < 0) return -1;
+  return value;
+}
+
+void sync_file(const std::filesystem::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- writing
+
+struct CheckpointWriter::Impl {
+  std::filesystem::path file, tmp;
+  hdf5::Handle h5;
+};
+
+CheckpointWriter::CheckpointWriter(std::filesystem::path file) : impl_(std::make_unique<Impl>()) {
+  hdf5::init();
+  impl_->file = std::move(file);
+  impl_->tmp = impl_->file.string() + ".tmp";
+  impl_->h5 = hdf5::owned(H5Fcreate(impl_->tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                          H5Fclose, "create the checkpoint " + impl_->tmp.string());
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  if (impl_->h5.valid()) {  // not committed: an exception on the way
+    impl_->h5.close();
+    std::error_code ignored;
+    std::filesystem::remove(impl_->tmp, ignored);
+  }
+}
+
+void CheckpointWriter::put(const std::string& name, const void* data, std::size_t count,
+                           std::size_t bytes, Kind kind) {
+  const std::string what = "write " + name + " into the checkpoint " + impl_->tmp.string();
+  const hsize_t n = kind == Kind::bytes ? count * bytes : count;
+  const hdf5::Handle space = hdf5::owned(H5Screate_simple(1, &n, nullptr), H5Sclose, what);
+  const hdf5::Handle set = hdf5::owned(H5Dcreate2(impl_->h5.get(), name.c_str(), file_type(kind),
+                                                  space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                                       H5Dclose, what);
+  if (n > 0) hdf5::check(H5Dwrite(set.get(), file_type(kind), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
+  write_int_attribute(set.get(), "element_bytes", static_cast<long long>(bytes), what);
+  write_int_attribute(set.get(), "kind", static_cast<long long>(kind), what);
+}
+
+void CheckpointWriter::commit() {
+  const std::string what = "close the checkpoint " + impl_->tmp.string();
+  hdf5::check(H5Fflush(impl_->h5.get(), H5F_SCOPE_GLOBAL), what);
+  if (!impl_->h5.close()) hdf5::check(-1, what);
+  sync_file(impl_->tmp);
+  std::error_code ec;
+  std::filesystem::rename(impl_->tmp, impl_->file, ec);
+  if (ec) {
+    std::filesystem::remove(impl_->tmp, ec);
+    throw std::runtime_error("cannot put the checkpoint in place at " + impl_->file.string() + ": " +
+                             ec.message());
+  }
+  sync_file(impl_->file.parent_path());
+}
+
+// ---------------------------------------------------------------- reading
+
+struct CheckpointReader::Impl {
+  std::filesystem::path file;
+  hdf5::Handle h5;
+};
+
+CheckpointReader::CheckpointReader(std::filesystem::path file) : impl_(std::make_unique<Impl>()) {
+  hdf5::init();
+  impl_->file = std::move(file);
+  impl_->h5 = hdf5::Handle(H5Fopen(impl_->file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!impl_->h5.valid())
+    throw std::runtime_error("checkpoint " + impl_->file.string() + ": cannot be opened as HDF5");
+}
+
+CheckpointReader::~CheckpointReader() = default;
+
+const std::filesystem::path& CheckpointReader::file() const { return impl_->file; }
+
+bool CheckpointReader::has(const std::string& name) const {
+  return H5Lexists(impl_->h5.get(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+void CheckpointReader::fail(const std::string& name, const std::string& why) const {
+  throw std::runtime_error("checkpoint " + impl_->file.string() + ": " + name + " " + why);
+}
+
+std::size_t CheckpointReader::count(const std::string& name, std::size_t bytes, Kind kind) const {
+  if (!has(name)) fail(name, "is missing (written by another version of csbench?)");
+  const hdf5::Handle set(H5Dopen2(impl_->h5.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!set.valid()) fail(name, "cannot be opened");
+  if (read_int_attribute(set.get(), "kind") != static_cast<long long>(kind) ||
+      read_int_attribute(set.get(), "element_bytes") != static_cast<long long>(bytes))
+    fail(name, "has another type or element size than this csbench expects");
+  const hdf5::Handle space(H5Dget_space(set.get()), H5Sclose);
+  hsize_t n = 0;
+  if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) != 1 ||
+      H5Sget_simple_extent_dims(space.get(), &n, nullptr) < 0)
+    fail(name, "is not a one-dimensional array");
+  if (kind == Kind::bytes) {
+    if (n % bytes != 0) fail(name, "holds a partial element");
+    return static_cast<std::size_t>(n / bytes);
+  }
+  return static_cast<std::size_t>(n);
+}
+
+void CheckpointReader::get(const std::string& name, void* data, std::size_t bytes) const {
+  if (bytes == 0) return;
+  const hdf5::Handle set(H5Dopen2(impl_->h5.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+  const hdf5::Handle type(H5Dget_type(set.get()), H5Tclose);
+  const hid_t memory = H5Tget_native_type(type.get(), H5T_DIR_ASCEND);
+  const herr_t rc = H5Dread(set.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Tclose(memory);
+  if (rc < 0) fail(name, "cannot be read");
+}
+
+}  // namespace cs::io
