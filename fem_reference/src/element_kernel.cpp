@@ -93,19 +93,19 @@ void bbar_forces(const ElementGeometry& g, const double (&s_loc)[4][4], double p
 double ExplicitSolver::Impl::internal_forces() {
   const double step_dt = clock.dt;
   double dt_min = std::numeric_limits<double>::max();
-  double w_plastic = 0.0, w_visc = 0.0;
   // One parallel region for the element loop and the nodal gather (their
   // barrier is the implicit one of the first loop): each region's fork and
   // join costs, most on a loaded machine.
 #pragma omp parallel if (parallel)
   {
-#pragma omp for schedule(static) reduction(min : dt_min) reduction(+ : w_plastic, w_visc)
+#pragma omp for schedule(static) reduction(min : dt_min)
     for (std::size_t e = 0; e < n_el; ++e) {
+      el_work[e] = {0.0, 0.0};
       if (eroded[e]) {
         f_el[e].fill(0.0);
         continue;
       }
-      dt_min = std::min(dt_min, element_forces(e, step_dt, w_plastic, w_visc));
+      dt_min = std::min(dt_min, element_forces(e, step_dt, el_work[e][0], el_work[e][1]));
     }
     // Gather element forces to the nodes.
 #pragma omp for schedule(static)
@@ -119,14 +119,19 @@ double ExplicitSolver::Impl::internal_forces() {
       f_int[i] = {fx, fy};
     }
   }  // omp parallel
+  // The works summed in element order, not by an OpenMP reduction (whose
+  // association depends on the thread count): the same bits for any count.
+  // The minimum is exact in any order.
+  double w_plastic = 0.0, w_visc = 0.0;
+  for (const auto& w : el_work) w_plastic += w[0], w_visc += w[1];
   work.plastic += w_plastic;
   work.viscous += w_visc;
   return dt_min;
 }
 
 /// One live element: its forces into f_el[e], its points' states and stresses
-/// updated, its plastic and viscous work added to w_plastic and w_visc (the
-/// thread's shares); returns its stable step.
+/// updated, its plastic and viscous work of the step added to w_plastic and
+/// w_visc; returns its stable step.
 double ExplicitSolver::Impl::element_forces(std::size_t e, double step_dt, double& w_plastic,
                                             double& w_visc) {
   const double C0 = problem.options.q_quadratic, C1 = problem.options.q_linear;

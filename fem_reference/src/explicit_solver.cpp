@@ -100,6 +100,8 @@ void ExplicitSolver::Impl::setup_system() {
   el_dt.assign(n_el, std::numeric_limits<double>::max());
   el_node_mass.assign(n_el, {0.0, 0.0, 0.0, 0.0});
   el_heat.assign(n_el, 0.0);
+  el_work.assign(n_el, {0.0, 0.0});
+  node_work_ext.assign(n_nodes, 0.0);
   el_jratio.assign(n_el, 1.0);
   eroded.assign(n_el, 0);
   f_el.assign(n_el, {});
@@ -224,9 +226,9 @@ void ExplicitSolver::Impl::integrate() {
 void ExplicitSolver::Impl::finish_step() {
   const double dt = clock.dt;
   const double h = 0.5 * dt;
-  double w_ext = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : w_ext) if (parallel)
-  for (std::size_t i = 0; i < n_nodes; ++i)
+#pragma omp parallel for schedule(static) if (parallel)
+  for (std::size_t i = 0; i < n_nodes; ++i) {
+    double w_ext = 0.0;
     for (int c = 0; c < 2; ++c) {
       if (fixed[i][c]) {
         // The support supplies f_int − f_con; its power with the held velocity.
@@ -240,7 +242,11 @@ void ExplicitSolver::Impl::finish_step() {
         v[i][c] += h * a[i][c];
       }
     }
-  work.external += w_ext;
+    node_work_ext[i] = w_ext;
+  }
+  // Summed in node order, not by an OpenMP reduction: the same bits for any
+  // thread count.
+  for (double w : node_work_ext) work.external += w;
 }
 
 }  // namespace cs::fem

@@ -122,6 +122,8 @@ struct ExplicitSolver::Impl {
   std::vector<double> el_mass, el_length, el_dt;
   std::vector<std::array<double, 4>> el_node_mass;  // the element's share of each node's lumped mass
   std::vector<double> el_heat;                      // plastic + viscous work done in it, cumulative
+  std::vector<std::array<double, 2>> el_work;       // its plastic and viscous work of this step
+  std::vector<double> node_work_ext;                // the support's work on a node this step
   std::vector<double> el_jratio;                    // J_min/J_max of its Gauss points at x^{n+1}
   std::vector<char> eroded;
   std::vector<std::array<double, 8>> f_el;  // element nodal forces

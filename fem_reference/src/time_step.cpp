@@ -103,8 +103,9 @@ long ExplicitSolver::Impl::check_geometry(double& worst_det) const {
         my_worst = d;
       }
     }
+    // The smallest det J, on ties the lowest element: the same for any thread count.
 #pragma omp critical
-    if (my_bad >= 0 && (bad < 0 || my_worst < worst)) {
+    if (my_bad >= 0 && (bad < 0 || my_worst < worst || (my_worst == worst && my_bad < bad))) {
       bad = my_bad;
       worst = my_worst;
     }

@@ -134,7 +134,14 @@ void checkpoint_if_due(const RunSetup& setup, LoopState& loop, io::TimeSeries& s
   if (!(every > 0.0) || probe.time() < loop.next_checkpoint) return;
   while (loop.next_checkpoint <= probe.time()) loop.next_checkpoint += every;
   try {
+    const auto t0 = Clock::now();
     save_checkpoint(setup, loop, series, probe);
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(setup.checkpoints.file, ec);
+    std::fprintf(stderr, "%s: checkpoint at %.3f ns, step %lld (%.1f MB in %.2f s)\n",
+                 setup.method.c_str(), probe.time() * 1e9, probe.steps(),
+                 ec ? 0.0 : static_cast<double>(bytes) / 1e6,
+                 std::chrono::duration<double>(Clock::now() - t0).count());
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "%s: no checkpoint at %.3f ns: %s\n", setup.method.c_str(),
                  probe.time() * 1e9, ex.what());
