@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
+#   scripts/make_results.sh [checkpoints|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -14,6 +14,28 @@ DECK=benchmarks/cases/al_on_al_seed.toml
 RES=${CS_RESULTS_RESOLUTION:-12}
 step=${1:-all}
 
+run_checkpoints() { # a seed run killed after a checkpoint and restarted (both methods, r = 20)
+  local t=results/checkpoints.md.tmp
+  rm -f $t
+  for m in sph fem; do
+    /usr/bin/python3 tests/regression/restart_test.py --csbench "$B" --method $m --deck "$DECK" \
+      --velocity 780 --resolution 20 --cohesion off --every "20 ns" --no-sweep --report $t \
+      --work runs/checkpoints_$m
+  done
+  { echo "# Checkpoints: cost and restart"
+    echo
+    echo "\`scripts/make_results.sh checkpoints\`: the seed case at 780 m/s, r = 20, no cohesion,"
+    echo "each method run to its end without checkpoints, then again with"
+    echo "\`--checkpoint-every \"20 ns\"\`, SIGKILLed after its first checkpoint and one"
+    echo "more frame, and continued with \`csbench run --restart\`"
+    echo "(tests/regression/restart_test.py). \"result\": the restarted run's summary"
+    echo "(but wall time and provenance), series and frames against the uninterrupted"
+    echo "run's. \"write\": mean time to write one checkpoint; \"checkpoints\": written"
+    echo "by the killed run and its restart together. Threads: OpenMP default (2)."
+    echo
+    cat $t; } > results/checkpoints.md
+  rm -f $t
+}
 run_main() {        # the README's main job: both methods, coarse, compared
   bash scripts/main_job.sh
 }
@@ -142,6 +164,7 @@ VARIANTS
 }
 
 case "$step" in
+  checkpoints) run_checkpoints ;;
   main) run_main ;;
   all_cases) run_all_cases ;;
   cor) run_cor ;;

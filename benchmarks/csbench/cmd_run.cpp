@@ -53,16 +53,17 @@ double parse_cli_velocity(const std::string& text) {
   return v;
 }
 
-/// `--restart DIR`: the run a checkpoint in DIR.partial (or DIR, when it
-/// is the .partial directory itself) belongs to, rebuilt from its header:
-/// the deck with its overrides, the method and the request. The deck must
-/// still hash as it did.
+/// What `run` runs: a method, a deck and the request.
 struct PlannedRun {
   std::string method;
   deck::Case c;
   io::RunRequest req;
 };
 
+/// `--restart DIR`: the run a checkpoint in DIR.partial (DIR may be the
+/// .partial directory itself) belongs to, rebuilt from its header: the deck
+/// with its overrides, the method and the request. The deck must still hash
+/// as it did.
 PlannedRun restart_of(const RunArgs& a) {
   namespace fs = std::filesystem;
   fs::path target = a.restart;
@@ -73,9 +74,10 @@ PlannedRun restart_of(const RunArgs& a) {
     throw std::invalid_argument("--restart " + a.restart + ": no " + file.string() +
                                 " (the run finished, or was not run with --checkpoint-every)");
   if (!a.file.empty() || !a.overrides.empty() || !a.velocity.empty() || a.resolution > 0 ||
-      !a.cohesion.empty())
+      !a.cohesion.empty() || !a.out.empty())
     throw std::invalid_argument("--restart " + a.restart + ": the checkpoint fixes the deck, "
-                                "--set, --velocity, --resolution and --cohesion; give none of them");
+                                "--set, --velocity, --resolution, --cohesion and --out; give "
+                                "none of them");
   const impact::CheckpointHeader h = impact::read_checkpoint_header(file);
   PlannedRun r{h.run.method, deck::load_case(h.deck_file, h.overrides), {}};
   if (r.c.sha256 != h.run.deck_sha256)

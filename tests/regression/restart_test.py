@@ -24,6 +24,7 @@ restarted run's frames.h5 has frames deleted and written again.
 import argparse
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -48,17 +49,19 @@ def run(cmd, **kw):
     return p
 
 
-def kill_after_checkpoint(cmd, staging, patience=600):
-    """Starts cmd, SIGKILLs it once staging/checkpoint.h5 exists and the run
-    has written another frame since; fails if it finished first."""
+def kill_after_checkpoint(cmd, staging, log, patience=3600):
+    """Starts cmd (stderr into log), SIGKILLs it once staging/checkpoint.h5
+    exists and the run has written another frame since; fails if it
+    finished first."""
     ck = os.path.join(staging, "checkpoint.h5")
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    err = open(log, "w")
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=err, text=True)
     t0 = time.time()
     frames_at_checkpoint = None
     while time.time() - t0 < patience:
         if proc.poll() is not None:
             fail(f"{' '.join(cmd)} ended (rc {proc.returncode}) before it could be killed after "
-                 f"a checkpoint; give it a longer end time or a shorter interval\n{proc.stderr.read()}")
+                 f"a checkpoint; give it a longer end time or a shorter interval\n{open(log).read()}")
         if os.path.exists(ck):
             n = count_frame_files(staging)
             if frames_at_checkpoint is None:
@@ -68,6 +71,7 @@ def kill_after_checkpoint(cmd, staging, patience=600):
         time.sleep(0.01)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    err.close()
     if proc.returncode != -signal.SIGKILL:
         fail(f"the run was not killed (rc {proc.returncode})")
     if not os.path.exists(ck):
@@ -126,6 +130,28 @@ def same_run(full, other):
     return sa
 
 
+def report(a, s, full_wall, restart_wall, log):
+    """One row: the run, the checkpoints' size and write time, where it was
+    killed and resumed, and the walls."""
+    ck = [re.search(r"\(([0-9.]+) MB in ([0-9.]+) s\)", line) for line in log.splitlines()
+          if "checkpoint at" in line]
+    ck = [(float(m.group(1)), float(m.group(2))) for m in ck if m]
+    resumed = re.search(r"resuming from .* at ([0-9.]+) ns \(step (\d+)\)", log)
+    if not ck or not resumed:
+        fail("no checkpoint lines in the log to report")
+    mb = max(c[0] for c in ck)
+    write_s = sum(c[1] for c in ck) / len(ck)
+    new = not os.path.exists(a.report)
+    with open(a.report, "a", encoding="utf-8") as f:
+        if new:
+            f.write("| method | r | points | steps | uninterrupted wall [s] | checkpoint [MB] | "
+                    "write [s] | checkpoints | resumed at [ns] | restart wall [s] | result |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|\n")
+        f.write(f"| {a.method} | {a.resolution} | {s['n_points']} | {s['n_steps']} | {full_wall:.1f} | "
+                f"{mb:.1f} | {write_s:.3f} | {len(ck)} | {float(resumed.group(1)):.1f} | "
+                f"{restart_wall:.1f} | bitwise equal |\n")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--csbench", required=True)
@@ -137,6 +163,8 @@ def main():
     ap.add_argument("--cohesion", choices=["on", "off"], required=True)
     ap.add_argument("--set", action="append", default=[], help="deck override (repeatable)")
     ap.add_argument("--every", default="4 ns", help="checkpoint interval")
+    ap.add_argument("--report", help="append a Markdown row of the costs to this file")
+    ap.add_argument("--no-sweep", action="store_true", help="skip the sweep part")
     a = ap.parse_args()
     shutil.rmtree(a.work, ignore_errors=True)
     os.makedirs(a.work)
@@ -145,15 +173,25 @@ def main():
             "--resolution", a.resolution, "--cohesion", a.cohesion, *sets]
     full = os.path.join(a.work, "full")
     killed = os.path.join(a.work, "killed")
+    t0 = time.time()
     run(base + ["--out", full])
+    full_wall = time.time() - t0
 
-    kill_after_checkpoint(base + ["--checkpoint-every", a.every, "--out", killed], killed + ".partial")
+    log = os.path.join(a.work, "killed.log")
+    kill_after_checkpoint(base + ["--checkpoint-every", a.every, "--out", killed], killed + ".partial", log)
+    t0 = time.time()
     p = run([a.csbench, "run", "--restart", killed])
+    restart_wall = time.time() - t0
     if "resuming from" not in p.stderr:
         fail(f"the restart did not resume from the checkpoint:\n{p.stderr}")
     s = same_run(full, killed)
     if os.path.exists(os.path.join(killed, "checkpoint.h5")):
         fail("the finished run kept its checkpoint")
+    if a.report:
+        report(a, s, full_wall, restart_wall, open(log).read() + p.stderr)
+    if a.no_sweep:
+        print(f"{a.method}: killed run continued bitwise ({s['n_steps']} steps, status {s['status']})")
+        return
 
     # The same through a sweep: running the killed sweep again resumes its point.
     sweep = os.path.join(a.work, "sweep")
@@ -161,7 +199,7 @@ def main():
                  "--resolutions", a.resolution, "--cohesion", a.cohesion, *sets,
                  "--checkpoint-every", a.every, "--out", sweep]
     point = os.path.join(sweep, f"{a.method}_v{s['velocity_m_s']:g}_r{s['resolution']}_coh-{a.cohesion}")
-    kill_after_checkpoint(sweep_cmd, point + ".partial")
+    kill_after_checkpoint(sweep_cmd, point + ".partial", os.path.join(a.work, "sweep.log"))
     p = run(sweep_cmd)
     if "resuming from" not in p.stderr:
         fail(f"the sweep did not resume its killed point:\n{p.stderr}")

@@ -59,3 +59,30 @@ TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
 }
 
 }  // namespace
+
+// The element loop sums its plastic and viscous works, and the node loop the
+// support's work, per element and node and then in index order (not by an
+// OpenMP reduction), so 1 and 2 threads give the same bits. 20 elements
+// across gives 2258 elements, above the 1000 at which the loops go parallel.
+TEST(FemSeedCase, BitwiseIdenticalForOneAndTwoThreads) {
+  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml",
+                                       {"simulation.end_time=15 ns"});
+  io::ResultRecord r[2];
+  for (int threads : {1, 2}) {
+    io::RunRequest req;
+    req.velocity = 780.0;
+    req.resolution = 20;
+    req.progress = false;
+    req.threads = threads;
+    r[threads - 1] = fem::run(c, req);
+  }
+  ASSERT_GE(r[0].n_points, 1000);
+  EXPECT_EQ(r[0].n_steps, r[1].n_steps);
+  EXPECT_GT(r[0].energy.viscous, 0.0);
+  EXPECT_EQ(r[0].energy.viscous, r[1].energy.viscous);  // differed in the last bit with reductions
+  EXPECT_EQ(r[0].energy.plastic, r[1].energy.plastic);
+  EXPECT_EQ(r[0].energy.total_error_rel, r[1].energy.total_error_rel);
+  EXPECT_EQ(r[0].max_temperature_K, r[1].max_temperature_K);
+  EXPECT_EQ(r[0].crater_depth_m, r[1].crater_depth_m);
+  EXPECT_EQ(r[0].status, r[1].status);
+}

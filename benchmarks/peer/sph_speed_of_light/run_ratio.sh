@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The SPH step against what this machine can do (issue 13): the seed case at
+# r = 40 (80 497 particles, 780 m/s, 40 ns, no frames) through csbench, and the
+# minimal 2D solid SPH step of ../shared/tools/sph_speed_of_light (its `half`
+# variant on 80 089 particles, h = 1.3 dx, the seed's h/dx) built from there
+# into the build tree, both in this one script on the same thread counts. It
+# prints particle-steps per second of each and their ratio. The reference is a
+# measurement tool outside this repository: where it is absent (a clone
+# without ../shared) the script says so and exits 0.
+#   benchmarks/peer/sph_speed_of_light/run_ratio.sh BUILD_DIR [THREADS="1 2"] [RESOLUTION=40]
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../../.." && pwd)
+build=$(cd "${1:?build directory (with benchmarks/csbench)}" && pwd)
+threads=${2:-1 2}
+res=${3:-40}
+ref_src=${CS_SPEED_OF_LIGHT:-$root/../shared/tools/sph_speed_of_light}
+if [[ ! -f "$ref_src/sph_sol.cpp" ]]; then
+  echo "no reference step at $ref_src (it is not part of this repository): nothing to compare"
+  exit 0
+fi
+export OMP_WAIT_POLICY=passive  # a spinning runtime steals the other code's core
+ref_build=$build/peer/sph_speed_of_light
+cmake -S "$ref_src" -B "$ref_build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$ref_build" >/dev/null
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+for t in $threads; do
+  ref=$(OMP_NUM_THREADS=$t "$ref_build/sph_sol" 80089 "$t" half 200 |
+        sed -n 's/.*=> \([0-9.e+]*\) particle-steps\/s.*/\1/p')
+  OMP_NUM_THREADS=$t "$build/benchmarks/csbench" run "$root/benchmarks/cases/al_on_al_seed.toml" \
+    --method sph --velocity 780 --resolution "$res" --threads "$t" \
+    --set "simulation.end_time=40 ns" --set output.frames=0 --out "$work/r$t" --json \
+    > "$work/r$t.json" 2> "$work/r$t.log" || { tail -3 "$work/r$t.log" >&2; exit 1; }
+  /usr/bin/python3 - "$work/r$t.json" "$ref" "$t" <<'PY'
+import json, sys
+r, ref, t = json.load(open(sys.argv[1])), float(sys.argv[2]), int(sys.argv[3])
+ours = r["point_steps_per_s"]
+print(f"{t} thread(s): coldspraybench {ours:.3g} particle-steps/s ({r['n_points']} particles, "
+      f"{r['n_steps']} steps), reference half {ref:.3g}: ratio {ours / ref:.2f}")
+PY
+done
