@@ -30,7 +30,8 @@ for t in $threads; do
   OMP_NUM_THREADS=$t "$build/benchmarks/csbench" run "$root/benchmarks/cases/al_on_al_seed.toml" \
     --method sph --velocity 780 --resolution "$res" --threads "$t" \
     --set "simulation.end_time=40 ns" --set output.frames=0 --out "$work/r$t" --json \
-    > "$work/r$t.json" 2> "$work/r$t.log" || { tail -3 "$work/r$t.log" >&2; exit 1; }
+    > "$work/r$t.json" 2> "$work/r$t.log" || true  # 40 ns ends "unresolved": the rate is what counts
+  [[ -s "$work/r$t.json" ]] || { tail -3 "$work/r$t.log" >&2; exit 1; }
   /usr/bin/python3 - "$work/r$t.json" "$ref" "$t" <<'PY'
 import json, sys
 r, ref, t = json.load(open(sys.argv[1])), float(sys.argv[2]), int(sys.argv[3])
