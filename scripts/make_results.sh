@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
+#   scripts/make_results.sh [checkpoints|scaling|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -165,6 +165,7 @@ VARIANTS
 
 case "$step" in
   checkpoints) run_checkpoints ;;
+  scaling) /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md ;;
   main) run_main ;;
   all_cases) run_all_cases ;;
   cor) run_cor ;;

@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Thread scaling of both solvers (issue 13): the seed case at 780 m/s, the
+first 20 ns (contact and the jet), no frames, at resolutions 12, 20 and 40, on
+1 and 2 OpenMP threads, run one after the other in this one script. Prints a
+Markdown table of point-steps per second (the record's, stepping time only)
+and the 2-thread speed-up.
+
+  scripts/thread_scaling.py --csbench build/release/benchmarks/csbench [--out results/thread_scaling.md]
+"""
+import argparse
+import json
+import os
+import subprocess
+import tempfile
+
+DECK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "cases",
+                    "al_on_al_seed.toml")
+
+
+def rate(csbench, method, res, threads, work):
+    out = os.path.join(work, f"{method}_r{res}_t{threads}")
+    p = subprocess.run([csbench, "run", DECK, "--method", method, "--velocity", "780",
+                        "--resolution", str(res), "--threads", str(threads),
+                        "--set", "simulation.end_time=20 ns", "--set", "output.frames=0",
+                        "--out", out, "--json"], capture_output=True, text=True,
+                       env=dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS=str(threads)))
+    if not p.stdout.strip():
+        raise SystemExit(f"{method} r={res} t={threads}: no record\n{p.stderr[-2000:]}")
+    r = json.loads(p.stdout)  # 20 ns ends "unresolved": the rate is what counts
+    return r["n_points"], r["n_steps"], r["point_steps_per_s"]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--csbench", required=True)
+    ap.add_argument("--resolutions", default="12,20,40")
+    ap.add_argument("--out")
+    a = ap.parse_args()
+    rows = ["| method | r | points | steps | 1 thread [point-steps/s] | 2 threads | speed-up |",
+            "|---|---|---|---|---|---|---|"]
+    with tempfile.TemporaryDirectory() as work:
+        for method in ("sph", "fem"):
+            for res in map(int, a.resolutions.split(",")):
+                n, steps, one = rate(a.csbench, method, res, 1, work)
+                _, _, two = rate(a.csbench, method, res, 2, work)
+                rows.append(f"| {method} | {res} | {n} | {steps} | {one:.3g} | {two:.3g} | "
+                            f"{two / one:.2f}× |")
+                print(rows[-1], flush=True)
+    text = ("# Thread scaling\n\n`scripts/thread_scaling.py`: the seed case at 780 m/s, the first "
+            "20 ns, no frames; each row runs 1 then 2 threads, one run at a time on the 2-core "
+            "machine. Point-steps per second of the stepping loop (the record's "
+            "`point_steps_per_s`: particles or elements × steps / stepping time).\n\n" +
+            "\n".join(rows) + "\n")
+    if a.out:
+        with open(a.out + ".tmp", "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(a.out + ".tmp", a.out)
+
+
+if __name__ == "__main__":
+    main()
