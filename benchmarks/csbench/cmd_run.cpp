@@ -140,10 +140,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--json", a->json, "print the result record as JSON on stdout");
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)")
       ->check(CLI::Range(0, 4096));
-  cmd->add_flag("--force", a->force, "run beyond the memory, work and disk limits");
-  cmd->add_option("--checkpoint-every", a->checkpoint_every,
-                  "simulated time between checkpoints, e.g. \"20 ns\" (DIR.partial/checkpoint.h5); "
-                  "the same command, or --restart DIR, continues a killed run from the last one");
+  add_limit_and_checkpoint_options(cmd, a->force, a->checkpoint_every);
   cmd->add_option("--restart", a->restart,
                   "continue the killed run of DIR from its last checkpoint (deck and options "
                   "come from the checkpoint)");

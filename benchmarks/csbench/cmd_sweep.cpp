@@ -61,10 +61,7 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
   cmd->add_option("--out,-o", a->out, "sweep directory (default runs/<case>/sweep)");
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads per run (default: cores / ranks)")
       ->check(CLI::Range(0, 4096));
-  cmd->add_flag("--force", a->force, "run points beyond the memory, work and disk limits");
-  cmd->add_option("--checkpoint-every", a->checkpoint_every,
-                  "simulated time between run checkpoints, e.g. \"20 ns\"; a killed point "
-                  "resumes from its last one when the sweep runs again");
+  add_limit_and_checkpoint_options(cmd, a->force, a->checkpoint_every);
   add_set_option(cmd, a->overrides);
   cmd->callback([a, &mpi] {
     const deck::Case c = deck::load_case(a->file, a->overrides);

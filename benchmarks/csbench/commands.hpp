@@ -19,6 +19,14 @@ inline void add_set_option(CLI::App* cmd, std::vector<std::string>& overrides) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
+/// --force and --checkpoint-every, the same for `run` and `sweep`.
+inline void add_limit_and_checkpoint_options(CLI::App* cmd, bool& force, std::string& checkpoint_every) {
+  cmd->add_flag("--force", force, "run beyond the memory, work and disk limits");
+  cmd->add_option("--checkpoint-every", checkpoint_every,
+                  "simulated time between checkpoints, e.g. \"20 ns\" (DIR.partial/checkpoint.h5); "
+                  "run again, a killed run continues from its last one");
+}
+
 /// --checkpoint-every "20 ns": simulated time between run checkpoints [s];
 /// empty gives 0 (none).
 double parse_checkpoint_interval(const std::string& text);

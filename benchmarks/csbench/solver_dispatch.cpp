@@ -108,11 +108,12 @@ fs::path resumable_checkpoint(const std::string& method, const deck::Case& c,
   if (!(req.checkpoint_every > 0.0) || !fs::exists(file)) return {};
   try {
     const impact::CheckpointHeader h = impact::read_checkpoint_header(file);
-    if (impact::is_checkpoint_of(h, {method, c.sha256, req.velocity, req.resolution, req.cohesion})) {
-      if (h.commit != io::current_provenance(c.sha256).git_commit)
+    if (h.run == impact::run_identity(method, c, req)) {
+      const std::string commit = io::current_provenance(c.sha256).git_commit;
+      if (h.commit != commit)
         std::fprintf(stderr, "warning: %s was written by csbench %s, this is %s: the result may "
                      "differ from an uninterrupted run in the last bits\n", file.c_str(),
-                     h.commit.c_str(), io::current_provenance(c.sha256).git_commit.c_str());
+                     h.commit.c_str(), commit.c_str());
       return file;
     }
     std::fprintf(stderr, "%s: a checkpoint of another run (deck, speed, resolution or cohesion "

@@ -2,6 +2,7 @@
 #include "sweep.hpp"
 
 #include "cs/deck/deck_reader.hpp"
+#include "cs/impact/impact_run.hpp"
 #include "cs/io/text_output.hpp"
 #include "solver_dispatch.hpp"
 
@@ -30,8 +31,20 @@ std::filesystem::path run_dir(const SweepOptions& opt, const SweepPoint& p) {
   return opt.out_dir / run_name(p.series.method, p.velocity, p.series.resolution, p.series.cohesion);
 }
 
-io::RunIdentity identity(const deck::Case& c, const SweepPoint& p) {
-  return {p.series.method, c.sha256, p.velocity, p.series.resolution, p.series.cohesion};
+/// What run_method gets for `p` (threads and progress are the executor's).
+io::RunRequest point_request(const SweepOptions& opt, const SweepPoint& p) {
+  io::RunRequest req;
+  req.velocity = p.velocity;
+  req.resolution = p.series.resolution;
+  req.cohesion = p.series.cohesion;
+  req.out_dir = run_dir(opt, p);
+  req.force = opt.force;
+  req.checkpoint_every = opt.checkpoint_every;
+  return req;
+}
+
+io::RunIdentity identity(const deck::Case& c, const SweepOptions& opt, const SweepPoint& p) {
+  return impact::run_identity(p.series.method, c, point_request(opt, p));
 }
 
 /// The record on disk for `p`, if its summary.json exists, parses and was
@@ -42,7 +55,7 @@ bool load_record(const deck::Case& c, const SweepOptions& opt, const SweepPoint&
   if (!std::filesystem::exists(file)) return false;
   try {
     r = io::read_result(file);
-    return io::is_run_of(r, identity(c, p));
+    return io::is_run_of(r, identity(c, opt, p));
   } catch (const std::exception&) {
     return false;
   }
@@ -59,7 +72,7 @@ void set_aside_if_stale(const deck::Case& c, const SweepOptions& opt, const Swee
   } catch (const std::exception&) {
     return;  // no record, or an unreadable one: nothing complete to keep
   }
-  if (!r.ok() || io::is_run_of(r, identity(c, p))) return;
+  if (!r.ok() || io::is_run_of(r, identity(c, opt, p))) return;
   const auto aside = std::filesystem::path(
       dir.string() + ".stale-" + r.provenance.deck_sha256.substr(0, 12));
   std::filesystem::remove_all(aside);
@@ -108,15 +121,9 @@ public:
     for (std::size_t i = 0; i < pending.size(); ++i) {
       if (static_cast<int>(i % mpi_.size()) != mpi_.rank()) continue;
       const SweepPoint& p = pending[i];
-      io::RunRequest req;
-      req.velocity = p.velocity;
-      req.resolution = p.series.resolution;
-      req.cohesion = p.series.cohesion;
-      req.out_dir = run_dir(opt_, p);
+      io::RunRequest req = point_request(opt_, p);
       req.progress = mpi_.size() == 1 && isatty(STDERR_FILENO);
       req.threads = threads;
-      req.force = opt_.force;
-      req.checkpoint_every = opt_.checkpoint_every;
       std::fprintf(stderr, "sweep %s [rank %d: %d/%d]: %s ...\n", stage, mpi_.rank(), done + 1,
                    mine, describe(p).c_str());
       const auto t0 = std::chrono::steady_clock::now();
@@ -228,15 +235,7 @@ std::vector<SweepPoint> plan_grid(const deck::Case& c, const SweepOptions& opt) 
 }  // namespace
 
 void check_grid(const deck::Case& c, const SweepOptions& opt) {
-  for (const SweepPoint& p : plan_grid(c, opt)) {
-    io::RunRequest req;
-    req.velocity = p.velocity;
-    req.resolution = p.series.resolution;
-    req.cohesion = p.series.cohesion;
-    req.out_dir = run_dir(opt, p);
-    req.force = opt.force;
-    check_runnable(p.series.method, c, req);
-  }
+  for (const SweepPoint& p : plan_grid(c, opt)) check_runnable(p.series.method, c, point_request(opt, p));
 }
 
 SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiContext& mpi) {

@@ -127,9 +127,8 @@ bool is_kept_aside(const std::filesystem::path& dir) {
 }
 
 bool is_run_of(const ResultRecord& r, const RunIdentity& id) {
-  return r.method == id.method && r.provenance.deck_sha256 == id.deck_sha256 &&
-         r.velocity_m_s == id.velocity_m_s && r.resolution == id.resolution &&
-         r.cohesion == id.cohesion;
+  return RunIdentity{r.method, r.provenance.deck_sha256, r.velocity_m_s, r.resolution,
+                     r.cohesion} == id;
 }
 
 std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesystem::path& run_dir) {

@@ -16,9 +16,10 @@ namespace cs::fem {
 class FemProbe final : public impact::ImpactProbe {
 public:
   FemProbe(ExplicitSolver& s, const Problem& p, const std::filesystem::path& out, int frames)
-      : s_(s), beta_(p.bodies[0].material.taylor_quinney),
-        out_(frames > 0 ? out : std::filesystem::path()) {
+      : s_(s), beta_(p.bodies[0].material.taylor_quinney), out_(out) {
     if (!out.empty()) std::filesystem::create_directories(out);
+    if (!out.empty() && frames > 0)
+      points_ = std::make_unique<io::PointFrameWriter>(out, "frames.h5", "points.xdmf");
   }
 
   bool advance() override { return s_.step(); }
@@ -51,30 +52,24 @@ public:
   }
   impact::MaterialPoints material_points() const override { return s_.material_points(); }
   void write_frame() override {
-    if (out_.empty()) return;
-    // Created at the first frame, so that a restart (restore) reopens the
-    // file instead of truncating it.
-    if (!points_) points_ = std::make_unique<io::PointFrameWriter>(out_, "frames.h5", "points.xdmf");
+    if (!points_) return;
     s_.write_frame(out_);
     s_.write_point_frame(*points_);
   }
+  // The same deck writes frames or not in both runs, so points_ is set in both.
   void save(io::CheckpointWriter& ar) override {
     s_.save(ar);
-    ar("fem.frames.open", static_cast<bool>(points_));
     if (points_) points_->save(ar, "fem.points.");
   }
   void restore(io::CheckpointReader& ar) override {
-    s_.restore(ar, out_);
-    bool open = false;
-    ar("fem.frames.open", open);
-    if (open && out_.empty()) ar.fail("fem.frames.open", "says frames were written; this run writes none");
-    if (open) points_ = std::make_unique<io::PointFrameWriter>(out_, "frames.h5", "points.xdmf", ar, "fem.points.");
+    s_.restore(ar, points_ ? out_ : std::filesystem::path());
+    if (points_) points_->resume(ar, "fem.points.");
   }
 
 private:
   ExplicitSolver& s_;
   double beta_;
-  std::filesystem::path out_;  ///< where frames go; empty: none
+  std::filesystem::path out_;
   std::unique_ptr<io::PointFrameWriter> points_;
 };
 

@@ -239,13 +239,11 @@ struct MeshIo::Impl {
   dealii::DoFHandler<2> dof_handler;
   FlatMesh flat;
   std::vector<dealii::XDMFEntry> xdmf_entries;
-  int frame = 0;
-  std::vector<double> times;  // of the frames written
-  bool entries_pending = false;  // after a restart: the kept frames' entries
+  std::vector<double> times;  // of the frames written (frame k is frame_file(k))
 
-  static std::string frame_file(int k) {
+  static std::string frame_file(std::size_t k) {
     char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.h5", k);
+    std::snprintf(name, sizeof name, "frame_%04zu.h5", k);
     return name;
   }
 
@@ -405,14 +403,12 @@ struct MeshIo::Impl {
     // of one of its cells only).
     dealii::DataOutBase::DataOutFilter filter(dealii::DataOutBase::DataOutFilterFlags(false, true));
     data_out.write_filtered_data(filter);
+    // Frames without an entry are those kept by a restart (resume_frames).
     // The mesh and the fields are the same in every frame (eroded cells stay,
-    // flagged), so the kept frames' entries of a restarted run are made with
-    // this frame's filter.
-    if (entries_pending)
-      for (int k = 0; k < frame; ++k)
-        xdmf_entries.push_back(data_out.create_xdmf_entry(filter, frame_file(k), times[static_cast<std::size_t>(k)], MPI_COMM_SELF));
-    entries_pending = false;
-    const std::string name = frame_file(frame++);
+    // flagged), so their entries are made with this frame's filter.
+    for (std::size_t k = xdmf_entries.size(); k < times.size(); ++k)
+      xdmf_entries.push_back(data_out.create_xdmf_entry(filter, frame_file(k), times[k], MPI_COMM_SELF));
+    const std::string name = frame_file(times.size());
     data_out.write_hdf5_parallel(filter, (dir / name).string(), MPI_COMM_SELF);
     times.push_back(time);
     xdmf_entries.push_back(data_out.create_xdmf_entry(filter, name, time, MPI_COMM_SELF));
@@ -428,11 +424,9 @@ const std::vector<double>& MeshIo::frame_times() const { return impl_->times; }
 
 void MeshIo::resume_frames(const std::filesystem::path& dir, const std::vector<double>& times) {
   impl_->times = times;
-  impl_->frame = static_cast<int>(times.size());
   impl_->xdmf_entries.clear();
-  impl_->entries_pending = !times.empty();
   std::error_code ignored;
-  for (int k = impl_->frame; std::filesystem::exists(dir / Impl::frame_file(k)); ++k)
+  for (std::size_t k = times.size(); std::filesystem::exists(dir / Impl::frame_file(k)); ++k)
     std::filesystem::remove(dir / Impl::frame_file(k), ignored);
 }
 

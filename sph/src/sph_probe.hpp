@@ -15,8 +15,9 @@ namespace cs::sph {
 class SphProbe final : public impact::ImpactProbe {
 public:
   SphProbe(Solver& s, int particle_body, const std::filesystem::path& out, int frames)
-      : s_(s), pb_(particle_body), out_(frames > 0 ? out : std::filesystem::path()) {
+      : s_(s), pb_(particle_body) {
     if (!out.empty()) std::filesystem::create_directories(out);
+    if (!out.empty() && frames > 0) frames_ = std::make_unique<FrameWriter>(out);
   }
 
   bool advance() override { return s_.step(); }
@@ -50,31 +51,24 @@ public:
     return sph::material_points(s_.system(), 2.0 * s_.smoothing_length());
   }
   void write_frame() override {
-    if (out_.empty()) return;
-    // Created at the first frame, so that a restart (restore) reopens the
-    // file instead of truncating it.
-    if (!frames_) frames_ = std::make_unique<FrameWriter>(out_);
+    if (!frames_) return;
     const ParticleSystem& sys = s_.system();
     frames_->write(sys.particles, material_points(), s_.contact().bond_state(sys.size()), s_.time());
   }
 
+  // The same deck writes frames or not in both runs, so frames_ is set in both.
   void save(io::CheckpointWriter& ar) override {
     s_.checkpoint(ar);
-    ar("sph.frames.open", static_cast<bool>(frames_));
     if (frames_) frames_->save(ar, "sph.frames.");
   }
   void restore(io::CheckpointReader& ar) override {
     s_.checkpoint(ar);
-    bool open = false;
-    ar("sph.frames.open", open);
-    if (open && out_.empty()) ar.fail("sph.frames.open", "says frames were written; this run writes none");
-    if (open) frames_ = std::make_unique<FrameWriter>(out_, ar, "sph.frames.");
+    if (frames_) frames_->resume(ar, "sph.frames.");
   }
 
 private:
   Solver& s_;
   int pb_;
-  std::filesystem::path out_;  ///< where frames go; empty: none
   std::unique_ptr<FrameWriter> frames_;
 };
 

@@ -36,14 +36,21 @@ std::string um(double x) { return io::format("%f um", x * 1e6); }
 
 }  // namespace
 
+io::RunIdentity run_identity(const std::string& method, const deck::Case& c,
+                             const io::RunRequest& request) {
+  return {method, c.sha256, request.velocity > 0.0 ? request.velocity : c.impact.velocity,
+          request.resolution > 0 ? request.resolution : c.simulation.resolution, request.cohesion};
+}
+
 io::ResultRecord start_record(const std::string& method, const deck::Case& c,
                               const io::RunRequest& request) {
+  const io::RunIdentity id = run_identity(method, c, request);
   io::ResultRecord rec;
   rec.method = method;
   rec.case_name = c.name;
-  rec.velocity_m_s = request.velocity > 0.0 ? request.velocity : c.impact.velocity;
-  rec.resolution = request.resolution > 0 ? request.resolution : c.simulation.resolution;
-  rec.cohesion = request.cohesion;
+  rec.velocity_m_s = id.velocity_m_s;
+  rec.resolution = id.resolution;
+  rec.cohesion = id.cohesion;
   rec.provenance = io::current_provenance(c.sha256);
   rec.provenance.threads = omp_get_max_threads();
   return rec;
@@ -62,10 +69,7 @@ RunSetup run_setup(const std::string& method, const deck::Case& c, const io::Run
     s.checkpoints.every = request.checkpoint_every;
     s.checkpoints.file = request.out_dir / kCheckpointFile;
     CheckpointHeader& h = s.checkpoints.header;
-    h.run = {method, c.sha256,
-             request.velocity > 0.0 ? request.velocity : c.impact.velocity,
-             request.resolution > 0 ? request.resolution : c.simulation.resolution,
-             request.cohesion};
+    h.run = run_identity(method, c, request);
     h.deck_file = c.file;
     h.overrides = c.overrides;
     h.threads = omp_get_max_threads();
@@ -99,15 +103,22 @@ struct LoopState {
   }
 };
 
+/// This side's part of a checkpoint, the same list for saving and restoring;
+/// the solver's part is the probe's (save, restore).
+template <class Archive>
+void checkpoint_loop(Archive& ar, CheckpointHeader& header, LoopState& loop, io::TimeSeries& series) {
+  header.checkpoint(ar);
+  loop.checkpoint(ar);
+  series.checkpoint(ar, "series.");
+}
+
 void save_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& series,
                      ImpactProbe& probe) {
   CheckpointHeader header = setup.checkpoints.header;
   header.time = probe.time();
   header.steps = probe.steps();
   io::CheckpointWriter ar(setup.checkpoints.file);
-  header.checkpoint(ar);
-  loop.checkpoint(ar);
-  series.checkpoint(ar, "series.");
+  checkpoint_loop(ar, header, loop, series);
   probe.save(ar);
   ar.commit();
 }
@@ -116,9 +127,7 @@ void restore_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& 
                         ImpactProbe& probe) {
   io::CheckpointReader ar(setup.checkpoints.resume_from);
   CheckpointHeader header;
-  header.checkpoint(ar);
-  loop.checkpoint(ar);
-  series.checkpoint(ar, "series.");
+  checkpoint_loop(ar, header, loop, series);
   probe.restore(ar);
   if (probe.steps() != header.steps)
     ar.fail("run.steps", "disagrees with the solver's step count");

@@ -142,20 +142,21 @@ PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string
                                    std::string xdmf_name)
     : dir_(dir), h5_name_(std::move(h5_name)), xdmf_name_(std::move(xdmf_name)) {
   hdf5::init();
+}
+
+void PointFrameWriter::create_file() {
   const std::string file = (dir_ / h5_name_).string();
   file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   hdf5::check(file_, "create " + file);
-  write_xdmf();
 }
 
-PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string h5_name,
-                                   std::string xdmf_name, CheckpointReader& ar, const std::string& at)
-    : dir_(dir), h5_name_(std::move(h5_name)), xdmf_name_(std::move(xdmf_name)) {
-  hdf5::init();
+void PointFrameWriter::resume(CheckpointReader& ar, const std::string& at) {
+  if (file_ >= 0) throw std::logic_error("PointFrameWriter::resume after the first frame");
   // The frame list, one line per frame: "n name:components:double …".
   std::string list;
   ar(at + "times", times_);
   ar(at + "list", list);
+  info_.clear();
   std::istringstream lines(list);
   for (std::string line; std::getline(lines, line);) {
     std::istringstream words(line);
@@ -168,23 +169,19 @@ PointFrameWriter::PointFrameWriter(const std::filesystem::path& dir, std::string
     info_.push_back(std::move(info));
   }
   if (info_.size() != times_.size()) ar.fail(at + "list", "does not list one entry per frame time");
+  if (times_.empty()) return;  // nothing to keep: the first frame starts the file afresh
   const std::string file = (dir_ / h5_name_).string();
-  if (times_.empty()) {
-    file_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    hdf5::check(file_, "create " + file);
-  } else {
-    file_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (file_ < 0) throw std::runtime_error("cannot reopen the frames " + file + " to resume them");
-    for (std::size_t k = 0; k < times_.size(); ++k)
-      if (H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) <= 0)
-        throw std::runtime_error("the frames " + file + " lack " + frame_name(k) +
-                                 ", which the checkpoint lists");
-    for (std::size_t k = times_.size();
-         H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
-      hdf5::check(H5Ldelete(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT),
-                  "delete " + frame_name(k) + " (written after the checkpoint) from " + file);
-    hdf5::check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush " + file);
-  }
+  file_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot reopen the frames " + file + " to resume them");
+  for (std::size_t k = 0; k < times_.size(); ++k)
+    if (H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) <= 0)
+      throw std::runtime_error("the frames " + file + " lack " + frame_name(k) +
+                               ", which the checkpoint lists");
+  for (std::size_t k = times_.size();
+       H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
+    hdf5::check(H5Ldelete(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT),
+                "delete " + frame_name(k) + " (written after the checkpoint) from " + file);
+  hdf5::check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush " + file);
   write_xdmf();
 }
 
@@ -207,6 +204,7 @@ PointFrameWriter::~PointFrameWriter() {
 void PointFrameWriter::write(double time, const std::vector<double>& position,
                              const std::vector<PointField>& fields,
                              const std::vector<std::pair<std::string, double>>& attributes) {
+  if (file_ < 0) create_file();
   const std::size_t n = position.size() / 3;
   const std::string name = frame_name(times_.size());
   FrameInfo info{n, {}};

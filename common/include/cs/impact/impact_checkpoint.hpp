@@ -55,7 +55,4 @@ struct CheckpointHeader {
 /// The checkpoint's header (throws std::runtime_error naming the file).
 CheckpointHeader read_checkpoint_header(const std::filesystem::path& file);
 
-/// Whether `h` is a checkpoint of the run `id` (all five identity fields equal).
-bool is_checkpoint_of(const CheckpointHeader& h, const io::RunIdentity& id);
-
 }  // namespace cs::impact

@@ -42,6 +42,11 @@ struct RunSetup {
   } checkpoints;
 };
 
+/// Method, deck hash, velocity and resolution (the request's, else the
+/// deck's) and cohesion: what a record or a checkpoint of this run carries.
+io::RunIdentity run_identity(const std::string& method, const deck::Case& c,
+                             const io::RunRequest& request);
+
 /// A record with the run's identity: method, case, velocity and resolution
 /// (the request's, else the deck's), cohesion, provenance (threads as OpenMP
 /// has them now).

@@ -50,15 +50,10 @@ PointFrame read_point_frame(const std::filesystem::path& file, std::size_t k);
 
 class PointFrameWriter {
 public:
-  /// Creates (truncates) dir/h5_name; the XDMF index dir/xdmf_name is
-  /// rewritten after each frame unless xdmf_name is empty.
+  /// Writes dir/h5_name, created (truncated) at the first frame; the XDMF
+  /// index dir/xdmf_name is rewritten after each frame unless xdmf_name is empty.
   explicit PointFrameWriter(const std::filesystem::path& dir, std::string h5_name = "frames.h5",
                             std::string xdmf_name = "frames.xdmf");
-  /// Continues dir/h5_name after a restart: the frames listed in the
-  /// checkpoint `ar` under `at` (save()) are kept, those written after the
-  /// checkpoint are deleted, and the XDMF index is rewritten.
-  PointFrameWriter(const std::filesystem::path& dir, std::string h5_name, std::string xdmf_name,
-                   CheckpointReader& ar, const std::string& at);
   ~PointFrameWriter();
   PointFrameWriter(const PointFrameWriter&) = delete;
   PointFrameWriter& operator=(const PointFrameWriter&) = delete;
@@ -71,8 +66,13 @@ public:
   std::size_t frames() const { return times_.size(); }
   /// The frame list (times, sizes, fields) into a checkpoint under `at`.
   void save(CheckpointWriter& ar, const std::string& at) const;
+  /// After a restart, before the first frame: continues dir/h5_name with the
+  /// frames listed in the checkpoint `ar` under `at` (save()), deleting those
+  /// written after the checkpoint, and rewrites the XDMF index.
+  void resume(CheckpointReader& ar, const std::string& at);
 
 private:
+  void create_file();
   void write_xdmf() const;
   std::filesystem::path dir_;
   std::string h5_name_, xdmf_name_;

@@ -84,6 +84,11 @@ struct RunIdentity {
   double velocity_m_s = 0.0;
   int resolution = 0;
   bool cohesion = false;
+
+  bool operator==(const RunIdentity& o) const {
+    return method == o.method && deck_sha256 == o.deck_sha256 && velocity_m_s == o.velocity_m_s &&
+           resolution == o.resolution && cohesion == o.cohesion;
+  }
 };
 
 /// True when `r` was run with exactly `id`: same deck hash, method, speed,

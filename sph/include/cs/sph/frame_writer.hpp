@@ -21,12 +21,11 @@ namespace cs::sph {
 
 class FrameWriter {
 public:
-  /// Creates (truncates) dir/frames.h5 and dir/frames.xdmf.
+  /// dir/frames.h5 and dir/frames.xdmf, created (truncated) at the first frame.
   explicit FrameWriter(const std::filesystem::path& dir) : out_(dir) {}
-  /// Continues the frames of a checkpointed run (io::PointFrameWriter).
-  FrameWriter(const std::filesystem::path& dir, io::CheckpointReader& ar, const std::string& at)
-      : out_(dir, "frames.h5", "frames.xdmf", ar, at) {}
+  /// Run checkpoints: the frame list, and continuing it (io::PointFrameWriter).
   void save(io::CheckpointWriter& ar, const std::string& at) const { out_.save(ar, at); }
+  void resume(io::CheckpointReader& ar, const std::string& at) { out_.resume(ar, at); }
 
   /// Appends a frame of every particle; `points` are the particles' material
   /// points (sph/material_points.hpp), `bond_state` has one value per particle.
