@@ -37,6 +37,7 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
   next.bonded.assign(m, 0);
   next.proposed.assign(m, 0);
   next.distance.assign(m, 0.0);
+  next.weight.assign(m, 1.0);
   next.bond.assign(m, mat::CohesiveBond{});
 
   // Carry bond states over: both lists are sorted by (a, b).
@@ -50,7 +51,7 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
       next.bond[k] = pairs_.bond[old];
     } else if (cohesion_) {
       // Left the list: beyond reach, so broken; its work of separation is spent.
-      next.dissipated_cohesive += cohesion_->fracture_energy() * bond_length_;
+      next.dissipated_cohesive += cohesion_->fracture_energy() * bond_length_ * pairs_.weight[old];
       ++next.departed_bonds;
     }
   }
@@ -127,6 +128,8 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       const std::size_t j = static_cast<std::size_t>(c.b[q]);
       const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       const double r = c.distance[q];
+      const double weight = rings_ ? M_PI * (std::abs(p.x[i]) + std::abs(p.x[j])) : 1.0;
+      c.weight[q] = weight;
       double f = penalty_.force(r);  // repulsive > 0
       double w = 0.0;
       if (cohesion_ && c.bonded[q]) {
@@ -138,10 +141,10 @@ void ContactInterface::compute_forces(const ParticleData& p) {
                                                                  : opening);
       }
       const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
-      c.fx[q] = f * dx * inv_r;
-      c.fy[q] = f * dy * inv_r;
-      c.energy[q] = penalty_.energy(r);
-      c.cohesive[q] = w;
+      c.fx[q] = weight * f * dx * inv_r;
+      c.fy[q] = weight * f * dy * inv_r;
+      c.energy[q] = weight * penalty_.energy(r);
+      c.cohesive[q] = weight * w;
     }
   }
 }

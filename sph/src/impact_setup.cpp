@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace cs::sph {
@@ -26,7 +27,8 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   const double D = c.particle.diameter;
   const double dx = D / resolution;
   ImpactSetup s;
-  s.system = ParticleSystem(dx);
+  const bool axi = c.geometry == deck::Geometry::axisymmetric;
+  s.system = ParticleSystem(dx, c.geometry);
   s.diameter = D;
   s.velocity = velocity;
   const mat::ModelOptions mo = model_options(c);
@@ -37,7 +39,15 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   if (c.particle.shape == deck::ParticleShape::rectangle) {
     // A bar (peer problems): resolution × round(height/dx) points.
     const int ny_bar = std::max(1, static_cast<int>(std::lround(c.particle.height / dx)));
-    add_rectangle(s.system, -0.5 * resolution * dx, c.impact.gap, resolution, ny_bar, 0.0, -velocity);
+    const int nx_bar = axi ? std::max(1, resolution / 2) : resolution;
+    add_rectangle(s.system, axi ? 0.0 : -0.5 * resolution * dx, c.impact.gap, nx_bar, ny_bar,
+                  0.0, -velocity);
+  } else if (axi) {
+    // The sphere: the meridian half of the disc lattice the deck chooses.
+    if (o.ring_disc)
+      add_half_ring_disc(s.system, c.impact.gap + 0.5 * D, D, 0.0, -velocity);
+    else
+      add_half_disc(s.system, c.impact.gap + 0.5 * D, D, 0.0, -velocity);
   } else if (o.ring_disc) {
     add_ring_disc(s.system, 0.0, c.impact.gap + 0.5 * D, D, 0.0, -velocity);
   } else {
@@ -47,16 +57,19 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
                      (c.particle.shape == deck::ParticleShape::rectangle ? c.particle.height : D);
 
   // Substrate: nx × ny dynamic points under y = 0, fixed rows below, rollers
-  // beside; a rigid substrate (a plate) is nx × ny fixed points.
+  // beside; a rigid substrate (a plate) is nx × ny fixed points. Axisymmetric:
+  // the half x ∈ [0, width/2] (a cylinder of diameter `width`), the axis its
+  // left side (no rollers there: the reflections hold it).
   s.substrate_body = s.system.add_body(
       "substrate", mat::MaterialModel(deck::substrate_material(c), mo), c.substrate.temperature);
-  const int nx = std::max(1, static_cast<int>(std::lround(c.substrate.width / dx)));
+  const double width = axi ? 0.5 * c.substrate.width : c.substrate.width;
+  const int nx = std::max(1, static_cast<int>(std::lround(width / dx)));
   const int ny = std::max(1, static_cast<int>(std::lround(c.substrate.depth / dx)));
   const int base = c.substrate.fix_base && !c.substrate.rigid ? o.fixed_layers : 0;
   const int side = c.substrate.fix_sides && !c.substrate.rigid ? o.fixed_layers : 0;
-  const double x_left = -0.5 * nx * dx;
+  const double x_left = axi ? 0.0 : -0.5 * nx * dx;
   for (int j = -base; j < ny; ++j) {
-    for (int i = -side; i < nx + side; ++i) {
+    for (int i = axi ? 0 : -side; i < nx + side; ++i) {
       Constraint k = Constraint::free;
       if (j < 0 || c.substrate.rigid)
         k = Constraint::fixed;
@@ -73,9 +86,10 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
 
   // Anything beyond twice the impact speed over the whole run is a blow-up.
   const double margin = std::max(2.0 * D, 2.0 * velocity * c.simulation.end_time);
-  const double half_w = 0.5 * nx * dx + side * dx;
-  s.domain = DomainBox{-half_w - margin, half_w + margin, -(ny + base) * dx - margin,
-                       top + margin};
+  const double x_right = x_left + (nx + side) * dx;
+  // Axisymmetric: a ring that crosses the axis by a spacing has blown up.
+  s.domain = DomainBox{axi ? -dx : -x_right - margin, x_right + margin,
+                       -(ny + base) * dx - margin, top + margin};
 
   // Absorbing layer inside the substrate along its base and sides: damping rate
   // strength · c_L/width · (penetration into the layer / width)².
@@ -85,10 +99,12 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
     const Body& sub = s.system.bodies[static_cast<std::size_t>(s.substrate_body)];
     const double w = o.absorbing_width;
     const double rate = o.absorbing_strength * sub.model.params().longitudinal_wave_speed() / w;
-    const double bottom = -ny * dx, left = x_left, right = -x_left;
+    const double bottom = -ny * dx, left = x_left, right = axi ? nx * dx : -x_left;
     for (std::size_t i = sub.begin; i < sub.end; ++i) {
       if (p.constraint[i] != Constraint::free) continue;
-      const double to_edge = std::min({p.y[i] - bottom, p.x[i] - left, right - p.x[i]});
+      // Along the base and the sides (the outer side only in axisymmetry).
+      const double to_left = axi ? std::numeric_limits<double>::infinity() : p.x[i] - left;
+      const double to_edge = std::min({p.y[i] - bottom, to_left, right - p.x[i]});
       const double depth = w - to_edge;
       if (depth > 0.0) s.damping_rate[i] = rate * (depth / w) * (depth / w);
     }

@@ -27,6 +27,51 @@ std::size_t add_disc(ParticleSystem& s, double cx, double cy, double diameter, d
   return added;
 }
 
+std::size_t add_half_disc(ParticleSystem& s, double cy, double diameter, double vx, double vy) {
+  const double dx = s.spacing();
+  const double radius = 0.5 * diameter;
+  const long across = std::lround(diameter / dx);
+  const double shift = across % 2 == 0 ? 0.5 : 0.0;
+  const int half = static_cast<int>(std::ceil(radius / dx)) + 1;
+  std::size_t added = 0;
+  for (int j = -half; j <= half; ++j) {
+    for (int i = 0; i <= half; ++i) {
+      const double px = (i + 0.5) * dx, py = (j + shift) * dx;
+      if (px * px + py * py <= radius * radius * (1.0 + 1e-12)) {
+        s.add_particle(px, cy + py, vx, vy);
+        ++added;
+      }
+    }
+  }
+  return added;
+}
+
+std::size_t add_half_ring_disc(ParticleSystem& s, double cy, double diameter, double vx,
+                               double vy) {
+  const double dx = s.spacing();
+  const long rings = std::max(1L, std::lround(0.5 * diameter / dx));
+  const double dr = 0.5 * diameter / static_cast<double>(rings);
+  std::size_t added = 0;
+  for (long k = 0; k < rings; ++k) {
+    const double rho = (static_cast<double>(k) + 0.5) * dr;
+    const long n = std::max(1L, std::lround(M_PI * rho / dx));
+    const double inner = rho - 0.5 * dr, outer = rho + 0.5 * dr;
+    const double shell = 4.0 / 3.0 * M_PI * (outer * outer * outer - inner * inner * inner);
+    double sum_r = 0.0;
+    for (long q = 0; q < n; ++q)
+      sum_r += rho * std::sin((static_cast<double>(q) + 0.5) * M_PI / static_cast<double>(n));
+    // Ring mass ρ0 × area × 2π r (ParticleSystem): one area per point so
+    // that the points' ring masses add up to ρ0 × shell.
+    const double area = shell / (2.0 * M_PI * sum_r);
+    for (long q = 0; q < n; ++q) {
+      const double a = -0.5 * M_PI + (static_cast<double>(q) + 0.5) * M_PI / static_cast<double>(n);
+      s.add_particle(rho * std::cos(a), cy + rho * std::sin(a), vx, vy, Constraint::free, area);
+      ++added;
+    }
+  }
+  return added;
+}
+
 std::size_t add_ring_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
                           double vy) {
   const double dx = s.spacing();

@@ -15,10 +15,15 @@ bool Solver::update_acceleration(double dt) {
   // other n through std::pow (scalar). Without artificial stress R = 0 and f
   // does not matter.
   const bool simd_exponent = !opt_.artificial_stress || opt_.as_exponent == 4.0;
-  return simd_exponent ? accelerate<true>(dt) : accelerate<false>(dt);
+  if (axisymmetric_) return simd_exponent ? accelerate<true, true>(dt) : accelerate<false, true>(dt);
+  return simd_exponent ? accelerate<true, false>(dt) : accelerate<false, false>(dt);
 }
 
-template <bool kExponentIs4>
+// kRZ: the axisymmetric form (solver.hpp): list entries ≥ N are reflections
+// across the axis (x, v_x and the rz components of σB/ρ² and R change sign),
+// Π_ij uses the pair density η = 2π r ρ, and the hoop force −σ_θθ/(ρ r) e_r
+// is added.
+template <bool kExponentIs4, bool kRZ>
 bool Solver::accelerate(double dt) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
@@ -38,7 +43,8 @@ bool Solver::accelerate(double dt) {
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict mass = p.mass.data();
-  const double* __restrict rho = p.rho.data();
+  const double* __restrict rho = kRZ ? eta_.data() : p.rho.data();
+  const int n_real = static_cast<int>(n);
   const double* __restrict c = p.sound_speed.data();
   const double* __restrict bal = balsara_.data();
   const double* __restrict axx = axx_.data();
@@ -67,12 +73,14 @@ bool Solver::accelerate(double dt) {
     // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
 #pragma omp simd reduction(+ : ax, ay, heat) reduction(max : mu_max)
     for (int k = 0; k < count; ++k) {
-      const std::size_t j = static_cast<std::size_t>(nb[k]);
-      const double dx = xi - x[j], dy = yi - y[j];
+      const bool ghost = kRZ && nb[k] >= n_real;
+      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
+      const double s = ghost ? -1.0 : 1.0;  // the reflection of j: x, v_x, rz terms flip
+      const double dx = xi - s * x[j], dy = yi - y[j];
       const double r2 = dx * dx + dy * dy;
       const double F = slot_f[k];
       const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
-      const double vxij = vxi - vx[j], vyij = vyi - vy[j];
+      const double vxij = vxi - s * vx[j], vyij = vyi - vy[j];
       // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
       const double vr = std::min(vxij * dx + vyij * dy, 0.0);
       const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
@@ -84,16 +92,17 @@ bool Solver::accelerate(double dt) {
       const double f2 = f1 * f1;
       const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);
       const double sxx = -pi + (rxx_i + rxx[j]) * f;
-      const double sxy = (rxy_i + rxy[j]) * f;
+      const double sxy = (rxy_i + s * rxy[j]) * f;
       const double syy = -pi + (ryy_i + ryy[j]) * f;
       const double mj = mass[j];
-      const double txx = axx_i + axx[j] + sxx, txy = axy_i + axy[j] + sxy;
-      const double tyx = ayx_i + ayx[j] + sxy, tyy = ayy_i + ayy[j] + syy;
+      const double txx = axx_i + axx[j] + sxx, txy = axy_i + s * axy[j] + sxy;
+      const double tyx = ayx_i + s * ayx[j] + sxy, tyy = ayy_i + ayy[j] + syy;
       ax += mj * (txx * gx + txy * gy);
       ay += mj * (tyx * gx + tyy * gy);
       // de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij
       heat -= 0.5 * mj * (vxij * (sxx * gx + sxy * gy) + vyij * (sxy * gx + syy * gy));
     }
+    if constexpr (kRZ) ax -= hoop_[i];  // −σ_θθ/(ρ r) e_r
     if (has_contact_) {
       double fx = 0.0, fy = 0.0;
       contact_.gather(i, p.body[i], fx, fy);

@@ -8,7 +8,7 @@
 namespace cs::sph {
 
 void NeighborSearch::build(const ParticleData& p, double list_radius, double pair_radius,
-                           int body_a, int body_b) {
+                           int body_a, int body_b, bool mirror_axis) {
   const std::size_t n = p.size();
   if (pair_radius > list_radius) throw std::invalid_argument("pair radius above list radius");
   double x_lo = p.x[0], x_hi = p.x[0], y_lo = p.y[0], y_hi = p.y[0];
@@ -18,6 +18,8 @@ void NeighborSearch::build(const ParticleData& p, double list_radius, double pai
     y_lo = std::min(y_lo, p.y[i]);
     y_hi = std::max(y_hi, p.y[i]);
   }
+  // The reflections of the particles near the axis are looked up at −x_i.
+  if (mirror_axis) x_lo = std::min(x_lo, -list_radius);
   cell_ = list_radius;
   // One and a half cells of margin: every particle's cell has all eight
   // neighbours inside the grid, whatever the round-off of the divisions.
@@ -50,7 +52,7 @@ void NeighborSearch::build(const ParticleData& p, double list_radius, double pai
   count_.resize(n);
   pair_count_.resize(n);
   const double r2_list = list_radius * list_radius, r2_pair = pair_radius * pair_radius;
-  while (!fill(p, r2_list, r2_pair, body_a, body_b)) {
+  while (!fill(p, r2_list, r2_pair, body_a, body_b, mirror_axis)) {
   }
   x_build_ = p.x;
   y_build_ = p.y;
@@ -62,7 +64,7 @@ void NeighborSearch::build(const ParticleData& p, double list_radius, double pai
 
 // Fills the lists; returns false (after growing the strides) when one overflowed.
 bool NeighborSearch::fill(const ParticleData& p, double r2_list, double r2_pair, int body_a,
-                          int body_b) {
+                          int body_b, bool mirror_axis) {
   const std::size_t n = p.size();
   const std::size_t stride = static_cast<std::size_t>(stride_);
   const std::size_t pstride = static_cast<std::size_t>(pair_stride_);
@@ -98,6 +100,26 @@ bool NeighborSearch::fill(const ParticleData& p, double r2_list, double r2_pair,
           } else if (collect_pairs && bj == body_b && r2 < r2_pair) {
             if (pc < pair_stride_) pout[pc] = j;
             ++pc;
+          }
+        }
+      }
+    }
+    // Reflections across the axis: same-body j with |(−x_j, y_j) − x_i| <
+    // r_list, found around the mirror point (−x_i, y_i).
+    if (mirror_axis && xi * xi < r2_list) {
+      const int mx = static_cast<int>((-xi - x_min_) / cell_);
+      for (int oy = -1; oy <= 1; ++oy) {
+        const int row = (cy + oy) * ncx_;
+        for (int ox = -1; ox <= 1; ++ox) {
+          const std::size_t cell = static_cast<std::size_t>(row + mx + ox);
+          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+            const int j = cell_particles_[static_cast<std::size_t>(k)];
+            const std::size_t ju = static_cast<std::size_t>(j);
+            if (p.body[ju] != bi) continue;
+            const double dx = xi + p.x[ju], dy = yi - p.y[ju];
+            if (dx * dx + dy * dy >= r2_list) continue;
+            if (c < stride_) out[c] = j + static_cast<int>(n);
+            ++c;
           }
         }
       }

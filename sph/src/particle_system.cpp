@@ -1,5 +1,6 @@
 #include "cs/sph/particle_system.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace cs::sph {
@@ -27,7 +28,8 @@ void ParticleSystem::add_particle(double x, double y, double vx, double vy,
   p.vy.push_back(still ? 0.0 : vy);
   p.ax.push_back(0.0);
   p.ay.push_back(0.0);
-  p.mass.push_back(m.rho0 * (area > 0.0 ? area : spacing_ * spacing_));  // per unit depth
+  const double a = area > 0.0 ? area : spacing_ * spacing_;
+  p.mass.push_back(m.rho0 * a * (axisymmetric() ? 2.0 * M_PI * std::abs(x) : 1.0));
   p.rho.push_back(m.rho0);
   p.sound_speed.push_back(m.longitudinal_wave_speed());
   p.sxx.push_back(0.0);

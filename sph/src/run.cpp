@@ -16,13 +16,7 @@
 
 namespace cs::sph {
 
-void check_deck(const deck::Case& c) {
-  (void)parse_sph_options(c);
-  if (c.geometry != deck::Geometry::plane_strain)
-    throw deck::error_at(c, "case.geometry",
-                         std::string("the SPH solver is plane strain only, the deck asks for ") +
-                             deck::to_string(c.geometry) + " (the FEM reference runs it)");
-}
+void check_deck(const deck::Case& c) { (void)parse_sph_options(c); }
 
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
   const auto wall0 = std::chrono::steady_clock::now();

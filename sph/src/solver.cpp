@@ -13,7 +13,8 @@ double harmonic_mean(double a, double b) { return 2.0 * a * b / (a + b); }
 
 Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSetup& contact,
                const DomainBox& domain)
-    : sys_(std::move(system)), opt_(options), domain_(domain), dx_(sys_.spacing()),
+    : sys_(std::move(system)), opt_(options), domain_(domain),
+      axisymmetric_(sys_.axisymmetric()), dx_(sys_.spacing()),
       h_(options.h_over_dx * sys_.spacing()), kernel_(h_),
       list_radius_(kernel_.support() + options.neighbor_skin * sys_.spacing()),
       skin_(options.neighbor_skin * sys_.spacing()) {
@@ -29,6 +30,8 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   rxx_.assign(n, 0.0);
   rxy_.assign(n, 0.0);
   ryy_.assign(n, 0.0);
+  eta_ = sys_.particles.rho;
+  hoop_.assign(n, 0.0);
   mu_max_.assign(n, 0.0);
   balsara_.assign(n, 1.0);
   xsph_vx_.assign(n, 0.0);
@@ -49,11 +52,15 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
                                 PenaltyContact(k, opt_.contact_distance * dx_), contact.cohesion,
                                 dx_,
                                 opt_.one_to_one_bonds ? BondMatching::one_to_one
-                                                      : BondMatching::particle);
+                                                      : BondMatching::particle,
+                                axisymmetric_);
     // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
-    // leapfrog is stable for Δt < 2/ω; keep the same Courant margin.
+    // leapfrog is stable for Δt < 2/ω; keep the same Courant margin. Rings:
+    // stiffness k 2π r̄ on mass ρ0 dx² 2π r, and r̄/r ≤ 2 for a ring at
+    // r ≥ dx/2 and a partner within the contact distance dx.
     const double m_min = std::min(pa.rho0, pb.rho0) * dx_ * dx_;
-    contact_dt_limit_ = opt_.cfl * 2.0 / std::sqrt(4.0 * k / m_min);
+    const double ring_factor = axisymmetric_ ? 2.0 : 1.0;
+    contact_dt_limit_ = opt_.cfl * 2.0 / std::sqrt(4.0 * ring_factor * k / m_min);
   }
 
   rebuild_neighbors();
@@ -76,20 +83,26 @@ void Solver::rebuild_neighbors() {
   const double pair_radius =
       has_contact_ ? std::min(contact_.reach() + skin_, list_radius_) : 0.0;
   nbr_.build(sys_.particles, list_radius_, pair_radius, has_contact_ ? contact_.body_a() : -1,
-             has_contact_ ? contact_.body_b() : -1);
+             has_contact_ ? contact_.body_b() : -1, axisymmetric_);
   if (has_contact_) contact_.rebuild(nbr_, sys_);
 }
 
 // σ B/ρ² for the momentum equation (B: the particle's kernel-gradient
 // correction, I when off) and the artificial stress of Gray, Monaghan & Swift
 // (2001) Eq. 4.4: in the principal frame R^a = −ε σ^a/ρ² where σ^a > 0.
-void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho) {
+// Axisymmetric (ring radius r): S/η² = σ/(2π r ρ²) in place of σ/ρ², the pair
+// density η = 2π r ρ, and the hoop acceleration σ_θθ/(ρ r) (solver.hpp).
+void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r) {
   ParticleData& p = sys_.particles;
   p.sxx[i] = sigma(0, 0);
   p.sxy[i] = sigma(0, 1);
   p.syy[i] = sigma(1, 1);
   p.szz[i] = sigma(2, 2);
-  const double inv_rho2 = 1.0 / (rho * rho);
+  const double inv_rho2 = axisymmetric_ ? 1.0 / (2.0 * M_PI * r * rho * rho) : 1.0 / (rho * rho);
+  if (axisymmetric_) {
+    eta_[i] = 2.0 * M_PI * r * rho;
+    hoop_[i] = p.szz[i] / (rho * r);
+  }
   const double b00 = corr00_[i], b01 = corr01_[i], b11 = corr11_[i];
   axx_[i] = (p.sxx[i] * b00 + p.sxy[i] * b01) * inv_rho2;
   axy_[i] = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
@@ -129,8 +142,17 @@ void Solver::kick(double half_dt) {
   }
 }
 
-// XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij.
+// XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij
+// (η̄_ij in axisymmetry, with the reflections across the axis).
 void Solver::compute_xsph() {
+  if (axisymmetric_)
+    compute_xsph_in<true>();
+  else
+    compute_xsph_in<false>();
+}
+
+template <bool kRZ>
+void Solver::compute_xsph_in() {
   // The kernel values cached by the last update_stress() are those of the
   // current positions x^n (no drift or rebuild since), so XSPH reuses them
   // instead of evaluating the kernel again.
@@ -138,6 +160,8 @@ void Solver::compute_xsph() {
   const long long n = static_cast<long long>(p.size());
   const double eps = opt_.xsph_epsilon;
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
+  const int n_real = static_cast<int>(n);
+  const double* rho = kRZ ? eta_.data() : p.rho.data();
 #pragma omp parallel for schedule(static) if (worth_parallel(n))
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
@@ -145,12 +169,13 @@ void Solver::compute_xsph() {
     const double* slot_w = &pair_w_[i * stride];
     const int* nb = nbr_.neighbors(i);
     const int count = nbr_.count(i);
-    const double rho_i = p.rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
+    const double rho_i = rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
 #pragma omp simd reduction(+ : sx, sy)
     for (int k = 0; k < count; ++k) {
-      const std::size_t j = static_cast<std::size_t>(nb[k]);
-      const double w = p.mass[j] * slot_w[k] / (0.5 * (rho_i + p.rho[j]));
-      sx += w * (p.vx[j] - vx_i);
+      const bool ghost = kRZ && nb[k] >= n_real;
+      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
+      const double w = p.mass[j] * slot_w[k] / (0.5 * (rho_i + rho[j]));
+      sx += w * ((ghost ? -1.0 : 1.0) * p.vx[j] - vx_i);
       sy += w * (p.vy[j] - vy_i);
     }
     const bool moves_x = p.constraint[i] == Constraint::free;
@@ -250,8 +275,8 @@ bool Solver::step() {
 std::string Solver::where(std::size_t i) const {
   const ParticleData& p = sys_.particles;
   std::ostringstream m;
-  m << "particle " << i << " of body '" << sys_.bodies[p.body[i]].name << "' at ("
-    << p.x[i] << ", " << p.y[i] << ") m";
+  m << "particle " << i << " of body '" << sys_.bodies[p.body[i]].name << "' at "
+    << (axisymmetric_ ? "(r, z) = (" : "(") << p.x[i] << ", " << p.y[i] << ") m";
   return m.str();
 }
 

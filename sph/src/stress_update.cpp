@@ -15,7 +15,17 @@ constexpr double kMinCorrectionEigenvalue = 0.31622776601683794;
 }  // namespace
 
 bool Solver::update_stress(double dt) {
+  return axisymmetric_ ? update_stress_in<true>(dt) : update_stress_in<false>(dt);
+}
+
+// kRZ: the axisymmetric form (solver.hpp): list entries ≥ N are reflections
+// across the axis (x and v_x change sign), the weights are m_j/η_i with the
+// area density η = 2π r ρ, and the hoop rate v_r/r joins the rate of
+// deformation as D_θθ.
+template <bool kRZ>
+bool Solver::update_stress_in(double dt) {
   ParticleData& p = sys_.particles;
+  const int n_real = static_cast<int>(p.size());
   const long long n = static_cast<long long>(p.size());
   const bool correct = opt_.kernel_correction;
   const bool summation = opt_.density == DensityMode::summation;
@@ -38,7 +48,8 @@ bool Solver::update_stress(double dt) {
     double g00 = 0.0, g01 = 0.0, g10 = 0.0, g11 = 0.0;
     double m00 = 0.0, m01 = 0.0, m11 = 0.0;
     double rho_sum = p.mass[i] * w0;
-    const double inv_rho_i = 1.0 / p.rho[i];
+    const double r_i = kRZ ? ring_radius(xi) : 1.0;
+    const double inv_rho_i = 1.0 / (kRZ ? 2.0 * M_PI * r_i * p.rho[i] : p.rho[i]);
     const int* nb = nbr_.neighbors(i);
     const int count = nbr_.count(i);
     double* slot_f = &pair_f_[i * stride];
@@ -49,15 +60,17 @@ bool Solver::update_stress(double dt) {
     // per list slot for the momentum and XSPH passes at the same positions.
 #pragma omp simd reduction(+ : g00, g01, g10, g11, m00, m01, m11, rho_sum)
     for (int k = 0; k < count; ++k) {
-      const std::size_t j = static_cast<std::size_t>(nb[k]);
-      const double dx = xi - p.x[j], dy = yi - p.y[j];
+      const bool ghost = kRZ && nb[k] >= n_real;  // a reflection: x, v_x change sign
+      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
+      const double s = ghost ? -1.0 : 1.0;
+      const double dx = xi - s * p.x[j], dy = yi - p.y[j];
       const double r = std::sqrt(dx * dx + dy * dy);
       double w, F;
       kernel_.evaluate(r, w, F);
       slot_f[k] = F;
       slot_w[k] = w;
       const double vf = p.mass[j] * inv_rho_i * F;  // (m_j/ρ_i)(dW/dr)/r
-      const double dvx = p.vx[j] - vxi, dvy = p.vy[j] - vyi;
+      const double dvx = s * p.vx[j] - vxi, dvy = p.vy[j] - vyi;
       g00 += vf * dvx * dx;
       g01 += vf * dvx * dy;
       g10 += vf * dvy * dx;
@@ -94,17 +107,23 @@ bool Solver::update_stress(double dt) {
     corr11_[i] = b11;
     const double l00 = g00 * b00 + g01 * b01, l01 = g00 * b01 + g01 * b11;
     const double l10 = g10 * b00 + g11 * b01, l11 = g10 * b01 + g11 * b11;
+    // D_θθ = v_r/r (axisymmetric); plane strain: D_zz = 0.
+    const double hoop = kRZ ? vxi / r_i : 0.0;
+    const double div = l00 + l11 + hoop;
     if (opt_.av_balsara) {
-      const double div = std::abs(l00 + l11), curl = std::abs(l10 - l01);
-      balsara_[i] = div / (div + curl + 1e-4 * p.sound_speed[i] / h_ + 1e-300);
+      const double curl = std::abs(l10 - l01);
+      balsara_[i] = std::abs(div) / (std::abs(div) + curl + 1e-4 * p.sound_speed[i] / h_ + 1e-300);
     }
-    const double rho_new = summation ? rho_sum : p.rho[i] * std::exp(-(l00 + l11) * dt);
+    // Summation gives the area density η in axisymmetry: ρ = η/(2π r).
+    const double rho_new = summation ? (kRZ ? rho_sum / (2.0 * M_PI * r_i) : rho_sum)
+                                     : p.rho[i] * std::exp(-div * dt);
     rho_next_[i] = rho_new;
 
     mat::PointIncrement inc;
     inc.dD(0, 0) = l00 * dt;
     inc.dD(1, 1) = l11 * dt;
-    inc.dD(0, 1) = inc.dD(1, 0) = 0.5 * (l01 + l10) * dt;  // plane strain: dD_zz = 0
+    inc.dD(0, 1) = inc.dD(1, 0) = 0.5 * (l01 + l10) * dt;
+    inc.dD(2, 2) = hoop * dt;
     inc.dW(0, 1) = 0.5 * (l01 - l10) * dt;
     inc.dW(1, 0) = -inc.dW(0, 1);
     inc.dt = dt;
@@ -117,7 +136,7 @@ bool Solver::update_stress(double dt) {
     if (!std::isfinite(sig_check) || !std::isfinite(res.sound_speed) || !(rho_new > 0.0) ||
         !std::isfinite(rho_new))
       bad = std::min(bad, ii);
-    store_stress(i, res.sigma, rho_new);
+    store_stress(i, res.sigma, rho_new, r_i);
   }
   p.rho.swap(rho_next_);  // neighbours read the old densities throughout the loop
   if (bad < n) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "cs/deck/deck_reader.hpp"
+#include "cs/deck/geometry.hpp"
 #include "cs/mat/material_params.hpp"
 
 #include <filesystem>
@@ -15,10 +16,6 @@
 #include <toml++/toml.h>
 
 namespace cs::deck {
-
-enum class Geometry { plane_strain, axisymmetric };
-
-const char* to_string(Geometry g);
 
 /// Shape of the impacting body. The powder particle is a disc (plane strain)
 /// or sphere (axisymmetric); a rectangle (a bar, plane strain) serves peer

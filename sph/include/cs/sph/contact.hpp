@@ -32,6 +32,15 @@
 // of unknown area: the deck gives the traction σc (see the seed deck for the
 // mapping and results/README.md for the sensitivity). Pairs are gathered per
 // particle in list order (deterministic).
+//
+// Axisymmetric: a pair is two rings, and its forces, energies and bond
+// tractions per unit length act along the pair's mean circumference
+// 2π (r_a + r_b)/2 (the pair weight), so the force on ring a is minus that on
+// ring b (z-momentum conserved) and a bond of length ℓ = dx holds the area
+// 2π r̄ dx. The weight follows the rings as they move, which the penalty
+// energy ½kδ² × weight does not differentiate: its radial derivative is not
+// applied (a second-order term in the overlap δ, measured with the energy
+// budget).
 #pragma once
 
 #include "cs/mat/cohesive_law.hpp"
@@ -71,6 +80,7 @@ struct ContactPairs {
   std::vector<std::uint8_t> bonded;  ///< a cohesive bond formed on this pair
   std::vector<std::uint8_t> proposed;///< bond proposed this step (one_to_one matching)
   std::vector<double> distance;      ///< centre distance of the pair this step [m]
+  std::vector<double> weight;        ///< 1, or the mean circumference 2π r̄ (axisymmetric) [m]
   std::vector<mat::CohesiveBond> bond;
   std::vector<int> a_offset;         ///< pairs of A-particle i: [a_offset[i−A.begin], a_offset[i−A.begin+1])
   std::vector<int> b_offset, b_pairs;///< pairs of B-particle j: b_pairs[b_offset[j−B.begin] …]
@@ -84,6 +94,7 @@ struct ContactPairs {
     ar(at + "a", a), ar(at + "b", b), ar(at + "fx", fx), ar(at + "fy", fy);
     ar(at + "energy", energy), ar(at + "cohesive", cohesive), ar(at + "touching", touching);
     ar(at + "bonded", bonded), ar(at + "proposed", proposed), ar(at + "distance", distance);
+    ar(at + "weight", weight);
     ar(at + "bond", bond), ar(at + "a_offset", a_offset), ar(at + "b_offset", b_offset);
     ar(at + "b_pairs", b_pairs), ar(at + "dissipated_cohesive", dissipated_cohesive);
     ar(at + "departed_bonds", departed_bonds);
@@ -101,15 +112,15 @@ public:
   ContactInterface() = default;
   ContactInterface(int body_a, int body_b, PenaltyContact penalty,
                    std::optional<mat::DugdaleBarenblatt> cohesion, double bond_length,
-                   BondMatching matching = BondMatching::particle)
+                   BondMatching matching = BondMatching::particle, bool rings = false)
       : body_a_(body_a), body_b_(body_b), penalty_(penalty), cohesion_(cohesion),
-        bond_length_(bond_length), matching_(matching) {}
+        bond_length_(bond_length), matching_(matching), rings_(rings) {}
 
   /// Re-collects the pairs from fresh neighbour lists, carrying bond states over.
   void rebuild(const NeighborSearch& nbr, const ParticleSystem& s);
   /// Pair forces and energies at the current positions (updates bonds).
   void compute_forces(const ParticleData& p);
-  /// Adds particle i's contact force to (fx, fy).
+  /// Adds particle i's contact force to (fx, fy) [N/m; N on a ring].
   void gather(std::size_t i, int body, double& fx, double& fy) const;
 
   /// Largest distance at which a pair can still interact [m].
@@ -153,6 +164,7 @@ private:
   std::optional<mat::DugdaleBarenblatt> cohesion_;
   double bond_length_ = 0.0;
   BondMatching matching_ = BondMatching::particle;
+  bool rings_ = false;  ///< axisymmetric: pairs of rings (see the file comment)
   ContactPairs pairs_;
   std::vector<std::uint8_t> ever_bonded_;  ///< per A particle: has held a bond
   std::vector<std::uint8_t> b_intact_;     ///< per B particle: holds an intact bond (one_to_one)

@@ -5,6 +5,15 @@
 // the pair radius. Lists are gathered per particle in cell order, so they are
 // identical for any thread count. They stay valid until some particle has
 // moved by half the skin since the build.
+//
+// Axisymmetric runs mirror the particles across the axis x = r = 0: a
+// particle within r_list of the axis also lists the same-body particles j
+// whose reflection (−x_j, y_j) lies within r_list, as the entry j + N (N: the
+// particle count; its own reflection included). These reflecting ghosts
+// (Spheral's reflecting boundary on the axis) give the particles near the
+// axis a full kernel support. They follow the real list entries, in cell
+// order, so the lists stay thread-count independent; contact pairs never
+// cross the axis.
 #pragma once
 
 #include "cs/sph/particle_system.hpp"
@@ -18,11 +27,13 @@ namespace cs::sph {
 class NeighborSearch {
 public:
   /// Rebuilds the lists. `pair_radius` ≤ `list_radius`; contact pairs are
-  /// collected for particles of `body_a` against `body_b` (−1: none).
+  /// collected for particles of `body_a` against `body_b` (−1: none);
+  /// `mirror_axis` adds the reflections across x = 0 (see above).
   void build(const ParticleData& p, double list_radius, double pair_radius, int body_a,
-             int body_b);
+             int body_b, bool mirror_axis = false);
 
-  /// Same-body neighbours of particle i.
+  /// Same-body neighbours of particle i; an entry ≥ N is the reflection of
+  /// particle entry − N (axisymmetric runs only).
   int count(std::size_t i) const { return count_[i]; }
   /// Slots per particle in the same-body lists (≥ every count).
   int stride() const { return stride_; }
@@ -57,7 +68,8 @@ public:
   }
 
 private:
-  bool fill(const ParticleData& p, double r2_list, double r2_pair, int body_a, int body_b);
+  bool fill(const ParticleData& p, double r2_list, double r2_pair, int body_a, int body_b,
+            bool mirror_axis);
 
   int stride_ = 40, pair_stride_ = 8;
   std::vector<int> count_, list_, pair_count_, pair_list_;

@@ -3,6 +3,7 @@
 // (SPHinXsys-like: a body = particles + its material).
 #pragma once
 
+#include "cs/deck/geometry.hpp"
 #include "cs/mat/material_model.hpp"
 
 #include <cstddef>
@@ -19,13 +20,16 @@ enum class Constraint : std::uint8_t {
   roller_x = 2,  ///< vx = 0 (substrate sides; uniaxial-strain verification)
 };
 
-/// Plane-strain particles; masses and energies are per unit depth [kg/m, J/m].
+/// The particles. Plane strain: masses and energies per unit depth [kg/m,
+/// J/m]. Axisymmetric (x = r ≥ 0, y = z): each particle is a ring about the
+/// z axis, its mass the ring's, 2π r ρ0 A [kg], and energies are those of
+/// the whole body of revolution [J].
 struct ParticleData {
   std::vector<double> x, y;               ///< position [m]
   std::vector<double> vx, vy;             ///< velocity [m/s]
   std::vector<double> ax, ay;             ///< acceleration [m/s²]
   std::vector<double> x0, y0;             ///< initial position [m]
-  std::vector<double> mass;               ///< [kg/m]
+  std::vector<double> mass;               ///< [kg/m]; axisymmetric: ring mass [kg]
   std::vector<double> rho;                ///< density [kg/m³]
   std::vector<double> sound_speed;        ///< longitudinal sound speed [m/s]
   std::vector<double> sxx, sxy, syy, szz; ///< Cauchy stress σ = s − pI [Pa]
@@ -59,19 +63,24 @@ struct Body {
   std::size_t size() const { return end - begin; }
 };
 
-/// All particles of a simulation on one lattice spacing.
+/// All particles of a simulation on one lattice spacing, in one geometry.
 class ParticleSystem {
 public:
-  explicit ParticleSystem(double spacing) : spacing_(spacing) {}
+  explicit ParticleSystem(double spacing,
+                          deck::Geometry geometry = deck::Geometry::plane_strain)
+      : spacing_(spacing), geometry_(geometry) {}
 
   /// Opens a new body; particles added afterwards belong to it. Returns its index.
   int add_body(std::string name, const mat::MaterialModel& model, double temperature);
 
-  /// Adds one particle of `area` (default dx²) at reference density to the last body.
+  /// Adds one particle of `area` (default dx²) at reference density to the
+  /// last body: mass ρ0 × area, or the ring's ρ0 × area × 2π|x| in axisymmetry.
   void add_particle(double x, double y, double vx, double vy,
                     Constraint constraint = Constraint::free, double area = 0.0);
 
   double spacing() const { return spacing_; }
+  deck::Geometry geometry() const { return geometry_; }
+  bool axisymmetric() const { return geometry_ == deck::Geometry::axisymmetric; }
   std::size_t size() const { return particles.size(); }
   int body_count() const { return static_cast<int>(bodies.size()); }
 
@@ -80,6 +89,7 @@ public:
 
 private:
   double spacing_;
+  deck::Geometry geometry_;
 };
 
 }  // namespace cs::sph

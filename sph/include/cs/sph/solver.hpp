@@ -1,4 +1,5 @@
-// The SPH solid solver: 2D plane strain, updated Lagrangian, explicit.
+// The SPH solid solver: 2D plane strain or axisymmetric, updated Lagrangian,
+// explicit.
 //
 // Per step (kick–drift–kick leapfrog, second order; Verlet 1967):
 //   v^{n+½} = v^n + ½Δt a^n;   x^{n+1} = x^n + Δt v^{n+½}  (+ XSPH)
@@ -21,6 +22,28 @@
 // artificial terms S_ij = −Π_ij I + (R_i + R_j) f^n goes into the internal
 // energy, de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij, which closes the energy
 // budget exactly in the semi-discrete equations (Monaghan 1992 Eq. 4.3).
+//
+// Axisymmetric (x = r, y = z; rings about the z axis). The cylindrical
+// momentum equation, multiplied by r, reads η dv/dt = ∇·(2π r σ) − 2π σ_θθ e_r
+// with the area density η = 2π r ρ (mass per meridian area) and ∇ the (r, z)
+// gradient: a plane problem in η and S = 2π r σ with a hoop body force
+// (Brookshaw 2003, ANZIAM J. 44 E; Omang, Børve & Trulsen 2006, JCP 213,
+// Sect. 4). The plane-strain formulas above are applied to it with ring
+// masses m = 2π r ρ0 A, ρ → η and σ/ρ² → S/η² = σ/(2π r ρ²):
+//   a_i = Σ_j m_j (σ_iB_i/(2π r_i ρ_i²) + σ_jB_j/(2π r_j ρ_j²) − Π_ij I + …) ∇_i W_ij
+//         − σ_θθ,i/(ρ_i r_i) e_r,           Π_ij with η̄_ij in place of ρ̄_ij;
+//   L_i = [Σ_j (m_j/η_i)(v_j − v_i) ⊗ ∇_i W_ij] B_i,   D_θθ = v_r,i/r_i;
+//   ρ_i ← ρ_i exp(−(tr L_i + v_r,i/r_i)Δt)  or  Σ_j m_j W_ij/(2π r_i).
+// Every pair term carries m_i m_j times a factor symmetric in (i, j), so the
+// rings' z-momentum is conserved pairwise, to round-off (unlike the
+// area-mass form m_j/(2π r_j) of Spheral's SolidSPHRZ, whose pair forces
+// differ by r_i/r_j); the hoop force is the power conjugate of D_θθ, so the
+// stress power is Σ m_i σ_i:D_i/ρ_i in 3D and energy is conserved as in plane
+// strain. Near the axis, 1/r uses r ≥ h/4 (Spheral's safeInv(r, 0.25 h)), and
+// each particle within the list radius of the axis sees the reflections of
+// its neighbours (neighbor_search.hpp): x, v_x, σ_rz, B_rz and R_rz change
+// sign. The reflections make the axis a symmetry plane of the pair sums; the
+// corrected gradient B is then full rank there as in the interior.
 #pragma once
 
 #include "cs/sph/contact.hpp"
@@ -29,7 +52,9 @@
 #include "cs/sph/particle_system.hpp"
 #include "cs/sph/sph_options.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <initializer_list>
 #include <utility>
 #include <optional>
@@ -38,7 +63,7 @@
 
 namespace cs::sph {
 
-/// Energies per unit depth [J/m].
+/// Energies per unit depth [J/m]; axisymmetric: of the body of revolution [J].
 struct EnergyState {
   double kinetic = 0.0;
   double internal_total = 0.0;  ///< Σ m e_int: stored + plastic + artificial heating
@@ -109,7 +134,8 @@ public:
              {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
              {"corr00", &corr00_}, {"corr01", &corr01_}, {"corr11", &corr11_},
              {"axx", &axx_}, {"axy", &axy_}, {"ayx", &ayx_}, {"ayy", &ayy_},
-             {"rxx", &rxx_}, {"rxy", &rxy_}, {"ryy", &ryy_}, {"mu_max", &mu_max_},
+             {"rxx", &rxx_}, {"rxy", &rxy_}, {"ryy", &ryy_}, {"eta", &eta_},
+             {"hoop", &hoop_}, {"mu_max", &mu_max_},
              {"balsara", &balsara_}, {"xsph_vx", &xsph_vx_}, {"xsph_vy", &xsph_vy_},
              {"damping_rate", &damping_rate_}, {"absorbed", &absorbed_}, {"beta", &beta_}})
       ar(at + std::string(name), *v);
@@ -119,13 +145,19 @@ public:
 
 private:
   void rebuild_neighbors();
-  void store_stress(std::size_t i, const mat::Mat3& sigma, double rho);
+  void store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r);
+  /// The radius r = |x| of a ring, floored at h/4 for the 1/r terms.
+  double ring_radius(double x) const { return std::max(std::abs(x), 0.25 * h_); }
   void compute_xsph();
+  template <bool kRZ>
+  void compute_xsph_in();
   void kick(double half_dt);
   bool drift(double dt);
   bool update_stress(double dt);     // stress_update.cpp
+  template <bool kRZ>
+  bool update_stress_in(double dt);
   bool update_acceleration(double dt);  // momentum_update.cpp
-  template <bool kExponentIs4>
+  template <bool kExponentIs4, bool kRZ>
   bool accelerate(double dt);           // momentum_update.cpp
   void absorb(double dt);
   double stable_time_step() const;
@@ -135,6 +167,7 @@ private:
   ParticleSystem sys_;
   SphOptions opt_;
   DomainBox domain_;
+  bool axisymmetric_;
   double dx_, h_;
   CubicSplineKernel2D kernel_;
   double list_radius_, skin_;
@@ -152,6 +185,8 @@ private:
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
   std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
   std::vector<double> rxx_, rxy_, ryy_;  // artificial stress R
+  std::vector<double> eta_;              // pair density: ρ, or η = 2π r ρ (axisymmetric)
+  std::vector<double> hoop_;             // σ_θθ/(ρ r), the hoop acceleration (axisymmetric)
   std::vector<double> mu_max_;           // largest approach μ_ij of the step
   std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
   std::vector<double> xsph_vx_, xsph_vy_;
