@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -35,6 +35,27 @@ run_checkpoints() { # a seed run killed after a checkpoint and restarted (both m
     echo
     cat $t; } > results/checkpoints.md
   rm -f $t
+}
+run_geometry() {    # the seed case in plane strain and in RZ, both methods, with and without cohesion
+  local r=${CS_GEOMETRY_RESOLUTION:-20}
+  $B sweep "$DECK" --methods sph,fem --velocities 500:1000:100 --cohesion on,off \
+     --resolutions "$r" --out runs/geometry_plane_r$r
+  $B sweep "$DECK" --set case.geometry=axisymmetric --methods sph,fem --velocities 500:1000:100 \
+     --cohesion on,off --resolutions "$r" --out runs/geometry_rz_r$r
+  /usr/bin/python3 scripts/geometry_comparison.py --plane runs/geometry_plane_r$r \
+     --axisymmetric runs/geometry_rz_r$r --out results
+}
+run_taylor() {      # the copper Taylor bar: a resolution ladder in RZ, plane strain for contrast
+  local T=benchmarks/cases/taylor_bar_cu.toml
+  $B sweep $T --methods sph --velocities 227 --cohesion off --resolutions 16,32,64 \
+     --out runs/taylor_rz_sph
+  $B sweep $T --methods fem --velocities 227 --cohesion off --resolutions 8,16,32 \
+     --out runs/taylor_rz_fem
+  $B sweep $T --set case.geometry=plane_strain --set simulation.end_time="160 us" \
+     --methods sph,fem --velocities 227 --cohesion off \
+     --resolutions 16 --out runs/taylor_plane
+  /usr/bin/python3 scripts/taylor_bar_table.py axisymmetric=runs/taylor_rz_sph \
+     axisymmetric=runs/taylor_rz_fem "plane strain=runs/taylor_plane" --out results
 }
 run_main() {        # the README's main job: both methods, coarse, compared
   bash scripts/main_job.sh
@@ -167,6 +188,8 @@ case "$step" in
   checkpoints) run_checkpoints ;;
   scaling) /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md ;;
   main) run_main ;;
+  geometry) run_geometry ;;
+  taylor) run_taylor ;;
   all_cases) run_all_cases ;;
   cor) run_cor ;;
   figures) run_figures ;;

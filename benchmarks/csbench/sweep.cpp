@@ -305,7 +305,8 @@ SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiCo
 void write_sweep_tables(const deck::Case& c, const SweepOptions& opt, const SweepOutcome& out) {
   std::ostringstream csv;
   csv << "method,velocity_m_s,resolution,cohesion,status,cor,bonded,rebound_velocity_m_s,"
-         "flattening_ratio,crater_depth_m,penetration_depth_m,max_temperature_K,max_eqps,"
+         "flattening_ratio,foot_radius_m,final_length_m,crater_depth_m,penetration_depth_m,"
+         "max_temperature_K,max_eqps,"
          "contact_time_s,energy_error_rel,n_points,n_steps,wall_s,point_steps_per_s,run_dir\n";
   csv.precision(10);
   for (const auto& r : out.records) {
@@ -313,7 +314,7 @@ void write_sweep_tables(const deck::Case& c, const SweepOptions& opt, const Swee
     csv << r.method << ',' << r.velocity_m_s << ',' << r.resolution << ','
         << (r.cohesion ? "on" : "off") << ',' << io::csv_field(r.status) << ',' << r.cor << ','
         << (r.bonded ? 1 : 0) << ',' << r.rebound_velocity_m_s << ',' << r.flattening_ratio << ','
-        << r.crater_depth_m << ',' << r.penetration_depth_m << ',' << r.max_temperature_K << ','
+        << r.foot_radius_m << ',' << r.final_length_m << ',' << r.crater_depth_m << ',' << r.penetration_depth_m << ',' << r.max_temperature_K << ','
         << r.max_eqps << ',' << r.contact_time_s << ',' << r.energy.total_error_rel << ','
         << r.n_points << ',' << r.n_steps << ',' << r.wall_s << ',' << r.point_steps_per_s << ','
         << io::csv_field(run_dir(opt, p).filename().string()) << '\n';

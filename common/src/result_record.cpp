@@ -36,6 +36,8 @@ json to_json(const ResultRecord& r) {
       {"bonded", r.bonded},
       {"rebound_velocity_m_s", r.rebound_velocity_m_s},
       {"flattening_ratio", r.flattening_ratio},
+      {"foot_radius_m", r.foot_radius_m},
+      {"final_length_m", r.final_length_m},
       {"crater_depth_m", r.crater_depth_m},
       {"penetration_depth_m", r.penetration_depth_m},
       {"max_temperature_K", r.max_temperature_K},
@@ -77,6 +79,9 @@ ResultRecord result_from_json(const json& j) {
   r.bonded = j.at("bonded").get<bool>();
   r.rebound_velocity_m_s = j.at("rebound_velocity_m_s").get<double>();
   r.flattening_ratio = j.at("flattening_ratio").get<double>();
+  // Records written before the rod metrics existed read them as 0.
+  r.foot_radius_m = j.value("foot_radius_m", 0.0);
+  r.final_length_m = j.value("final_length_m", 0.0);
   r.crater_depth_m = j.at("crater_depth_m").get<double>();
   r.penetration_depth_m = j.at("penetration_depth_m").get<double>();
   r.max_temperature_K = j.at("max_temperature_K").get<double>();

@@ -174,6 +174,9 @@ void ExplicitSolver::Impl::setup_boundary_conditions() {
       for (unsigned n : m.base_nodes) hold(n, 0, 0.0), hold(n, 1, 0.0);
     if (problem.fix_sides)
       for (unsigned n : m.side_nodes) hold(n, 0, 0.0);
+    if (problem.rigid_substrate)
+      for (std::size_t i = 0; i < n_nodes; ++i)
+        if (node_body[i] == 1) hold(static_cast<unsigned>(i), 0, 0.0), hold(static_cast<unsigned>(i), 1, 0.0);
   } else {
     // Each block's velocity on its nodes (blocks do not share nodes).
     for (std::size_t i = 0; i < n_nodes; ++i)

@@ -264,7 +264,16 @@ struct MeshIo::Impl {
       const double h0 = D / p.resolution;
       {
         BodyBuilder b(vertices, cells, 0, 1e-6 * h0);
-        make_disc(b, Point<2>(0.0, p.gap + R), R, p.resolution, axi);
+        if (p.rod) {
+          // A rod of resolution × round(height/h0) square elements (the
+          // half x ≥ 0 in axisymmetry), its lower face `gap` above y = 0.
+          const int nx = axi ? std::max(1, p.resolution / 2) : p.resolution;
+          const int ny = std::max(1, static_cast<int>(std::lround(p.particle_height / h0)));
+          make_rectangle(b, uniform_line(axi ? 0.0 : -R, R, nx),
+                         uniform_line(p.gap, p.gap + p.particle_height, ny));
+        } else {
+          make_disc(b, Point<2>(0.0, p.gap + R), R, p.resolution, axi);
+        }
       }
       {
         BodyBuilder b(vertices, cells, 1, 1e-6 * h0);

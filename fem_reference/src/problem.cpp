@@ -9,17 +9,7 @@
 
 namespace cs::fem {
 
-void check_deck(const deck::Case& c) {
-  (void)parse_fem_options(c);
-  // The mesher builds a disc (sphere) on a deformable block; the peer decks'
-  // bars and rigid plates (benchmarks/peer/) are SPH-only.
-  if (c.particle.shape != deck::ParticleShape::disc)
-    throw deck::error_at(c, "particle.shape",
-                         "the FEM reference meshes a disc particle only, the deck's is a " +
-                             std::string(deck::to_string(c.particle.shape)));
-  if (c.substrate.rigid)
-    throw deck::error_at(c, "substrate.rigid", "the FEM reference has no rigid substrate");
-}
+void check_deck(const deck::Case& c) { (void)parse_fem_options(c); }
 
 Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   check_deck(c);
@@ -32,6 +22,9 @@ Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
       c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
   p.options = parse_fem_options(c);
   p.particle_diameter = c.particle.diameter;
+  p.rod = c.particle.shape == deck::ParticleShape::rectangle;
+  p.particle_height = c.particle.height;
+  p.rigid_substrate = c.substrate.rigid;
   p.gap = c.impact.gap;
   p.impact_velocity = request.velocity > 0.0 ? request.velocity : c.impact.velocity;
   p.resolution = request.resolution > 0 ? request.resolution : c.simulation.resolution;

@@ -81,6 +81,11 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
 
   s.contact.body_a = s.particle_body;
   s.contact.body_b = s.substrate_body;
+  s.contact.rigid_wall = c.substrate.rigid;
+  if (cohesion && c.substrate.rigid)
+    throw deck::error_at(c, "substrate.rigid",
+                         "a rigid substrate is a frictionless wall without cohesion; run it "
+                         "with cohesion off");
   if (cohesion)
     s.contact.cohesion = mat::DugdaleBarenblatt(c.cohesion.traction, c.cohesion.critical_opening);
 

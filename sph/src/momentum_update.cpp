@@ -109,6 +109,11 @@ bool Solver::accelerate(double dt) {
       ax += fx / p.mass[i];
       ay += fy / p.mass[i];
     }
+    if (has_wall_) {
+      double fy = 0.0;
+      wall_.gather(i, p.body[i], fy);
+      ay += fy / p.mass[i];
+    }
     p.ax[i] = ax;
     p.ay[i] = ay;
     mu_max_[i] = mu_max;

@@ -43,17 +43,21 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
     for (std::size_t i = b.begin; i < b.end; ++i) beta_[i] = b.model.params().taylor_quinney;
 
   if (contact.body_a >= 0 && contact.body_b >= 0) {
-    has_contact_ = true;
     const auto& pa = sys_.bodies[static_cast<std::size_t>(contact.body_a)].model.params();
     const auto& pb = sys_.bodies[static_cast<std::size_t>(contact.body_b)].model.params();
     const double K = harmonic_mean(pa.bulk_modulus(), pb.bulk_modulus());
     const double k = opt_.contact_stiffness * K;
-    contact_ = ContactInterface(contact.body_a, contact.body_b,
-                                PenaltyContact(k, opt_.contact_distance * dx_), contact.cohesion,
-                                dx_,
-                                opt_.one_to_one_bonds ? BondMatching::one_to_one
-                                                      : BondMatching::particle,
-                                axisymmetric_);
+    const PenaltyContact penalty(k, opt_.contact_distance * dx_);
+    if (contact.rigid_wall) {
+      has_wall_ = true;
+      wall_ = RigidWall(contact.body_a, penalty, 0.0, axisymmetric_);
+    } else {
+      has_contact_ = true;
+      contact_ = ContactInterface(contact.body_a, contact.body_b, penalty, contact.cohesion, dx_,
+                                  opt_.one_to_one_bonds ? BondMatching::one_to_one
+                                                        : BondMatching::particle,
+                                  axisymmetric_);
+    }
     // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
     // leapfrog is stable for Δt < 2/ω; keep the same Courant margin. Rings:
     // stiffness k 2π r̄ on mass ρ0 dx² 2π r, and r̄/r ≤ 2 for a ring at
@@ -68,6 +72,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   // and the initial accelerations.
   if (update_stress(0.0)) {
     if (has_contact_) contact_.compute_forces(sys_.particles);
+    if (has_wall_) wall_.compute_forces(sys_);
     update_acceleration(0.0);
   }
   dt_ = stable_time_step();
@@ -246,7 +251,7 @@ double Solver::stable_time_step() const {
     inv_dt = std::max(inv_dt, rate);
   }
   double dt = opt_.cfl * h_ / inv_dt;
-  if (has_contact_) dt = std::min(dt, contact_dt_limit_);
+  if (has_contact_ || has_wall_) dt = std::min(dt, contact_dt_limit_);
   return dt;
 }
 
@@ -258,6 +263,7 @@ bool Solver::step() {
   if (!drift(dt)) return false;
   if (!update_stress(dt)) return false;
   if (has_contact_) contact_.compute_forces(sys_.particles);
+  if (has_wall_) wall_.compute_forces(sys_);
   if (!update_acceleration(dt)) return false;
   kick(0.5 * dt);
   absorb(dt);
@@ -303,7 +309,12 @@ EnergyState Solver::energy() const {
     e.contact = contact_.penalty_energy();
     e.cohesive = contact_.cohesive_energy();
   }
+  if (has_wall_) e.contact += wall_.energy();
   return e;
+}
+
+std::size_t Solver::touching_contacts() const {
+  return (has_contact_ ? contact_.touching_pairs() : 0) + (has_wall_ ? wall_.touching() : 0);
 }
 
 std::array<double, 2> Solver::momentum() const {

@@ -30,7 +30,7 @@ public:
   impact::ContactState contact() const override {
     const ContactInterface& c = s_.contact();
     const std::size_t intact = c.intact_bonds();
-    return {c.touching_pairs(), intact, c.broken_bonds(),
+    return {s_.touching_contacts(), intact, c.broken_bonds(),
             static_cast<double>(intact) * s_.system().spacing()};
   }
   impact::EnergyLedger energy() const override {

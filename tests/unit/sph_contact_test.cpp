@@ -1,12 +1,16 @@
 // Penalty contact between two bodies: compressive only, force k (d0 − r),
 // equal and opposite on the pair, stored energy ½ k (d0 − r)²; the cohesive
-// bond pulls with σc ℓ once formed and breaks for good at δc.
+// bond pulls with σc ℓ once formed and breaks for good at δc. The rigid
+// wall: the same law against a plane, without friction.
 #include "cs/mat/material_library.hpp"
 #include "cs/sph/contact.hpp"
 #include "cs/sph/lattice.hpp"
+#include "cs/sph/rigid_wall.hpp"
+#include "cs/sph/solver.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 
 namespace {
@@ -217,3 +221,53 @@ TEST(SphCohesion, OneToOneRefusedParticleBondsItsNextChoice) {
 
 }  // namespace
 
+
+// The rigid wall (rigid_wall.hpp): f_y = k (d0 − r) with r = y − y_wall + d0/2,
+// normal to the plane and the same for every lateral position.
+TEST(SphRigidWall, NormalPenaltyOfAnImageUnderTheParticle) {
+  const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+  ParticleSystem s(1e-6);
+  s.add_body("block", m, 300.0);
+  s.add_particle(0.3e-6, 0.4e-6, 0.0, 0.0);   // 0.1 µm into the wall: r = 0.9 µm
+  s.add_particle(7.77e-6, 0.4e-6, 0.0, 0.0);  // the same depth elsewhere
+  s.add_particle(0.0, 0.6e-6, 0.0, 0.0);      // clear of it
+  RigidWall wall(0, PenaltyContact(1e10, 1e-6), 0.0, false);
+  wall.compute_forces(s);
+  double f[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < 3; ++i) wall.gather(i, 0, f[i]);
+  EXPECT_NEAR(f[0], 1e10 * 0.1e-6, 1e-6);
+  EXPECT_DOUBLE_EQ(f[1], f[0]);
+  EXPECT_EQ(f[2], 0.0);
+  EXPECT_EQ(wall.touching(), 2u);
+  EXPECT_NEAR(wall.energy(), 2.0 * 0.5 * 1e10 * 0.1e-6 * 0.1e-6, 1e-18);
+}
+
+// A block sliding at 10 m/s as it lands on the rigid wall at 5 m/s: the wall
+// pushes along y only, so Σ m v_x stays what it was to round-off (a wall of
+// fixed particles met through particle pairs would drag it, the washboard
+// that held the Taylor bar's foot back).
+TEST(SphRigidWall, IsFrictionless) {
+  cs::mat::ModelOptions mo;
+  mo.plasticity = false;
+  const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"), mo);
+  const double dx = 1e-6;
+  ParticleSystem s(dx);
+  const int block = s.add_body("block", m, 300.0);
+  add_rectangle(s, 0.0, 0.0, 8, 4, 10.0, -5.0);  // lowest row at the wall
+  const int plate = s.add_body("wall", m, 300.0);
+  add_rectangle(s, -20 * dx, -3 * dx, 60, 3, 0.0, 0.0, Constraint::fixed);
+  ContactSetup contact;
+  contact.body_a = block;
+  contact.body_b = plate;
+  contact.rigid_wall = true;
+  Solver solver(std::move(s), SphOptions{}, contact, DomainBox{-1e-4, 1e-4, -1e-4, 1e-4});
+  const double px0 = solver.com_velocity(block)[0];
+  bool touched = false;
+  while (solver.time() < 5e-9) {
+    ASSERT_TRUE(solver.step()) << solver.failure();
+    touched = touched || solver.touching_contacts() > 0;
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_GT(solver.com_velocity(block)[1], -5.0);  // the wall has pushed back
+  EXPECT_NEAR(solver.com_velocity(block)[0], px0, 1e-12 * std::abs(px0));
+}

@@ -146,7 +146,30 @@ TEST(ImpactMetrics, AxisymmetricFlatteningIsTwiceTheRadius) {
   p.link_length = 1.5 * a;
   add_block(p, 0, 0.0, 0.0, 7, 10, a);  // r from 0 to 7 µm
   add_block(p, 1, 0.0, -5e-6, 20, 5, a);
-  EXPECT_NEAR(measure_impact(p, 0, 1, D, Geometry::axisymmetric).flattening_ratio, 1.4, 1e-12);
+  const ImpactMetrics m = measure_impact(p, 0, 1, D, Geometry::axisymmetric);
+  EXPECT_NEAR(m.flattening_ratio, 1.4, 1e-12);
+  EXPECT_NEAR(m.foot_radius, 7e-6, 1e-18);
+  EXPECT_NEAR(m.final_length, 10e-6, 1e-18);
+}
+
+// A rod (Taylor bar) 4 cells wide and 12 high whose lowest row has spread to
+// 8 cells: final length 12 a, foot radius 4 a (RZ: the rod on the axis) or
+// half of the 8-cell width (plane strain, centred).
+TEST(ImpactMetrics, RodFinalLengthAndFootRadius) {
+  const double a = 1e-3;
+  MaterialPoints p;
+  p.link_length = 1.5 * a;
+  add_block(p, 0, 0.0, 1.0 * a, 2, 11, a);  // the shank, r ∈ [0, 2a]
+  add_block(p, 0, 0.0, 0.0, 4, 1, a);       // the foot, r ∈ [0, 4a]
+  add_block(p, 1, 0.0, -3.0 * a, 10, 3, a);
+  const ImpactMetrics rz = measure_impact(p, 0, 1, 4.0 * a, Geometry::axisymmetric);
+  EXPECT_NEAR(rz.final_length, 12.0 * a, 1e-15);
+  EXPECT_NEAR(rz.foot_radius, 4.0 * a, 1e-15);
+  for (std::size_t i = 0; i < p.size(); ++i) p.x[i] -= 2.0 * a;  // foot from −2a to 2a
+  const ImpactMetrics ps = measure_impact(p, 0, 1, 4.0 * a, Geometry::plane_strain);
+  EXPECT_NEAR(ps.final_length, 12.0 * a, 1e-15);
+  EXPECT_NEAR(ps.foot_radius, 2.0 * a, 1e-15);
+  EXPECT_NEAR(ps.flattening_ratio, 1.0, 1e-12);
 }
 
 TEST(ImpactSeries, IntervalGivesAboutAThousandSamples) {

@@ -16,7 +16,8 @@ TEST(ResultRecord, JsonHasEveryDesignField) {
   const nlohmann::json j = to_json(r);
   for (const char* key :
        {"method", "case", "velocity_m_s", "resolution", "cohesion", "status", "cor", "bonded",
-        "rebound_velocity_m_s", "flattening_ratio", "crater_depth_m", "penetration_depth_m",
+        "rebound_velocity_m_s", "flattening_ratio", "foot_radius_m", "final_length_m",
+        "crater_depth_m", "penetration_depth_m",
         "max_temperature_K", "max_eqps", "contact_time_s", "energy", "n_points", "n_steps",
         "wall_s", "point_steps_per_s", "provenance"})
     EXPECT_TRUE(j.contains(key)) << key;

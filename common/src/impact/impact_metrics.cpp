@@ -79,15 +79,17 @@ ImpactMetrics measure_impact(const MaterialPoints& p, int particle_body, int sub
   for (std::size_t i = 0; i < p.size(); ++i) m.detached_points += p.body[i] == particle_body;
   m.detached_points -= splat.size();
 
-  double x_lo = std::numeric_limits<double>::max(), x_hi = -x_lo, y_lo = x_lo;
+  double x_lo = std::numeric_limits<double>::max(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   for (std::size_t i : splat) {
     x_lo = std::min(x_lo, p.x[i] - p.half_size[i]);
     x_hi = std::max(x_hi, p.x[i] + p.half_size[i]);
     y_lo = std::min(y_lo, p.y[i] - p.half_size[i]);
+    y_hi = std::max(y_hi, p.y[i] + p.half_size[i]);
   }
   if (!splat.empty()) {
-    const double width = geometry == deck::Geometry::axisymmetric ? 2.0 * x_hi : x_hi - x_lo;
-    m.flattening_ratio = width / diameter;
+    m.foot_radius = geometry == deck::Geometry::axisymmetric ? x_hi : 0.5 * (x_hi - x_lo);
+    m.flattening_ratio = 2.0 * m.foot_radius / diameter;
+    m.final_length = y_hi - y_lo;
     m.penetration_depth = std::max(0.0, -y_lo);
   }
   // The undeformed top surface: points whose material reached up to y = 0.

@@ -209,6 +209,8 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   const ImpactMetrics m = measure_impact(probe.material_points(), setup.particle_body,
                                          setup.substrate_body, setup.diameter, setup.geometry);
   rec.flattening_ratio = m.flattening_ratio;
+  rec.foot_radius_m = m.foot_radius;
+  rec.final_length_m = m.final_length;
   rec.crater_depth_m = m.crater_depth;
   rec.penetration_depth_m = m.penetration_depth;
   rec.max_temperature_K = m.max_temperature;

@@ -8,9 +8,14 @@
 //                    links shorter than link_length. Jet fragments and SPH
 //                    particles thrown off the rim are not part of it; eroded
 //                    FEM elements are not among the points at all.
+//   foot radius      the splat's largest radius, max(x + a) in axisymmetry
+//                    (x = r), or half-width, (max(x + a) − min(x − a))/2 in
+//                    plane strain (a = half_size): for a rod (Taylor bar) the
+//                    radius of its mushroomed contact end
 //   flattening       lateral extent of the splat over the initial diameter D:
-//                    (max(x + a) − min(x − a)) / D in plane strain,
-//                    2 max(x + a) / D in axisymmetry (x = r), a = half_size
+//                    2 × foot radius / D
+//   final length     the splat's extent normal to the substrate,
+//                    max(y + a) − min(y − a): a rod's final length
 //   crater depth     deepest point below y = 0 of the substrate's undeformed
 //                    top surface (the points with y0 + a = 0): max(0, −(y + a))
 //   penetration      depth of the splat's lowest surface below y = 0:
@@ -27,6 +32,8 @@ namespace cs::impact {
 
 struct ImpactMetrics {
   double flattening_ratio = 0.0;
+  double foot_radius = 0.0;        ///< [m]
+  double final_length = 0.0;       ///< [m]
   double crater_depth = 0.0;       ///< [m]
   double penetration_depth = 0.0;  ///< [m]
   double max_temperature = 0.0;    ///< [K]

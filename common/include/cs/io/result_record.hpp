@@ -44,6 +44,8 @@ struct ResultRecord {
   bool bonded = false;
   double rebound_velocity_m_s = 0.0;
   double flattening_ratio = 0.0;
+  double foot_radius_m = 0.0;   ///< largest radius / half-width of the splat (a rod's foot)
+  double final_length_m = 0.0;  ///< splat extent normal to the substrate (a rod's length)
   double crater_depth_m = 0.0;
   double penetration_depth_m = 0.0;
   double max_temperature_K = 0.0;

@@ -39,8 +39,10 @@ struct Problem {
   mat::ModelOptions model;         ///< plasticity on/off, damage mode
   FemOptions options;
 
-  // --- the impact mesh: particle disc above a substrate block
-  double particle_diameter = 25.0e-6;  ///< [m]
+  // --- the impact mesh: particle disc (or rod) above a substrate block
+  double particle_diameter = 25.0e-6;  ///< [m]; a rod's width
+  bool rod = false;                    ///< a rectangle (rod) particle instead of a disc
+  double particle_height = 0.0;        ///< the rod's height [m]
   double gap = 0.25e-6;                ///< initial particle–substrate gap [m]
   double impact_velocity = 0.0;        ///< particle moves with −v along y [m/s]
   int resolution = 20;                 ///< elements across the particle diameter
@@ -48,6 +50,9 @@ struct Problem {
   double substrate_depth = 175.0e-6;   ///< [m]
   bool fix_base = true;                ///< substrate base held fixed
   bool fix_sides = false;              ///< substrate sides: no normal motion
+  /// Every substrate node held: its top surface y = 0 is a rigid,
+  /// frictionless wall for the node-to-segment contact (contact.cpp).
+  bool rigid_substrate = false;
 
   // --- interface
   bool cohesion = false;             ///< Dugdale–Barenblatt bonds on the contact pairs

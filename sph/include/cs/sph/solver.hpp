@@ -50,6 +50,7 @@
 #include "cs/sph/kernel.hpp"
 #include "cs/sph/neighbor_search.hpp"
 #include "cs/sph/particle_system.hpp"
+#include "cs/sph/rigid_wall.hpp"
 #include "cs/sph/sph_options.hpp"
 
 #include <algorithm>
@@ -82,10 +83,13 @@ struct DomainBox {
   double x_min, x_max, y_min, y_max;
 };
 
-/// The contact between two bodies (−1: none).
+/// The contact between two bodies (−1: none). `rigid_wall`: body B is a
+/// rigid substrate whose top surface y = 0 body A meets as a frictionless
+/// plane (rigid_wall.hpp) instead of through particle pairs; no cohesion.
 struct ContactSetup {
   int body_a = -1, body_b = -1;
   std::optional<mat::DugdaleBarenblatt> cohesion;
+  bool rigid_wall = false;
 };
 
 class Solver {
@@ -103,6 +107,8 @@ public:
   long long steps() const { return steps_; }
   const ParticleSystem& system() const { return sys_; }
   const ContactInterface& contact() const { return contact_; }
+  /// Contact pairs in compression, and particles pressed on a rigid wall.
+  std::size_t touching_contacts() const;
   const SphOptions& options() const { return opt_; }
   double smoothing_length() const { return h_; }
   long long neighbor_builds() const { return nbr_.builds(); }
@@ -129,6 +135,7 @@ public:
     sys_.particles.checkpoint(ar, "sph.particles.");
     nbr_.checkpoint(ar, "sph.neighbors.");
     contact_.checkpoint(ar, "sph.contact.");
+    wall_.checkpoint(ar, "sph.wall.");
     const char* at = "sph.solver.";
     for (const auto& [name, v] : std::initializer_list<std::pair<const char*, std::vector<double>*>>{
              {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
@@ -174,6 +181,8 @@ private:
   NeighborSearch nbr_;
   ContactInterface contact_;
   bool has_contact_ = false;
+  RigidWall wall_;
+  bool has_wall_ = false;
   double contact_dt_limit_ = 0.0;
 
   // Work arrays (per particle).
