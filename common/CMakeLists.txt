@@ -8,6 +8,7 @@ add_library(cs_common
   src/hugoniot.cpp
   src/deck_reader.cpp
   src/case_deck.cpp
+  src/deck_materials.cpp
   src/result_record.cpp
   src/time_series.cpp
   src/text_output.cpp

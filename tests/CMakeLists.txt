@@ -97,6 +97,18 @@ endif()
 
 # The command-line front end, end to end.
 # The Richardson extrapolation of the convergence step (benchmarks/plots/sweep_figures.py).
+# A material defined in the deck runs in both methods, and summary.json's copy
+# of it reruns the case bit for bit.
+if(TARGET cs_sph AND TARGET cs_fem)
+  add_test(NAME csbench.user_material
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/user_material_test.py
+            --csbench $<TARGET_FILE:csbench>
+            --deck ${PROJECT_SOURCE_DIR}/benchmarks/cases/user_material_steel.toml
+            --work ${CMAKE_CURRENT_BINARY_DIR}/user_material)
+  set_tests_properties(csbench.user_material PROPERTIES LABELS regression
+    ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endif()
+
 add_test(NAME SweepFigures.Richardson
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_sweep_figures.py)
 set_tests_properties(SweepFigures.Richardson PROPERTIES LABELS unit)

@@ -14,22 +14,6 @@
 #include <string>
 
 namespace cs::bench {
-namespace {
-
-void print_material(const char* role, const mat::MaterialParams& m, double T0) {
-  std::printf("  %-9s %s at %.0f K (Tm %.0f K)\n", role, m.name.c_str(), T0, m.T_melt);
-  std::printf("            rho0 %.0f kg/m^3, G %.1f GPa, K %.1f GPa, E %.1f GPa, nu %.3f, "
-              "c_L %.0f m/s\n",
-              m.rho0, m.shear_modulus * 1e-9, m.bulk_modulus() * 1e-9, m.youngs_modulus() * 1e-9,
-              m.poisson_ratio(), m.longitudinal_wave_speed());
-  std::printf("            JC A %.1f MPa, B %.1f MPa, n %.3f, C %.4f, m %.3f; damage d1..d5 "
-              "%.3g %.3g %.3g %.3g %.3g\n",
-              m.jc.A * 1e-6, m.jc.B * 1e-6, m.jc.n, m.jc.C, m.jc.m, m.damage.d1, m.damage.d2,
-              m.damage.d3, m.damage.d4, m.damage.d5);
-  std::printf("            source: %s\n", m.source.c_str());
-}
-
-}  // namespace
 
 void add_check_command(CLI::App& app) {
   auto file = std::make_shared<std::string>();

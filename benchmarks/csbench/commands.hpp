@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cs/mat/material_params.hpp"
 #include "mpi_context.hpp"
 
 namespace cs::bench {
@@ -34,6 +35,8 @@ double parse_checkpoint_interval(const std::string& text);
 void add_check_command(CLI::App& app);
 void add_hugoniot_command(CLI::App& app);
 void add_materials_command(CLI::App& app);
+/// Prints a material's parameters (`check`, `materials --deck`).
+void print_material(const char* role, const mat::MaterialParams& m, double T0);
 void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app, const MpiContext& mpi);
 void add_compare_command(CLI::App& app);

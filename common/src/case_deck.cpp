@@ -29,20 +29,23 @@ std::string sha256_hex(std::string_view bytes) {
   return os.str();
 }
 
-/// A material key: must name a library entry.
-std::string read_material(const DeckReader& r) {
+/// A material key: must name one of the deck's [materials] or a library entry.
+std::string read_material(const DeckReader& r, const Case& c) {
   const std::string name = r.string("material");
-  if (!mat::has_material(name)) {
+  bool in_deck = false;
+  for (const auto& m : c.materials) in_deck = in_deck || m.name == name;
+  if (!in_deck && !mat::has_material(name)) {
     std::string known;
+    for (const auto& m : c.materials) known += (known.empty() ? "" : ", ") + m.name;
     for (const auto& n : mat::material_names()) known += (known.empty() ? "" : ", ") + n;
     r.require("material", false, "unknown material '" + name + "' (known: " + known + ")");
   }
   return name;
 }
 
-void read_temperature(const DeckReader& r, const std::string& material, double& T) {
+void read_temperature(const DeckReader& r, const Case& c, const std::string& material, double& T) {
   T = r.quantity_or("temperature", Dimension::temperature, 300.0);
-  const auto& m = mat::find_material(material);
+  const auto& m = case_material(c, material);
   r.require("temperature", T > 0.0, "temperature must be > 0 K");
   r.require("temperature", T < m.T_melt,
             "initial temperature must be below the melting temperature of " + material + " (" +
@@ -121,8 +124,8 @@ std::string beyond_eos_fits(const Case& c, double v) {
 }
 
 double max_impact_velocity(const Case& c) {
-  return std::min(mat::max_symmetric_impact_velocity(mat::find_material(c.particle.material)),
-                  mat::max_symmetric_impact_velocity(mat::find_material(c.substrate.material)));
+  return std::min(mat::max_symmetric_impact_velocity(case_material(c, c.particle.material)),
+                  mat::max_symmetric_impact_velocity(case_material(c, c.substrate.material)));
 }
 
 const char* to_string(Geometry g) {
@@ -163,9 +166,10 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     c.geometry = g == "plane_strain" ? Geometry::plane_strain : Geometry::axisymmetric;
     r.finish();
   }
+  c.materials = read_deck_materials(root);  // before [particle] and [substrate] name them
   {
     const DeckReader r = section(root, "particle");
-    c.particle.material = read_material(r);
+    c.particle.material = read_material(r, c);
     const std::string shape = r.choice_or("shape", {"disc", "rectangle"}, "disc");
     if (shape == "disc") {
       c.particle.diameter = r.quantity("diameter", Dimension::length);
@@ -181,18 +185,18 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
       c.particle.height = r.quantity("height", Dimension::length);
       r.require("height", c.particle.height > 0.0, "height must be > 0");
     }
-    read_temperature(r, c.particle.material, c.particle.temperature);
+    read_temperature(r, c, c.particle.material, c.particle.temperature);
     r.finish();
   }
   {
     const DeckReader r = section(root, "substrate");
-    c.substrate.material = read_material(r);
+    c.substrate.material = read_material(r, c);
     const double D = c.particle.diameter;
     c.substrate.width = r.quantity_or("width", Dimension::length, 7.0 * D);
     c.substrate.depth = r.quantity_or("depth", Dimension::length, 7.0 * D);
     r.require("width", c.substrate.width > D, "substrate width must exceed the particle's diameter (a bar: its width)");
     r.require("depth", c.substrate.depth > 0.0, "substrate depth must be > 0");
-    read_temperature(r, c.substrate.material, c.substrate.temperature);
+    read_temperature(r, c, c.substrate.material, c.substrate.temperature);
     c.substrate.fix_base = r.boolean_or("fix_base", true);
     c.substrate.fix_sides = r.boolean_or("fix_sides", false);
     c.substrate.rigid = r.boolean_or("rigid", false);
@@ -278,11 +282,11 @@ mat::MaterialParams with_deck_options(mat::MaterialParams m, const Case& c) {
 }  // namespace
 
 mat::MaterialParams particle_material(const Case& c) {
-  return with_deck_options(mat::find_material(c.particle.material), c);
+  return with_deck_options(case_material(c, c.particle.material), c);
 }
 
 mat::MaterialParams substrate_material(const Case& c) {
-  return with_deck_options(mat::find_material(c.substrate.material), c);
+  return with_deck_options(case_material(c, c.substrate.material), c);
 }
 
 }  // namespace cs::deck

@@ -32,6 +32,12 @@ const std::vector<Unit>& units_of(Dimension dim) {
   static const std::vector<Unit> force = {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"µN", 1e-6}};
   static const std::vector<Unit> density = {{"kg/m^3", 1.0}, {"kg/m3", 1.0}, {"g/cm^3", 1e3},
                                             {"g/cm3", 1e3}};
+  static const std::vector<Unit> specific_heat = {{"J/(kg K)", 1.0}, {"J/kg/K", 1.0},
+                                                  {"kJ/(kg K)", 1e3}};
+  static const std::vector<Unit> rate = {{"1/s", 1.0}, {"/s", 1.0}, {"1/ms", 1e3},
+                                         {"1/us", 1e6}};
+  static const std::vector<Unit> energy_per_area = {{"J/m^2", 1.0}, {"J/m2", 1.0},
+                                                    {"mJ/m^2", 1e-3}, {"kJ/m^2", 1e3}};
   switch (dim) {
     case Dimension::length: return length;
     case Dimension::velocity: return velocity;
@@ -40,6 +46,9 @@ const std::vector<Unit>& units_of(Dimension dim) {
     case Dimension::temperature: return temperature;
     case Dimension::force: return force;
     case Dimension::density: return density;
+    case Dimension::specific_heat: return specific_heat;
+    case Dimension::rate: return rate;
+    case Dimension::energy_per_area: return energy_per_area;
     case Dimension::dimensionless: return none;
   }
   return none;
@@ -54,6 +63,9 @@ const char* dimension_name(Dimension dim) {
     case Dimension::temperature: return "a temperature";
     case Dimension::force: return "a force";
     case Dimension::density: return "a density";
+    case Dimension::specific_heat: return "a specific heat";
+    case Dimension::rate: return "a rate";
+    case Dimension::energy_per_area: return "an energy per area";
     case Dimension::dimensionless: return "a number";
   }
   return "a value";
@@ -197,6 +209,12 @@ const toml::node* DeckReader::node(const std::string& key) const {
 }
 
 bool DeckReader::has(const std::string& key) const { return table_->contains(key); }
+
+std::vector<std::string> DeckReader::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+  return out;
+}
 
 double DeckReader::quantity(const std::string& key, Dimension dim) const {
   const toml::node* n = node(key);

@@ -22,6 +22,57 @@ namespace cs::io {
 
 using nlohmann::json;
 
+namespace {
+
+// A material under the keys of a deck's [materials.NAME] table, in SI.
+json material_json(const mat::MaterialParams& m) {
+  return json{{"name", m.name},
+              {"source", m.source},
+              {"density", m.rho0},
+              {"shear_modulus", m.shear_modulus},
+              {"eos_c0", m.eos.c0},
+              {"eos_S", m.eos.S},
+              {"eos_gamma0", m.eos.gamma0},
+              {"specific_heat", m.specific_heat},
+              {"reference_temperature", m.T_ref},
+              {"melting_temperature", m.T_melt},
+              {"taylor_quinney", m.taylor_quinney},
+              {"jc_A", m.jc.A},
+              {"jc_B", m.jc.B},
+              {"jc_n", m.jc.n},
+              {"jc_C", m.jc.C},
+              {"jc_m", m.jc.m},
+              {"jc_reference_strain_rate", m.jc.eps_dot0},
+              {"damage_d1", m.damage.d1},
+              {"damage_d2", m.damage.d2},
+              {"damage_d3", m.damage.d3},
+              {"damage_d4", m.damage.d4},
+              {"damage_d5", m.damage.d5}};
+}
+
+mat::MaterialParams material_from_json(const json& j) {
+  mat::MaterialParams m;
+  m.name = j.at("name").get<std::string>();
+  m.source = j.at("source").get<std::string>();
+  m.rho0 = j.at("density").get<double>();
+  m.shear_modulus = j.at("shear_modulus").get<double>();
+  m.eos = {j.at("eos_c0").get<double>(), j.at("eos_S").get<double>(),
+           j.at("eos_gamma0").get<double>()};
+  m.specific_heat = j.at("specific_heat").get<double>();
+  m.T_ref = j.at("reference_temperature").get<double>();
+  m.T_melt = j.at("melting_temperature").get<double>();
+  m.taylor_quinney = j.at("taylor_quinney").get<double>();
+  m.jc = {j.at("jc_A").get<double>(), j.at("jc_B").get<double>(), j.at("jc_n").get<double>(),
+          j.at("jc_C").get<double>(), j.at("jc_m").get<double>(),
+          j.at("jc_reference_strain_rate").get<double>()};
+  m.damage = {j.at("damage_d1").get<double>(), j.at("damage_d2").get<double>(),
+              j.at("damage_d3").get<double>(), j.at("damage_d4").get<double>(),
+              j.at("damage_d5").get<double>()};
+  return m;
+}
+
+}  // namespace
+
 json to_json(const ResultRecord& r) {
   const auto& e = r.energy;
   const auto& p = r.provenance;
@@ -63,7 +114,12 @@ json to_json(const ResultRecord& r) {
         {"threads", p.threads},
         {"ranks", p.ranks},
         {"deck_sha256", p.deck_sha256},
-        {"started_utc", p.started_utc}}},
+        {"started_utc", p.started_utc},
+        {"materials", [&p] {
+           json a = json::array();
+           for (const auto& m : p.materials) a.push_back(material_json(m));
+           return a;
+         }()}}},
   };
 }
 
@@ -100,7 +156,10 @@ ResultRecord result_from_json(const json& j) {
   r.provenance = {p.at("git_commit").get<std::string>(), p.at("build_type").get<std::string>(),
                   p.at("compiler").get<std::string>(),   p.at("threads").get<int>(),
                   p.at("ranks").get<int>(),              p.at("deck_sha256").get<std::string>(),
-                  p.at("started_utc").get<std::string>()};
+                  p.at("started_utc").get<std::string>(), {}};
+  // Records written before the materials were copied in have none.
+  if (p.contains("materials"))
+    for (const auto& m : p.at("materials")) r.provenance.materials.push_back(material_from_json(m));
   return r;
 }
 

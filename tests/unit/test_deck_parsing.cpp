@@ -3,6 +3,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/deck/deck_reader.hpp"
 #include "cs/mat/hugoniot.hpp"
+#include "cs/mat/material_library.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace cs::deck;
 
@@ -298,4 +301,118 @@ TEST(DeckParsing, NonFiniteNumbersAreRefused) {
   EXPECT_NE(e.find("particle.diameter: must be a finite number, not nan"), std::string::npos) << e;
   const std::string i = error_of(replace_line("end_time", "end_time = inf"));
   EXPECT_NE(i.find("simulation.end_time: must be a finite number, not inf"), std::string::npos) << i;
+}
+
+namespace {
+
+// The seed deck with its particle made of a deck material `table` names.
+std::string with_deck_material(const std::string& table) {
+  return replace_line("material = \"aluminium-seed\"", "material = \"al_copy\"") + "\n" + table;
+}
+
+const char* kAluminiumCopy = R"toml([materials.al_copy]
+density = "2710 kg/m^3"
+shear_modulus = "27 GPa"
+specific_heat = "904 J/(kg K)"
+melting_temperature = "916 K"
+jc_A = "148.4 MPa"
+jc_B = "345.5 MPa"
+jc_n = 0.183
+jc_C = 0.001
+jc_m = 0.895
+jc_reference_strain_rate = "1 1/s"
+damage_d1 = 0.071
+damage_d2 = 1.248
+damage_d3 = -1.142
+damage_d4 = 0.147
+damage_d5 = 1.0
+eos_c0 = "5386 m/s"
+eos_S = 1.339
+eos_gamma0 = 1.97
+)toml";
+
+}  // namespace
+
+// The library's seed aluminium written out as a deck material is the same
+// material, field by field, and the particle uses it by name.
+TEST(DeckMaterials, SeedAluminiumWrittenInTheDeckIsTheLibraryEntry) {
+  const Case c = parse_case(with_deck_material(kAluminiumCopy), "user.toml");
+  ASSERT_EQ(c.materials.size(), 1u);
+  const cs::mat::MaterialParams& m = case_material(c, c.particle.material);
+  const cs::mat::MaterialParams& lib = cs::mat::find_material("aluminium-seed");
+  EXPECT_EQ(m.name, "al_copy");
+  EXPECT_EQ(m.source, "deck user.toml");
+  for (const auto& [a, b] : std::vector<std::pair<double, double>>{
+           {m.rho0, lib.rho0}, {m.shear_modulus, lib.shear_modulus},
+           {m.specific_heat, lib.specific_heat}, {m.T_ref, lib.T_ref}, {m.T_melt, lib.T_melt},
+           {m.taylor_quinney, lib.taylor_quinney}, {m.jc.A, lib.jc.A}, {m.jc.B, lib.jc.B},
+           {m.jc.n, lib.jc.n}, {m.jc.C, lib.jc.C}, {m.jc.m, lib.jc.m},
+           {m.jc.eps_dot0, lib.jc.eps_dot0}, {m.damage.d1, lib.damage.d1},
+           {m.damage.d2, lib.damage.d2}, {m.damage.d3, lib.damage.d3},
+           {m.damage.d4, lib.damage.d4}, {m.damage.d5, lib.damage.d5}, {m.eos.c0, lib.eos.c0},
+           {m.eos.S, lib.eos.S}, {m.eos.gamma0, lib.eos.gamma0}})
+    EXPECT_DOUBLE_EQ(a, b);
+  EXPECT_EQ(particle_material(c).name, "al_copy");
+  EXPECT_EQ(substrate_material(c).name, "aluminium-seed");
+}
+
+// E and ν instead of G: G = E/(2(1 + ν)), c0 = sqrt(K/ρ0), K = E/(3(1 − 2ν));
+// the Wilkins–Guinan copper (E 117 GPa, ν 0.35) gives the library's entry.
+// Linear hardening and a linear EOS by leaving n, C, S and Γ at their defaults.
+TEST(DeckMaterials, YoungsModulusAndPoissonRatioGiveShearModulusAndBulkSpeed) {
+  const Case c = parse_case(with_deck_material(R"toml([materials.al_copy]
+density = "8930 kg/m^3"
+youngs_modulus = "117 GPa"
+poisson_ratio = 0.35
+specific_heat = "383 J/(kg K)"
+melting_temperature = "1e9 K"
+taylor_quinney = 0
+jc_A = "400 MPa"
+jc_B = "100 MPa"
+)toml"), "user.toml");
+  const cs::mat::MaterialParams& m = c.materials.at(0);
+  const cs::mat::MaterialParams& wg = cs::mat::find_material("copper-wilkins-guinan");
+  EXPECT_NEAR(m.shear_modulus, wg.shear_modulus, 1e-6 * wg.shear_modulus);
+  EXPECT_NEAR(m.eos.c0, wg.eos.c0, 1e-9 * wg.eos.c0);
+  EXPECT_NEAR(m.youngs_modulus(), 117e9, 1e-6 * 117e9);
+  EXPECT_NEAR(m.poisson_ratio(), 0.35, 1e-12);
+  EXPECT_EQ(m.jc.n, 1.0);
+  EXPECT_EQ(m.jc.C, 0.0);
+  EXPECT_EQ(m.eos.S, 0.0);
+  EXPECT_EQ(m.eos.gamma0, 0.0);
+  EXPECT_EQ(m.taylor_quinney, 0.0);
+}
+
+TEST(DeckMaterials, UnitsOfTheMaterialParameters) {
+  EXPECT_DOUBLE_EQ(parse_quantity("0.904 kJ/(kg K)", Dimension::specific_heat), 904.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("904 J/kg/K", Dimension::specific_heat), 904.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("1e-3 1/ms", Dimension::rate), 1.0);
+  EXPECT_DOUBLE_EQ(parse_quantity("2.5 J/m^2", Dimension::energy_per_area), 2.5);
+  EXPECT_DOUBLE_EQ(parse_quantity("2500 mJ/m^2", Dimension::energy_per_area), 2.5);
+  EXPECT_THROW(parse_quantity("904 J/kg", Dimension::specific_heat), std::invalid_argument);
+}
+
+// A malformed material table: each error names the file, line and key.
+TEST(DeckMaterials, MalformedTablesNameFileLineAndKey) {
+  const std::string poisson = error_of(with_deck_material(R"toml([materials.al_copy]
+density = "8930 kg/m^3"
+youngs_modulus = "117 GPa"
+poisson_ratio = 0.6
+)toml"));
+  EXPECT_NE(poisson.find(": materials.al_copy.poisson_ratio: poisson_ratio must lie in (-1, 0.5)"),
+            std::string::npos)
+      << poisson;
+  EXPECT_NE(poisson.find("bad.toml:"), std::string::npos) << poisson;
+  const std::string both = error_of(with_deck_material(std::string(kAluminiumCopy) +
+                                                       "youngs_modulus = \"70 GPa\"\n"));
+  EXPECT_NE(both.find("materials.al_copy.youngs_modulus: give shear_modulus"), std::string::npos)
+      << both;
+  const std::string unknown = error_of(with_deck_material(std::string(kAluminiumCopy) +
+                                                          "jc_D = 1.0\n"));
+  EXPECT_NE(unknown.find("materials.al_copy.jc_D: unknown key"), std::string::npos) << unknown;
+  const std::string shadow = error_of(replace_line("[case]", "[materials.copper-ofhc]\n"
+                                                             "density = 8930\n[case]"));
+  EXPECT_NE(shadow.find("materials.copper-ofhc: 'copper-ofhc' is a library material"),
+            std::string::npos)
+      << shadow;
 }

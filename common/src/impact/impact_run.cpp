@@ -53,6 +53,9 @@ io::ResultRecord start_record(const std::string& method, const deck::Case& c,
   rec.cohesion = id.cohesion;
   rec.provenance = io::current_provenance(c.sha256);
   rec.provenance.threads = omp_get_max_threads();
+  rec.provenance.materials = {deck::particle_material(c)};
+  if (c.substrate.material != c.particle.material)
+    rec.provenance.materials.push_back(deck::substrate_material(c));
   return rec;
 }
 

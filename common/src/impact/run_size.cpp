@@ -43,8 +43,8 @@ RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, double
   RunSize s;
   s.points = (particle_area(c) + c.substrate.width * c.substrate.depth) / (dx * dx);
   const double c_max =
-      std::max(mat::find_material(c.particle.material).longitudinal_wave_speed(),
-               mat::find_material(c.substrate.material).longitudinal_wave_speed());
+      std::max(deck::case_material(c, c.particle.material).longitudinal_wave_speed(),
+               deck::case_material(c, c.substrate.material).longitudinal_wave_speed());
   const double dt = kCourantLowerBound * dx / (c_max + velocity);
   s.steps = c.simulation.max_end_time / dt;
   s.memory_bytes = s.points * bytes_per_point;

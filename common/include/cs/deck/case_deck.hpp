@@ -4,6 +4,7 @@
 // are errors naming file, line and key.
 #pragma once
 
+#include "cs/deck/deck_materials.hpp"
 #include "cs/deck/deck_reader.hpp"
 #include "cs/deck/geometry.hpp"
 #include "cs/mat/material_params.hpp"
@@ -95,6 +96,8 @@ struct Case {
   CohesionSpec cohesion;
   SimulationSpec simulation;
   OutputSpec output;
+  /// The deck's own [materials.NAME] (deck_materials.hpp), by name like the library's.
+  std::vector<mat::MaterialParams> materials;
   /// The parsed deck (overrides applied), shared and never copied: toml++
   /// drops source positions when it copies a node, and every later error
   /// (a solver section's, a method's refusal) must still name the line.

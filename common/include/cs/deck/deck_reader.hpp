@@ -33,7 +33,19 @@ private:
 };
 
 /// Physical dimension of a quantity, naming the units accepted for it.
-enum class Dimension { dimensionless, length, velocity, stress, time, temperature, force, density };
+enum class Dimension {
+  dimensionless,
+  length,
+  velocity,
+  stress,
+  time,
+  temperature,
+  force,
+  density,
+  specific_heat,    ///< J/(kg K)
+  rate,             ///< 1/s
+  energy_per_area,  ///< J/m² (fracture energies)
+};
 
 /// Parses "25 um" (or a bare number) into SI; throws std::invalid_argument
 /// with the accepted units when the unit does not fit `dim`.
@@ -56,6 +68,8 @@ public:
   DeckReader(const toml::table& table, std::filesystem::path file, std::string section);
 
   bool has(const std::string& key) const;
+  /// The table's keys (in key order).
+  std::vector<std::string> keys() const;
 
   /// A quantity (number or "value unit" string) converted to SI.
   double quantity(const std::string& key, Dimension dim) const;

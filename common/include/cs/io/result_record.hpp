@@ -3,8 +3,11 @@
 // printed by `csbench run --json`.
 #pragma once
 
+#include "cs/mat/material_params.hpp"
+
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -31,6 +34,11 @@ struct Provenance {
   int ranks = 1;
   std::string deck_sha256;
   std::string started_utc;
+  /// The particle's and the substrate's materials as the run used them, in
+  /// full and in SI, under the keys of a deck's [materials.NAME] table
+  /// (cs/deck/deck_materials.hpp): with the deck's values in the record,
+  /// summary.json alone reruns the case.
+  std::vector<mat::MaterialParams> materials;
 };
 
 struct ResultRecord {
