@@ -47,7 +47,7 @@ run_geometry() {    # the seed case in plane strain and in RZ, both methods, wit
 }
 run_taylor() {      # the copper Taylor bar: a resolution ladder in RZ, plane strain for contrast
   local T=benchmarks/cases/taylor_bar_cu.toml
-  $B sweep $T --methods sph --velocities 227 --cohesion off --resolutions 16,32,64 \
+  $B sweep $T --methods sph --velocities 227 --cohesion off --resolutions 16,32,64,128 \
      --out runs/taylor_rz_sph
   $B sweep $T --methods fem --velocities 227 --cohesion off --resolutions 8,16,32 \
      --out runs/taylor_rz_fem

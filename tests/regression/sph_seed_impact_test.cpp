@@ -76,9 +76,10 @@ namespace {
 
 // Every particle loop gathers in a fixed neighbour order and reduces only with
 // min/max, so the state after N steps is bitwise the same for any thread count.
-TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
-  const auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
-                                     "benchmarks/cases/al_on_al_seed.toml");
+void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometry) {
+  auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
+                               "benchmarks/cases/al_on_al_seed.toml");
+  c.geometry = geometry;
   const auto o = cs::sph::parse_sph_options(c);
   std::vector<double> x[2], vy[2], p[2];
   for (int threads : {1, 2}) {
@@ -96,6 +97,16 @@ TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_TRUE(x[0] == x[1]);
   EXPECT_TRUE(vy[0] == vy[1]);
   EXPECT_TRUE(p[0] == p[1]);
+}
+
+TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain);
+}
+
+// The reflections across the axis follow the real list entries in cell order,
+// so the axisymmetric lists and sums are as thread-count independent.
+TEST(SphSeedImpact, AxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric);
 }
 
 }  // namespace
