@@ -5,18 +5,23 @@
 
 namespace cs::sph {
 
-std::size_t add_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
-                     double vy) {
+namespace {
+
+// The lattice points inside the disc of `diameter` centred at (cx, cy): N =
+// D/dx points across, half-integer offsets for even N, integer ones for odd
+// N; `meridian_half`: only the columns x = cx + (i + ½)dx, i ≥ 0, so that the
+// reflections across x = cx continue the lattice (the axisymmetric sphere).
+std::size_t add_lattice_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
+                             double vy, bool meridian_half) {
   const double dx = s.spacing();
   const double radius = 0.5 * diameter;
-  // N = D/dx points across: half-integer offsets for even N, integer ones for odd N.
   const long across = std::lround(diameter / dx);
   const double shift = across % 2 == 0 ? 0.5 : 0.0;
   const int half = static_cast<int>(std::ceil(radius / dx)) + 1;
   std::size_t added = 0;
   for (int j = -half; j <= half; ++j) {
-    for (int i = -half; i <= half; ++i) {
-      const double px = (i + shift) * dx, py = (j + shift) * dx;
+    for (int i = meridian_half ? 0 : -half; i <= half; ++i) {
+      const double px = (i + (meridian_half ? 0.5 : shift)) * dx, py = (j + shift) * dx;
       // Cell-centre test with a tolerance, so that N = D/dx points span the diameter.
       if (px * px + py * py <= radius * radius * (1.0 + 1e-12)) {
         s.add_particle(cx + px, cy + py, vx, vy);
@@ -27,23 +32,15 @@ std::size_t add_disc(ParticleSystem& s, double cx, double cy, double diameter, d
   return added;
 }
 
+}  // namespace
+
+std::size_t add_disc(ParticleSystem& s, double cx, double cy, double diameter, double vx,
+                     double vy) {
+  return add_lattice_disc(s, cx, cy, diameter, vx, vy, false);
+}
+
 std::size_t add_half_disc(ParticleSystem& s, double cy, double diameter, double vx, double vy) {
-  const double dx = s.spacing();
-  const double radius = 0.5 * diameter;
-  const long across = std::lround(diameter / dx);
-  const double shift = across % 2 == 0 ? 0.5 : 0.0;
-  const int half = static_cast<int>(std::ceil(radius / dx)) + 1;
-  std::size_t added = 0;
-  for (int j = -half; j <= half; ++j) {
-    for (int i = 0; i <= half; ++i) {
-      const double px = (i + 0.5) * dx, py = (j + shift) * dx;
-      if (px * px + py * py <= radius * radius * (1.0 + 1e-12)) {
-        s.add_particle(px, cy + py, vx, vy);
-        ++added;
-      }
-    }
-  }
-  return added;
+  return add_lattice_disc(s, 0.0, cy, diameter, vx, vy, true);
 }
 
 std::size_t add_half_ring_disc(ParticleSystem& s, double cy, double diameter, double vx,

@@ -139,15 +139,20 @@ double rz_column_wave_speed(int rings, bool all_on_rollers) {
   return (stations[1] - stations[0]) / (crossing[1] - crossing[0]);
 }
 
+void check_rz_wave_speed(int rings, bool all_on_rollers, const char* name, const char* quantity,
+                         double tolerance) {
+  const double c_L = mat::find_material("aluminium-seed").longitudinal_wave_speed();
+  const double c = rz_column_wave_speed(rings, all_on_rollers);
+  std::printf("RZ column of %d rings%s: c = %.2f m/s, analytic %.2f m/s, error %+.4f %%\n", rings,
+              all_on_rollers ? ", v_r = 0 imposed" : "", c, c_L, 100.0 * (c / c_L - 1.0));
+  test::expect_verified(name, quantity, c, c_L, tolerance, "sqrt((K + 4G/3)/rho), seed Table 1");
+}
+
 // Uniaxial strain imposed: −0.0166 % achieved (as plane strain's −0.0134 %);
 // 0.05 % is 3 × that.
 TEST(SphAxisymmetric, LongitudinalWaveSpeedAlongTheAxis) {
-  const double c_L = mat::find_material("aluminium-seed").longitudinal_wave_speed();
-  const double c = rz_column_wave_speed(6, true);
-  std::printf("RZ column, v_r = 0 imposed: c = %.2f m/s, analytic %.2f m/s, error %+.4f %%\n", c,
-              c_L, 100.0 * (c / c_L - 1.0));
-  test::expect_verified("sph_rz_wave_speed", "c_L along z, cylinder in uniaxial strain [m/s]", c,
-                        c_L, 5e-4, "sqrt((K + 4G/3)/rho), seed Table 1");
+  check_rz_wave_speed(6, true, "sph_rz_wave_speed", "c_L along z, cylinder in uniaxial strain [m/s]",
+                      5e-4);
 }
 
 // Rollers on the outer ring only. Within the kernel support of the axis the
@@ -158,12 +163,8 @@ TEST(SphAxisymmetric, LongitudinalWaveSpeedAlongTheAxis) {
 // a layer of fixed width whose share falls as 1/rings. At 12 rings: 1.5 %
 // is 2.6 × the −0.57 % achieved.
 TEST(SphAxisymmetric, RadialBalanceNearTheAxisHoldsTheColumnInUniaxialStrain) {
-  const double c_L = mat::find_material("aluminium-seed").longitudinal_wave_speed();
-  const double c = rz_column_wave_speed(12, false);
-  std::printf("RZ column of 12 free rings: c = %.2f m/s, analytic %.2f m/s, error %+.4f %%\n", c,
-              c_L, 100.0 * (c / c_L - 1.0));
-  test::expect_verified("sph_rz_wave_speed_free_rings", "c_L along z, 12 free rings [m/s]", c,
-                        c_L, 1.5e-2, "sqrt((K + 4G/3)/rho), seed Table 1");
+  check_rz_wave_speed(12, false, "sph_rz_wave_speed_free_rings", "c_L along z, 12 free rings [m/s]",
+                      1.5e-2);
 }
 
 // Seed sphere (r = 10) at 780 m/s on a free substrate (no fixed particle, no
