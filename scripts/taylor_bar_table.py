@@ -40,7 +40,8 @@ def main():
             rows.append((label, r))
     if not rows:
         sys.exit("taylor_bar_table: no runs found")
-    rows.sort(key=lambda lr: (lr[0] != "axisymmetric", lr[1]["method"], lr[1]["resolution"]))
+    order = {label: k for k, label in enumerate(dict.fromkeys(lr[0] for lr in rows))}
+    rows.sort(key=lambda lr: (order[lr[0]], lr[1]["method"], lr[1]["resolution"]))
     lines = [
         "# The copper Taylor bar",
         "",
@@ -53,7 +54,7 @@ def main():
         "reference band. Plastic and viscous: shares of the impact energy E0 = ½ m v². One run "
         "at a time on the 2-core machine.",
         "",
-        "| geometry | method | resolution | points | final length [mm] | off | foot radius [mm] "
+        "| geometry, variant | method | resolution | points | final length [mm] | off | foot radius [mm] "
         "| off | plastic / E0 | viscous / E0 | energy error | wall [s] |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
