@@ -58,7 +58,7 @@ run_taylor() {      # the copper Taylor bar: a resolution ladder in RZ, plane st
   $B sweep $T --set sph.av_alpha=0.5 --set sph.av_beta=1.0 --methods sph --velocities 227 \
      --cohesion off --resolutions 32 --out runs/taylor_rz_sph_av_half
   $B sweep $T --set sph.av_balsara=true --methods sph --velocities 227 --cohesion off \
-     --resolutions 32 --out runs/taylor_rz_sph_balsara
+     --resolutions 32,64 --out runs/taylor_rz_sph_balsara
   /usr/bin/python3 scripts/taylor_bar_table.py axisymmetric=runs/taylor_rz_sph \
      axisymmetric=runs/taylor_rz_fem "plane strain=runs/taylor_plane" \
      "axisymmetric, SPH alpha 0.5 beta 1=runs/taylor_rz_sph_av_half" \
