@@ -16,7 +16,14 @@
 
 namespace cs::sph {
 
-void check_deck(const deck::Case& c) { (void)parse_sph_options(c); }
+void check_deck(const deck::Case& c) {
+  (void)parse_sph_options(c);
+  // A rigid substrate is a frictionless plane wall (rigid_wall.hpp), which has no bond slots.
+  if (c.substrate.rigid && c.cohesion.enabled)
+    throw deck::error_at(c, "cohesion.enabled",
+                         "a rigid substrate is a frictionless wall without cohesion in the SPH "
+                         "solver; disable cohesion");
+}
 
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
   const auto wall0 = std::chrono::steady_clock::now();
