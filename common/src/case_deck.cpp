@@ -32,9 +32,7 @@ std::string sha256_hex(std::string_view bytes) {
 /// A material key: must name one of the deck's [materials] or a library entry.
 std::string read_material(const DeckReader& r, const Case& c) {
   const std::string name = r.string("material");
-  bool in_deck = false;
-  for (const auto& m : c.materials) in_deck = in_deck || m.name == name;
-  if (!in_deck && !mat::has_material(name)) {
+  if (!deck_material(c, name) && !mat::has_material(name)) {
     std::string known;
     for (const auto& m : c.materials) known += (known.empty() ? "" : ", ") + m.name;
     for (const auto& n : mat::material_names()) known += (known.empty() ? "" : ", ") + n;

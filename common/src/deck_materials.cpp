@@ -100,10 +100,15 @@ std::vector<mat::MaterialParams> read_deck_materials(const DeckReader& root) {
   return out;
 }
 
-const mat::MaterialParams& case_material(const Case& c, const std::string& name) {
+const mat::MaterialParams* deck_material(const Case& c, const std::string& name) {
   for (const auto& m : c.materials)
-    if (m.name == name) return m;
-  return mat::find_material(name);
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+const mat::MaterialParams& case_material(const Case& c, const std::string& name) {
+  const mat::MaterialParams* m = deck_material(c, name);
+  return m ? *m : mat::find_material(name);
 }
 
 }  // namespace cs::deck

@@ -21,6 +21,13 @@ mat::ModelOptions model_options(const deck::Case& c) {
 
 }  // namespace
 
+void check_cohesion(const deck::Case& c, bool cohesion) {
+  if (c.substrate.rigid && cohesion)
+    throw deck::error_at(c, "cohesion.enabled",
+                         "a rigid substrate is a frictionless wall without cohesion in the SPH "
+                         "solver; disable cohesion");
+}
+
 ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double velocity,
                          int resolution, bool cohesion) {
   if (resolution < 2) throw std::invalid_argument("resolution must be at least 2");
@@ -82,10 +89,7 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   s.contact.body_a = s.particle_body;
   s.contact.body_b = s.substrate_body;
   s.contact.rigid_wall = c.substrate.rigid;
-  if (cohesion && c.substrate.rigid)
-    throw deck::error_at(c, "substrate.rigid",
-                         "a rigid substrate is a frictionless wall without cohesion; run it "
-                         "with cohesion off");
+  check_cohesion(c, cohesion);
   if (cohesion)
     s.contact.cohesion = mat::DugdaleBarenblatt(c.cohesion.traction, c.cohesion.critical_opening);
 

@@ -73,9 +73,7 @@ bool Solver::accelerate(double dt) {
     // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
 #pragma omp simd reduction(+ : ax, ay, heat) reduction(max : mu_max)
     for (int k = 0; k < count; ++k) {
-      const bool ghost = kRZ && nb[k] >= n_real;
-      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
-      const double s = ghost ? -1.0 : 1.0;  // the reflection of j: x, v_x, rz terms flip
+      const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x, rz terms flip
       const double dx = xi - s * x[j], dy = yi - y[j];
       const double r2 = dx * dx + dy * dy;
       const double F = slot_f[k];

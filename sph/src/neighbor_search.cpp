@@ -82,48 +82,43 @@ bool NeighborSearch::fill(const ParticleData& p, double r2_list, double r2_pair,
     int c = 0, pc = 0;
     int* out = &list_[i * stride];
     int* pout = &pair_list_[i * pstride];
-    for (int oy = -1; oy <= 1; ++oy) {
-      const int row = (cy + oy) * ncx_;
-      for (int ox = -1; ox <= 1; ++ox) {
-        const std::size_t cell = static_cast<std::size_t>(row + cx + ox);
-        for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-          const int j = cell_particles_[static_cast<std::size_t>(k)];
-          if (j == static_cast<int>(i)) continue;
-          const std::size_t ju = static_cast<std::size_t>(j);
-          const double dx = xi - p.x[ju], dy = yi - p.y[ju];
-          const double r2 = dx * dx + dy * dy;
-          if (r2 >= r2_list) continue;
-          const int bj = p.body[ju];
-          if (bj == bi) {
-            if (c < stride_) out[c] = j;
-            ++c;
-          } else if (collect_pairs && bj == body_b && r2 < r2_pair) {
-            if (pc < pair_stride_) pout[pc] = j;
-            ++pc;
-          }
-        }
-      }
-    }
-    // Reflections across the axis: same-body j with |(−x_j, y_j) − x_i| <
-    // r_list, found around the mirror point (−x_i, y_i).
-    if (mirror_axis && xi * xi < r2_list) {
-      const int mx = static_cast<int>((-xi - x_min_) / cell_);
+    // Every particle j in the 3 × 3 cells around cell column `column`, row cy.
+    auto for_each_near = [&](int column, auto&& visit) {
       for (int oy = -1; oy <= 1; ++oy) {
         const int row = (cy + oy) * ncx_;
         for (int ox = -1; ox <= 1; ++ox) {
-          const std::size_t cell = static_cast<std::size_t>(row + mx + ox);
-          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-            const int j = cell_particles_[static_cast<std::size_t>(k)];
-            const std::size_t ju = static_cast<std::size_t>(j);
-            if (p.body[ju] != bi) continue;
-            const double dx = xi + p.x[ju], dy = yi - p.y[ju];
-            if (dx * dx + dy * dy >= r2_list) continue;
-            if (c < stride_) out[c] = j + static_cast<int>(n);
-            ++c;
-          }
+          const std::size_t cell = static_cast<std::size_t>(row + column + ox);
+          for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k)
+            visit(cell_particles_[static_cast<std::size_t>(k)]);
         }
       }
-    }
+    };
+    for_each_near(cx, [&](int j) {
+      if (j == static_cast<int>(i)) return;
+      const std::size_t ju = static_cast<std::size_t>(j);
+      const double dx = xi - p.x[ju], dy = yi - p.y[ju];
+      const double r2 = dx * dx + dy * dy;
+      if (r2 >= r2_list) return;
+      const int bj = p.body[ju];
+      if (bj == bi) {
+        if (c < stride_) out[c] = j;
+        ++c;
+      } else if (collect_pairs && bj == body_b && r2 < r2_pair) {
+        if (pc < pair_stride_) pout[pc] = j;
+        ++pc;
+      }
+    });
+    // Reflections across the axis: same-body j with |(−x_j, y_j) − x_i| <
+    // r_list, found around the mirror point (−x_i, y_i).
+    if (mirror_axis && xi * xi < r2_list)
+      for_each_near(static_cast<int>((-xi - x_min_) / cell_), [&](int j) {
+        const std::size_t ju = static_cast<std::size_t>(j);
+        if (p.body[ju] != bi) return;
+        const double dx = xi + p.x[ju], dy = yi - p.y[ju];
+        if (dx * dx + dy * dy >= r2_list) return;
+        if (c < stride_) out[c] = j + static_cast<int>(n);
+        ++c;
+      });
     count_[i] = c;
     pair_count_[i] = pc;
     max_count = std::max(max_count, c);

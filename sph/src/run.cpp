@@ -18,11 +18,7 @@ namespace cs::sph {
 
 void check_deck(const deck::Case& c) {
   (void)parse_sph_options(c);
-  // A rigid substrate is a frictionless plane wall (rigid_wall.hpp), which has no bond slots.
-  if (c.substrate.rigid && c.cohesion.enabled)
-    throw deck::error_at(c, "cohesion.enabled",
-                         "a rigid substrate is a frictionless wall without cohesion in the SPH "
-                         "solver; disable cohesion");
+  check_cohesion(c, c.cohesion.enabled);
 }
 
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {

@@ -30,7 +30,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   rxx_.assign(n, 0.0);
   rxy_.assign(n, 0.0);
   ryy_.assign(n, 0.0);
-  eta_ = sys_.particles.rho;
+  eta_.assign(n, 0.0);  // axisymmetric only, set by store_stress
   hoop_.assign(n, 0.0);
   mu_max_.assign(n, 0.0);
   balsara_.assign(n, 1.0);
@@ -177,10 +177,9 @@ void Solver::compute_xsph_in() {
     const double rho_i = rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
 #pragma omp simd reduction(+ : sx, sy)
     for (int k = 0; k < count; ++k) {
-      const bool ghost = kRZ && nb[k] >= n_real;
-      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
+      const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);
       const double w = p.mass[j] * slot_w[k] / (0.5 * (rho_i + rho[j]));
-      sx += w * ((ghost ? -1.0 : 1.0) * p.vx[j] - vx_i);
+      sx += w * (s * p.vx[j] - vx_i);
       sy += w * (p.vy[j] - vy_i);
     }
     const bool moves_x = p.constraint[i] == Constraint::free;

@@ -60,9 +60,7 @@ bool Solver::update_stress_in(double dt) {
     // per list slot for the momentum and XSPH passes at the same positions.
 #pragma omp simd reduction(+ : g00, g01, g10, g11, m00, m01, m11, rho_sum)
     for (int k = 0; k < count; ++k) {
-      const bool ghost = kRZ && nb[k] >= n_real;  // a reflection: x, v_x change sign
-      const std::size_t j = static_cast<std::size_t>(ghost ? nb[k] - n_real : nb[k]);
-      const double s = ghost ? -1.0 : 1.0;
+      const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x change sign
       const double dx = xi - s * p.x[j], dy = yi - p.y[j];
       const double r = std::sqrt(dx * dx + dy * dy);
       double w, F;

@@ -36,6 +36,9 @@ struct Case;
 /// The deck's [materials] tables (none: empty).
 std::vector<mat::MaterialParams> read_deck_materials(const DeckReader& root);
 
+/// The case's deck material `name`, or null when the deck defines none of that name.
+const mat::MaterialParams* deck_material(const Case& c, const std::string& name);
+
 /// The material `name` of a case: one of its deck materials, or the library's.
 const mat::MaterialParams& case_material(const Case& c, const std::string& name);
 

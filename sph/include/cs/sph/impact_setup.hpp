@@ -28,4 +28,8 @@ struct ImpactSetup {
 ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double velocity,
                          int resolution, bool cohesion);
 
+/// Throws (located at cohesion.enabled) for cohesion on a rigid substrate: a
+/// frictionless plane wall (rigid_wall.hpp) has no bond slots.
+void check_cohesion(const deck::Case& c, bool cohesion);
+
 }  // namespace cs::sph

@@ -24,6 +24,20 @@
 
 namespace cs::sph {
 
+/// A same-body list entry decoded: the particle and the sign its x and v_x
+/// (and the rz components of its tensors) take, −1 for a reflection across
+/// the axis. `kMirrored`: the lists hold reflections (axisymmetric runs).
+struct ListEntry {
+  std::size_t j;
+  double sign;
+};
+template <bool kMirrored>
+inline ListEntry decode_entry(int entry, int n_particles) {
+  const bool reflection = kMirrored && entry >= n_particles;
+  return {static_cast<std::size_t>(reflection ? entry - n_particles : entry),
+          reflection ? -1.0 : 1.0};
+}
+
 class NeighborSearch {
 public:
   /// Rebuilds the lists. `pair_radius` ≤ `list_radius`; contact pairs are

@@ -79,7 +79,6 @@ public:
                     Constraint constraint = Constraint::free, double area = 0.0);
 
   double spacing() const { return spacing_; }
-  deck::Geometry geometry() const { return geometry_; }
   bool axisymmetric() const { return geometry_ == deck::Geometry::axisymmetric; }
   std::size_t size() const { return particles.size(); }
   int body_count() const { return static_cast<int>(bodies.size()); }

@@ -32,8 +32,6 @@ public:
     if (body == body_) fy += fy_[i - begin_];
   }
 
-  int body() const { return body_; }
-  const PenaltyContact& penalty() const { return penalty_; }
   std::size_t touching() const;
   double energy() const;
 

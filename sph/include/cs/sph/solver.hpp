@@ -194,8 +194,9 @@ private:
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
   std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
   std::vector<double> rxx_, rxy_, ryy_;  // artificial stress R
-  std::vector<double> eta_;              // pair density: ρ, or η = 2π r ρ (axisymmetric)
-  std::vector<double> hoop_;             // σ_θθ/(ρ r), the hoop acceleration (axisymmetric)
+  // Axisymmetric only: the pair density η = 2π r ρ (plane strain reads ρ)
+  // and the hoop acceleration σ_θθ/(ρ r).
+  std::vector<double> eta_, hoop_;
   std::vector<double> mu_max_;           // largest approach μ_ij of the step
   std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
   std::vector<double> xsph_vx_, xsph_vy_;
