@@ -1,6 +1,7 @@
 # cs_common: the materials library, case decks, result records and the I/O both
 # solvers share. No deal.II here (DESIGN.md).
 add_library(cs_common
+  src/cohesive_law.cpp
   src/johnson_cook.cpp
   src/material_params.cpp
   src/material_model.cpp

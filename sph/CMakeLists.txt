@@ -5,6 +5,7 @@ add_library(cs_sph
   src/lattice.cpp
   src/neighbor_search.cpp
   src/contact.cpp
+  src/contact_bonds.cpp
   src/rigid_wall.cpp
   src/solver.cpp
   src/stress_update.cpp

@@ -11,6 +11,7 @@ function(cs_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} cs_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_compile_definitions(${name} PRIVATE
     CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     CS_VERIFICATION_DIR="${CMAKE_CURRENT_BINARY_DIR}/verification")

@@ -62,14 +62,14 @@ void add_check_command(CLI::App& app) {
       std::printf("          1D shock pressure at contact %.2f GPa (csbench hugoniot)\n",
                   sh.pressure * 1e-9);
     }
-    if (c.cohesion.enabled)
-      std::printf("cohesion  Dugdale-Barenblatt on: traction %.3g MPa, delta_c %.3g um, "
-                  "G_c %.3g J/m^2\n",
-                  c.cohesion.traction * 1e-6, c.cohesion.critical_opening * 1e6,
-                  c.cohesion.traction * c.cohesion.critical_opening);
-    else
-      std::printf("cohesion  off (traction %.3g MPa, delta_c %.3g um when switched on)\n",
-                  c.cohesion.traction * 1e-6, c.cohesion.critical_opening * 1e6);
+    {
+      const mat::CohesiveLaw law = c.cohesion.cohesive_law();
+      std::printf("cohesion  %s, %s: traction %.3g MPa, delta_c %.3g um, G_c %.3g J/m^2, "
+                  "shear weight %.3g\n",
+                  c.cohesion.enabled ? "on" : "off (when switched on)", mat::to_string(law.shape()),
+                  law.traction_strength() * 1e-6, law.critical_opening() * 1e6,
+                  law.fracture_energy(), law.shear_weight());
+    }
     std::printf("run       end %.1f ns, resolution %d points per diameter (dx %.3f um), "
                 "plasticity %s, damage %s, Taylor-Quinney %.2f\n",
                 c.simulation.end_time * 1e9, c.simulation.resolution,

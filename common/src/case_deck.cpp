@@ -220,11 +220,30 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
   }
   if (auto r = root.table("cohesion")) {
     c.cohesion.enabled = r->boolean_or("enabled", false);
+    const std::string law = r->choice_or("law", {"dugdale", "bilinear", "exponential"}, "dugdale");
+    c.cohesion.law = *mat::cohesive_shape_from(law);
     c.cohesion.traction = r->quantity("traction", Dimension::stress);
     r->require("traction", c.cohesion.traction >= 0.0, "cohesive traction must be >= 0");
-    c.cohesion.critical_opening = r->quantity("critical_opening", Dimension::length);
-    r->require("critical_opening", c.cohesion.critical_opening > 0.0,
-               "critical opening (delta_c) must be > 0");
+    c.cohesion.shear_weight = r->quantity_or("shear_weight", Dimension::dimensionless, 0.0);
+    r->require("shear_weight", c.cohesion.shear_weight >= 0.0, "shear_weight (beta) must be >= 0");
+    // δc, or Gc from which the shape gives δc: one of the two.
+    const bool by_opening = r->has("critical_opening"), by_energy = r->has("fracture_energy");
+    r->require(by_energy ? "fracture_energy" : "critical_opening", by_opening != by_energy,
+               by_energy ? "give critical_opening or fracture_energy, not both"
+                         : "missing: give critical_opening or fracture_energy");
+    if (by_opening) {
+      c.cohesion.critical_opening = r->quantity("critical_opening", Dimension::length);
+      r->require("critical_opening", c.cohesion.critical_opening > 0.0,
+                 "critical opening (delta_c) must be > 0");
+    } else {
+      const double gc = r->quantity("fracture_energy", Dimension::energy_per_area);
+      r->require("fracture_energy", gc > 0.0, "fracture energy must be > 0");
+      r->require("traction", c.cohesion.traction > 0.0,
+                 "cohesive traction must be > 0 with a fracture energy");
+      c.cohesion.critical_opening =
+          mat::CohesiveLaw::from_fracture_energy(c.cohesion.law, c.cohesion.traction, gc)
+              .critical_opening();
+    }
     r->finish();
   }
   {

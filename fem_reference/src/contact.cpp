@@ -1,6 +1,6 @@
 // Contact between the two bodies: the contact surfaces (from the mesh, and
 // rebuilt after erosion), frictionless penalty node-to-segment contact in two
-// passes, and Dugdale–Barenblatt cohesive bonds.
+// passes, and mixed-mode cohesive bonds.
 //
 // Each pass takes one body's surface nodes as slaves against the other's
 // segments (pass 1: particle nodes on substrate segments; pass 2 the other
@@ -10,9 +10,24 @@
 // Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
 // tributary area; the reaction goes to the segment's nodes by the linear
 // shape functions. The spring's energy ½ ε g² A is the ledger's "contact".
-// With cohesion, a particle node that touched carries a bond that pulls with
-// σc A while 0 < g < δc (cs/mat/cohesive_law.hpp); the work against it is
-// the law's work() over the opening increments.
+// With cohesion, a particle node that touched carries a bond
+// (cs/mat/cohesive_law.hpp, the deck's law). Under pressure it is welded
+// where it touches: anchored at the material point ξ of the substrate face
+// it penetrates, so no shear opening builds up in compression. Once in
+// front of the substrate its normal opening is the gap g to the nearest
+// face, its tangential opening δt = (x − X_anchor)·t its slide from the
+// anchor along the anchor face's tangent t (both move with the material, so
+// a rigid rotation opens nothing); it pulls with −A (Tn n + Tt t), the
+// reactions go to the faces' nodes by ξ. The work against it is booked from
+// the law's energy (a state function of the openings and δmax) times the
+// node's tributary area A, step by step since A changes.
+//
+// Erosion: a bond whose node is orphaned, or whose anchor face is no longer
+// substrate surface, is booked as broken with the rest of its work of
+// separation, not passed to the faces newly exposed. An eroded element has
+// failed (its strain passed the erosion limit), and the faces it exposes
+// were never pressed onto the other body, so no weld formed on them; a
+// passed bond would be a bond without a weld.
 #include "solver_state.hpp"
 
 #include "q1_element.hpp"
@@ -75,7 +90,7 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
     if (orphan[s[0]] || orphan[s[1]]) continue;
     const double ax = x[s[0]][0], ay = x[s[0]][1], bx = x[s[1]][0], by = x[s[1]][1];
     const double h0 = h0s[j];
-    const double reach = std::max(h0, problem.critical_opening) * 1.5;
+    const double reach = std::max(h0, problem.cohesive_law.breaking_opening()) * 1.5;
     if (px < std::min(ax, bx) - reach || px > std::max(ax, bx) + reach ||
         py < std::min(ay, by) - reach || py > std::max(ay, by) + reach)
       continue;
@@ -105,6 +120,8 @@ void ExplicitSolver::Impl::contact_forces() {
   C.energy = 0.0;
   C.n_compression = 0;
   C.bonded_length = 0.0;
+  C.bonded_area = 0.0;
+  const mat::CohesiveLaw& law = cohesive_law();
   if (C.segments[0].empty() || C.segments[1].empty()) return;
   // Tributary areas (half of the adjacent segments, × 2πr in axisymmetry).
   std::array<std::vector<double>, 2> area, length;
@@ -131,7 +148,7 @@ void ExplicitSolver::Impl::contact_forces() {
       char& was_in = C.penetrating[pass][n];
       double& offset = C.pen_offset[pass][n];
       if (hit.segment < 0) {
-        if (bond && bond->created && !bond->state.broken) bond->state.broken = true;  // slid off
+        if (bond) break_bond(n);  // slid off
         continue;  // was_in and offset kept: off a segment's end for a step, not out
       }
       const auto best = static_cast<std::size_t>(hit.segment);
@@ -156,23 +173,55 @@ void ExplicitSolver::Impl::contact_forces() {
       was_in = best_g < 0.0 ? 1 : 0;
       if (best_g >= 0.0) offset = 0.0;
       double fn = 0.0;  // force on the slave along +n
+      double ft = 0.0, tx = 0.0, ty = 0.0;  // bond shear force along the anchor face's t
       if (best_g < 0.0) {
         if (g_pen < 0.0) {
           const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
           fn = -eps * g_pen * A;
           C.energy += 0.5 * eps * g_pen * g_pen * A;
         }
-        if (bond) {
+        if (bond && !bond->state.broken) {  // welded here, under pressure
           bond->created = true;
-          bond->last_opening = 0.0;
+          bond->anchor_face = {s[0], s[1]};
+          bond->anchor_xi = hit.xi;
+          const double e = law.energy(best_g, 0.0, bond->state);
+          C.cohesive_work += A * (e - bond->last_energy);
+          bond->last_energy = e;
+          bond->area = A;
         }
       } else if (bond && bond->created && !bond->state.broken) {
-        const double tr = cohesive_law.traction(best_g, bond->state);
-        fn = -tr * A;
-        C.cohesive_work += A * cohesive_law.work(bond->last_opening, best_g);
-        bond->last_opening = best_g;
+        double slide = 0.0;
+        if (law.shear_weight() > 0.0) {
+          const auto [p0, p1] = bond->anchor_face;
+          const double xi = bond->anchor_xi;
+          const double len = std::hypot(x[p1][0] - x[p0][0], x[p1][1] - x[p0][1]);
+          tx = (x[p1][0] - x[p0][0]) / len;
+          ty = (x[p1][1] - x[p0][1]) / len;
+          slide = (x[n][0] - (1.0 - xi) * x[p0][0] - xi * x[p1][0]) * tx +
+                  (x[n][1] - (1.0 - xi) * x[p0][1] - xi * x[p1][1]) * ty;
+        }
+        const mat::CohesiveTraction T = law.traction(best_g, slide, bond->state);
+        fn = -T.normal * A;
+        ft = -T.tangential * A;
+        const double e = law.energy(best_g, slide, bond->state);
+        C.cohesive_work += A * (e - bond->last_energy);
+        bond->last_energy = e;
+        bond->area = A;
       }
-      if (bond && bond->created && !bond->state.broken) C.bonded_length += length[slave][n];
+      if (bond && bond->created && !bond->state.broken) {
+        C.bonded_length += length[slave][n];
+        C.bonded_area += A;
+      }
+      if (ft != 0.0) {  // the shear pull, its reaction at the anchor
+        const auto [p0, p1] = bond->anchor_face;
+        const double xi = bond->anchor_xi;
+        f_con[n][0] += ft * tx;
+        f_con[n][1] += ft * ty;
+        f_con[p0][0] -= (1.0 - xi) * ft * tx;
+        f_con[p0][1] -= (1.0 - xi) * ft * ty;
+        f_con[p1][0] -= xi * ft * tx;
+        f_con[p1][1] -= xi * ft * ty;
+      }
       // Only a force makes contact: a forgiven overlap alone holds nothing.
       if (fn == 0.0) continue;
       if (fn > 0.0) ++C.n_compression;  // the penalty pushes; a bond pulls (fn < 0)
@@ -235,12 +284,33 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
       }
   }
   C.fresh_pending = true;
+  break_bonds_on_lost_faces();
+}
+
+void ExplicitSolver::Impl::break_bond(unsigned n) {
+  internal::Bond& b = contact.bonds[n];
+  if (!b.created || b.state.broken) return;
+  b.state.broken = true;
+  const double e = cohesive_law().separation_work();
+  contact.cohesive_work += b.area * (e - b.last_energy);
+  b.last_energy = e;
+}
+
+void ExplicitSolver::Impl::break_bonds_on_lost_faces() {
+  std::set<std::pair<unsigned, unsigned>> faces;
+  for (const auto& sg : contact.segments[1]) faces.insert(edge_key(sg[0], sg[1]));
+  for (unsigned n : contact.surface_nodes[0]) {
+    const internal::Bond& b = contact.bonds[n];
+    if (b.created && !b.state.broken && !faces.count(edge_key(b.anchor_face[0], b.anchor_face[1])))
+      break_bond(n);
+  }
 }
 
 // ---- the contact state as the outcome layer reads it ------------------------
 
 std::size_t ExplicitSolver::pairs_in_compression() const { return impl_->contact.n_compression; }
 double ExplicitSolver::bonded_length() const { return impl_->contact.bonded_length; }
+double ExplicitSolver::bonded_area() const { return impl_->contact.bonded_area; }
 std::size_t ExplicitSolver::intact_bonds() const {
   std::size_t k = 0;
   for (const auto& b : impl_->contact.bonds) k += (b.created && !b.state.broken) ? 1 : 0;

@@ -70,8 +70,7 @@ void ExplicitSolver::Impl::erode(std::size_t e, ErosionCause cause) {
     if (--active_elements[n] == 0) {
       ke += 0.5 * mass[n] * v2;
       orphan[n] = 1;
-      internal::Bond& bond = contact.bonds[n];
-      if (bond.created) bond.state.broken = true;  // its bond goes with it
+      break_bond(n);  // its bond goes with it (contact.cpp: why not passed on)
       mass[n] = 0.0;
       v[n] = a[n] = f_int[n] = {0.0, 0.0};
       continue;

@@ -22,7 +22,7 @@
 //                         (element_kernel.cpp)
 //   4. contact_forces():  two-pass penalty node-to-segment (frictionless,
 //                         ε = f_s K/h per pass, force ε g × tributary area),
-//                         Dugdale–Barenblatt bonds (cs/mat/cohesive_law.hpp)
+//                         mixed-mode cohesive bonds (cs/mat/cohesive_law.hpp)
 //                         on the particle-node → substrate-segment pairs of
 //                         pass 1: a node that touched carries a bond that pulls
 //                         with σc × its tributary area while 0 < g < δc
@@ -76,7 +76,6 @@ ExplicitSolver::Impl::Impl(const Problem& p, const BlockLayout& blocks)
       models{mat::MaterialModel(p.bodies[0].material, p.model),
              mat::MaterialModel(p.bodies[1].material, p.model)} {
   if (p.threads > 0) omp_set_num_threads(p.threads);
-  if (p.cohesion) cohesive_law = mat::DugdaleBarenblatt(p.cohesive_traction, p.critical_opening);
   setup_system();
 }
 

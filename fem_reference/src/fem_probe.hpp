@@ -30,7 +30,8 @@ public:
   std::array<double, 2> particle_com_velocity() const override { return s_.body_com_velocity(0); }
   double particle_kinetic_energy() const override { return s_.body_kinetic_energy(0); }
   impact::ContactState contact() const override {
-    return {s_.pairs_in_compression(), s_.intact_bonds(), s_.broken_bonds(), s_.bonded_length()};
+    return {s_.pairs_in_compression(), s_.intact_bonds(), s_.broken_bonds(), s_.bonded_length(),
+            s_.bonded_area()};
   }
   impact::EnergyLedger energy() const override {
     const Energies E = s_.energies();

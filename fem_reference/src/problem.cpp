@@ -33,8 +33,7 @@ Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   p.fix_base = c.substrate.fix_base;
   p.fix_sides = c.substrate.fix_sides;
   p.cohesion = request.cohesion;
-  p.cohesive_traction = c.cohesion.traction;
-  p.critical_opening = c.cohesion.critical_opening;
+  p.cohesive_law = c.cohesion.cohesive_law();
   p.end_time = c.simulation.end_time;
   p.max_end_time = c.simulation.max_end_time;
   p.threads = request.threads;

@@ -38,9 +38,14 @@ namespace internal {
 using NodeVectors = std::vector<std::array<double, 2>>;
 
 /// A contact surface node's cohesive bond (pass particle → substrate only).
+/// It is anchored at the material point ξ of the substrate face (p, q) it
+/// last touched; the tangential opening is the node's slide from there.
 struct Bond {
   bool created = false;
-  double last_opening = 0.0;
+  std::array<unsigned, 2> anchor_face{0, 0};
+  double anchor_xi = 0.0;
+  double last_energy = 0.0;  ///< the law's energy per area at the last step [J/m²]
+  double area = 0.0;         ///< the node's tributary area at the last step
   mat::CohesiveBond state;
 };
 
@@ -58,6 +63,7 @@ struct ContactState {
   double cohesive_work = 0.0;
   std::size_t n_compression = 0;                 // node–segment pairs with a penalty force, last step
   double bonded_length = 0.0;                    // tributary length of the intact bonds, last step
+  double bonded_area = 0.0;                      // their area (× 2πr in axisymmetry), last step
   // Per pass and slave node: penetrating in the last step, and the overlap
   // its pair was created with (≤ 0; penalised is only g − offset < 0).
   std::array<std::vector<char>, 2> penetrating;
@@ -100,7 +106,7 @@ struct ExplicitSolver::Impl {
   bool axi;
   internal::MeshIo mesh_io;
   std::array<mat::MaterialModel, 2> models;
-  mat::DugdaleBarenblatt cohesive_law;
+  const mat::CohesiveLaw& cohesive_law() const { return problem.cohesive_law; }
   /// Threads only pay off above a few hundred elements: each step opens
   /// five parallel regions, and their barriers cost more than a small mesh's work.
   bool parallel = false;
@@ -162,6 +168,10 @@ struct ExplicitSolver::Impl {
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
   void erode(std::size_t e, ErosionCause cause);
   void rebuild_surfaces();                          // (contact.cpp)
+  /// Breaks node n's bond and books the rest of its work of separation.
+  void break_bond(unsigned n);
+  /// Breaks the bonds whose anchor face is no longer a substrate surface.
+  void break_bonds_on_lost_faces();
   /// Node → its index among the live nodes (orphans of erosion: −1), in
   /// node order: the order of material_points() and of the point frames
   /// (solver_output.cpp).

@@ -38,6 +38,10 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
   next.proposed.assign(m, 0);
   next.distance.assign(m, 0.0);
   next.weight.assign(m, 1.0);
+  next.ref_nx.assign(m, 0.0);
+  next.ref_ny.assign(m, 0.0);
+  next.bond_length.assign(m, 0.0);
+  next.bond_energy.assign(m, 0.0);
   next.bond.assign(m, mat::CohesiveBond{});
 
   // Carry bond states over: both lists are sorted by (a, b).
@@ -49,9 +53,17 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
     if (k < m && next.a[k] == ia && next.b[k] == jb) {
       next.bonded[k] = 1;
       next.bond[k] = pairs_.bond[old];
+      next.cohesive[k] = pairs_.cohesive[old];
+      next.ref_nx[k] = pairs_.ref_nx[old];
+      next.ref_ny[k] = pairs_.ref_ny[old];
+      next.bond_length[k] = pairs_.bond_length[old];
+      next.bond_energy[k] = pairs_.bond_energy[old];
     } else if (cohesion_) {
-      // Left the list: beyond reach, so broken; its work of separation is spent.
-      next.dissipated_cohesive += cohesion_->fracture_energy() * bond_length_ * pairs_.weight[old];
+      // Left the list: beyond reach, so broken; the rest of its work of
+      // separation is spent (none once broken: bond_energy is then all of it).
+      next.dissipated_cohesive +=
+          pairs_.cohesive[old] + pairs_.weight[old] * pairs_.bond_length[old] *
+                                     (cohesion_->separation_work() - pairs_.bond_energy[old]);
       ++next.departed_bonds;
     }
   }
@@ -69,11 +81,16 @@ void ContactInterface::rebuild(const NeighborSearch& nbr, const ParticleSystem& 
   pairs_ = std::move(next);
 }
 
-void ContactInterface::compute_forces(const ParticleData& p) {
+void ContactInterface::compute_forces(const ParticleData& p, const NeighborSearch& nbr,
+                                      const std::vector<double>& spin, double dt) {
   ContactPairs& c = pairs_;
   const long long n_a = static_cast<long long>(c.a_offset.size()) - 1;
   const double d0 = penalty_.distance();
+  // An interface particle (bounding the bonds' tributary lengths): one
+  // within half a spacing of touching, or holding an intact bond.
+  const double r_interface = d0 + 0.5 * spacing_;
   const bool one_to_one = matching_ == BondMatching::one_to_one;
+  interface_.assign(static_cast<std::size_t>(n_a), 0);
   if (cohesion_ && one_to_one) mark_substrate_particles_with_intact_bonds();
   // Distances and bond formation, one A particle at a time (its pairs are
   // contiguous), so that formation can see all of the particle's pairs: each
@@ -100,6 +117,7 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       c.distance[q] = r;
       c.touching[q] = r < d0 ? 1 : 0;
       c.proposed[q] = 0;
+      if (r < r_interface) interface_[static_cast<std::size_t>(kk)] = 1;
       if (c.bonded[q] && !c.bond[q].broken) has_intact_bond = true;
       // One_to_one: a substrate particle that holds an intact bond takes no other.
       const bool b_free = !one_to_one || !b_intact_[static_cast<std::size_t>(c.b[q]) - b_begin_];
@@ -108,6 +126,7 @@ void ContactInterface::compute_forces(const ParticleData& p) {
         closest = q;
       }
     }
+    if (has_intact_bond) interface_[static_cast<std::size_t>(kk)] = 1;
     if (cohesion_ && !has_intact_bond && closest < end) {
       if (one_to_one) {
         c.proposed[closest] = 1;
@@ -131,59 +150,21 @@ void ContactInterface::compute_forces(const ParticleData& p) {
       const double weight = rings_ ? M_PI * (std::abs(p.x[i]) + std::abs(p.x[j])) : 1.0;
       c.weight[q] = weight;
       double f = penalty_.force(r);  // repulsive > 0
-      double w = 0.0;
-      if (cohesion_ && c.bonded[q]) {
-        const double opening = r - d0;
-        f -= cohesion_->traction(opening, c.bond[q]) * bond_length_;
-        // A fixed bond length: the work so far is ℓ ∫ σ dδ from 0 to δ now
-        // (to δc once broken).
-        w = bond_length_ * cohesion_->work(0.0, c.bond[q].broken ? cohesion_->critical_opening()
-                                                                 : opening);
+      double f_tangent = 0.0;
+      if (cohesion_ && c.bonded[q] && !c.bond[q].broken) {
+        double f_bond = 0.0;
+        load_bond(q, p, nbr, spin, dt, f_bond, f_tangent);
+        f += f_bond;
       }
       const double inv_r = r > 0.0 ? 1.0 / r : 0.0;
       c.fx[q] = weight * f * dx * inv_r;
       c.fy[q] = weight * f * dy * inv_r;
+      if (f_tangent != 0.0) {  // along the frame's t = (−n_y, n_x)
+        c.fx[q] -= weight * f_tangent * c.ref_ny[q];
+        c.fy[q] += weight * f_tangent * c.ref_nx[q];
+      }
       c.energy[q] = weight * penalty_.energy(r);
-      c.cohesive[q] = weight * w;
     }
-  }
-}
-
-void ContactInterface::mark_substrate_particles_with_intact_bonds() {
-  const ContactPairs& c = pairs_;
-  const long long n_b = static_cast<long long>(c.b_offset.size()) - 1;
-  b_intact_.assign(static_cast<std::size_t>(n_b), 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n_b))
-  for (long long kk = 0; kk < n_b; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
-    for (int t = c.b_offset[k]; t < c.b_offset[k + 1]; ++t) {
-      const std::size_t q = static_cast<std::size_t>(c.b_pairs[static_cast<std::size_t>(t)]);
-      if (c.bonded[q] && !c.bond[q].broken) b_intact_[k] = 1;
-    }
-  }
-}
-
-// One_to_one matching: each substrate particle without an intact bond (as
-// marked at the start of the step; no bond forms or breaks in between)
-// accepts the closest of the bonds proposed to it (each powder particle
-// proposes at most one, so ever_bonded_ has one writer per entry).
-void ContactInterface::accept_one_bond_per_substrate_particle() {
-  ContactPairs& c = pairs_;
-  const long long n_b = static_cast<long long>(c.b_offset.size()) - 1;
-#pragma omp parallel for schedule(static) if (worth_parallel(n_b))
-  for (long long kk = 0; kk < n_b; ++kk) {
-    const auto k = static_cast<std::size_t>(kk);
-    if (b_intact_[k]) continue;
-    std::size_t best = c.size();
-    for (std::size_t t = static_cast<std::size_t>(c.b_offset[k]);
-         t < static_cast<std::size_t>(c.b_offset[k + 1]); ++t) {
-      const std::size_t q = static_cast<std::size_t>(c.b_pairs[t]);
-      // b_pairs is in pair order, so a tie keeps the lower powder-particle index.
-      if (c.proposed[q] && (best == c.size() || c.distance[q] < c.distance[best])) best = q;
-    }
-    if (best == c.size()) continue;
-    c.bonded[best] = 1;
-    ever_bonded_[static_cast<std::size_t>(c.a[best]) - a_begin_] = 1;
   }
 }
 

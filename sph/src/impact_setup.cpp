@@ -91,7 +91,7 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   s.contact.rigid_wall = c.substrate.rigid;
   check_cohesion(c, cohesion);
   if (cohesion)
-    s.contact.cohesion = mat::DugdaleBarenblatt(c.cohesion.traction, c.cohesion.critical_opening);
+    s.contact.cohesion = c.cohesion.cohesive_law();
 
   // Anything beyond twice the impact speed over the whole run is a blow-up.
   const double margin = std::max(2.0 * D, 2.0 * velocity * c.simulation.end_time);

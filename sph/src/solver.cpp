@@ -34,6 +34,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   hoop_.assign(n, 0.0);
   mu_max_.assign(n, 0.0);
   balsara_.assign(n, 1.0);
+  spin_.assign(n, 0.0);
   xsph_vx_.assign(n, 0.0);
   xsph_vy_.assign(n, 0.0);
   damping_rate_.assign(n, 0.0);
@@ -56,6 +57,8 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
       contact_ = ContactInterface(contact.body_a, contact.body_b, penalty, contact.cohesion, dx_,
                                   opt_.one_to_one_bonds ? BondMatching::one_to_one
                                                         : BondMatching::particle,
+                                  opt_.tributary_bond_area ? BondArea::tributary
+                                                           : BondArea::lattice,
                                   axisymmetric_);
     }
     // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
@@ -71,7 +74,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   // A zero-length step: stresses of the initial states, the interacting pairs
   // and the initial accelerations.
   if (update_stress(0.0)) {
-    if (has_contact_) contact_.compute_forces(sys_.particles);
+    if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, 0.0);
     if (has_wall_) wall_.compute_forces(sys_);
     update_acceleration(0.0);
   }
@@ -261,7 +264,7 @@ bool Solver::step() {
   if (opt_.xsph_epsilon > 0.0) compute_xsph();
   if (!drift(dt)) return false;
   if (!update_stress(dt)) return false;
-  if (has_contact_) contact_.compute_forces(sys_.particles);
+  if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, dt);
   if (has_wall_) wall_.compute_forces(sys_);
   if (!update_acceleration(dt)) return false;
   kick(0.5 * dt);

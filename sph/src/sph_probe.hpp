@@ -29,9 +29,8 @@ public:
   double particle_kinetic_energy() const override { return s_.kinetic_energy(pb_); }
   impact::ContactState contact() const override {
     const ContactInterface& c = s_.contact();
-    const std::size_t intact = c.intact_bonds();
-    return {s_.touching_contacts(), intact, c.broken_bonds(),
-            static_cast<double>(intact) * s_.system().spacing()};
+    return {s_.touching_contacts(), c.intact_bonds(), c.broken_bonds(), c.bonded_length(),
+            c.bonded_area()};
   }
   impact::EnergyLedger energy() const override {
     const EnergyState E = s_.energy();

@@ -123,6 +123,7 @@ bool Solver::update_stress_in(double dt) {
     inc.dD(0, 1) = inc.dD(1, 0) = 0.5 * (l01 + l10) * dt;
     inc.dD(2, 2) = hoop * dt;
     inc.dW(0, 1) = 0.5 * (l01 - l10) * dt;
+    spin_[i] = 0.5 * (l10 - l01);
     inc.dW(1, 0) = -inc.dW(0, 1);
     inc.dt = dt;
     inc.rho = rho_new;

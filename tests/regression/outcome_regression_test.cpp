@@ -19,6 +19,7 @@
 #include "cs/impact/material_point_frames.hpp"
 #include "cs/io/point_frames.hpp"
 #include "cs/sph/run.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -77,7 +78,7 @@ TEST_P(OutcomeOfBothMethods, RecordIsTheOutcomeLayerAppliedToTheLastFrame) {
   const std::string method = GetParam();
   deck::Case c = seed_case();
   c.output.frames = 2;
-  const auto out = std::filesystem::temp_directory_path() / ("cs_outcome_frames_" + method);
+  const auto out = cs::test::scratch_dir("outcome_frames_" + method);
   const io::ResultRecord r = run(method, c, 800.0, 8, out);
   ASSERT_EQ(r.status, "ok") << method;
   const auto frames = out / "frames.h5";

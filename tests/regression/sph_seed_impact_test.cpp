@@ -6,6 +6,7 @@
 #include "cs/sph/impact_setup.hpp"
 #include "cs/sph/run.hpp"
 #include "cs/sph/solver.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,7 @@ cs::io::RunRequest request(int resolution, const std::filesystem::path& out = {}
 
 TEST(SphSeedImpact, FlattensCratersAndReboundsAt780) {
   const auto c = seed_case();
-  const auto out = std::filesystem::temp_directory_path() / "cs_sph_seed_780";
+  const auto out = cs::test::scratch_dir("sph_seed_780");
   std::filesystem::remove_all(out);
   const cs::io::ResultRecord r = cs::sph::run(c, request(12, out));
   std::cout << cs::io::to_json(r).dump(2) << "\n";

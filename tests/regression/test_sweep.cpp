@@ -7,6 +7,7 @@
 #include "mpi_context.hpp"
 #include "solver_dispatch.hpp"
 #include "sweep.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -36,7 +37,7 @@ TEST(Sweep, RecordsEveryRunKeepsGoingAfterAFailureAndRestarts) {
   // diagnosis, the other two must not be affected.
   opt.velocities = {600.0, 3.0e5, 800.0};
   opt.cohesion = {false};
-  opt.out_dir = fs::temp_directory_path() / "cs_test_sweep";
+  opt.out_dir = cs::test::scratch_dir("sweep");
   opt.threads = 1;
   fs::remove_all(opt.out_dir);
   const bench::MpiContext mpi;
@@ -121,7 +122,7 @@ TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
   bench::SweepOptions opt;
   opt.methods = {"sph"};
   opt.velocities = {600.0};
-  opt.out_dir = fs::temp_directory_path() / "cs_test_sweep_stale";
+  opt.out_dir = cs::test::scratch_dir("sweep_stale");
   opt.threads = 1;
   fs::remove_all(opt.out_dir);
   const bench::MpiContext mpi;
@@ -155,7 +156,7 @@ TEST(Sweep, RefusedRunLeavesAFailedRecordAndReplacingLeavesNoStaging) {
   io::RunRequest req;
   req.velocity = 600.0;
   req.resolution = 100000;  // refused by the memory bound before any allocation
-  req.out_dir = fs::temp_directory_path() / "cs_test_refused_run";
+  req.out_dir = cs::test::scratch_dir("refused_run");
   req.threads = 1;
   fs::remove_all(req.out_dir);
   const io::ResultRecord refused = bench::run_method("sph", c, req);

@@ -126,8 +126,8 @@ TEST(FemOptions, SeedDeckIsValid) {
   EXPECT_DOUBLE_EQ(p.impact_velocity, 650.0);
   EXPECT_EQ(p.resolution, 16);
   EXPECT_TRUE(p.cohesion);
-  EXPECT_DOUBLE_EQ(p.cohesive_traction, 6.1e6);
-  EXPECT_DOUBLE_EQ(p.critical_opening, 0.2e-6);
+  EXPECT_DOUBLE_EQ(p.cohesive_law.traction_strength(), 6.1e6);
+  EXPECT_DOUBLE_EQ(p.cohesive_law.critical_opening(), 0.2e-6);
   EXPECT_DOUBLE_EQ(p.substrate_width, 175e-6);
 }
 

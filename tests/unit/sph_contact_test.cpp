@@ -1,6 +1,7 @@
 // Penalty contact between two bodies: compressive only, force k (d0 − r),
 // equal and opposite on the pair, stored energy ½ k (d0 − r)²; the cohesive
-// bond pulls with σc ℓ once formed and breaks for good at δc. The rigid
+// bond pulls with σc ℓ once formed and breaks for good at δc; its frame
+// turns with the pair, and its length is measured along the interface. The rigid
 // wall: the same law against a plane, without friction.
 #include "cs/mat/material_library.hpp"
 #include "cs/sph/contact.hpp"
@@ -17,12 +18,14 @@ namespace {
 
 using namespace cs::sph;
 
+const std::vector<double> kNoSpin(64, 0.0);  // ω per particle: none
+
 struct TwoParticles {
   ParticleSystem s{1e-6};
   NeighborSearch nbr;
   ContactInterface contact;
 
-  TwoParticles(double distance, std::optional<cs::mat::DugdaleBarenblatt> cohesion) {
+  TwoParticles(double distance, std::optional<cs::mat::CohesiveLaw> cohesion) {
     const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
     s.add_body("a", m, 300.0);
     s.add_particle(0.0, distance, 0.0, 0.0);
@@ -34,7 +37,7 @@ struct TwoParticles {
   }
   void move_a_to(double y) {
     s.particles.y[0] = y;
-    contact.compute_forces(s.particles);
+    contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
   }
   void force_on(std::size_t i, double& fx, double& fy) const {
     fx = fy = 0.0;
@@ -60,7 +63,7 @@ TEST(SphContact, PenaltyIsCompressiveOnlyAndEqualOpposite) {
 }
 
 TEST(SphContact, CohesiveBondPullsUntilCriticalOpening) {
-  const cs::mat::DugdaleBarenblatt law(6.1e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 6.1e6, 0.2e-6);
   TwoParticles t(0.95e-6, law);
   double fx, fy;
   t.move_a_to(0.95e-6);  // contact forms the bond
@@ -85,13 +88,14 @@ struct TwoRows {
   ContactInterface contact;
   static constexpr int kN = 5;
 
-  explicit TwoRows(const cs::mat::DugdaleBarenblatt& law) {
+  explicit TwoRows(const cs::mat::CohesiveLaw& law) {
     const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
     s.add_body("a", m, 300.0);
     for (int i = 0; i < kN; ++i) s.add_particle(i * 1e-6, 1.5e-6, 0.0, 0.0);
     s.add_body("b", m, 300.0);
     for (int i = 0; i < kN; ++i) s.add_particle(i * 1e-6, 0.0, 0.0, 0.0);
-    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6);
+    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, BondMatching::particle,
+                               BondArea::lattice);
     nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
     contact.rebuild(nbr, s);
   }
@@ -100,7 +104,7 @@ struct TwoRows {
   double move_row_a_to(double y) {
     const double f0 = force_on_a(), y0 = s.particles.y[0];
     for (int i = 0; i < kN; ++i) s.particles.y[static_cast<std::size_t>(i)] = y;
-    contact.compute_forces(s.particles);
+    contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
     return 0.5 * (f0 + force_on_a()) * (y - y0);
   }
   double force_on_a() const {
@@ -111,7 +115,7 @@ struct TwoRows {
 };
 
 TEST(SphCohesion, PullingApartDissipatesTractionTimesDeltaCPerBondArea) {
-  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
   TwoRows t(law);
   t.move_row_a_to(0.98e-6);  // contact: one bond per particle of row a
   ASSERT_EQ(t.contact.intact_bonds(), 5u);
@@ -134,7 +138,7 @@ TEST(SphCohesion, PullingApartDissipatesTractionTimesDeltaCPerBondArea) {
 }
 
 TEST(SphCohesion, CompressionWithoutPullingLeavesBondsIntact) {
-  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
   TwoRows t(law);
   for (double y : {0.98e-6, 0.9e-6, 0.8e-6, 0.95e-6, 1.0e-6}) t.move_row_a_to(y);
   EXPECT_EQ(t.contact.intact_bonds(), 5u);  // one per particle of a, however hard pressed
@@ -152,24 +156,25 @@ struct CrowdedRows {
   ContactInterface contact;
   static constexpr int kB = 5, kA = 2 * kB - 1;
 
-  CrowdedRows(const cs::mat::DugdaleBarenblatt& law, BondMatching matching) {
+  CrowdedRows(const cs::mat::CohesiveLaw& law, BondMatching matching,
+              BondArea area = BondArea::lattice) {
     const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
     s.add_body("a", m, 300.0);
     for (int i = 0; i < kA; ++i) s.add_particle(i * 0.5e-6, 1.5e-6, 0.0, 0.0);
     s.add_body("b", m, 300.0);
     for (int i = 0; i < kB; ++i) s.add_particle(i * 1e-6, 0.0, 0.0, 0.0);
-    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, matching);
+    contact = ContactInterface(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, matching, area);
     nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
     contact.rebuild(nbr, s);
   }
   void move_row_a_to(double y) {
     for (int i = 0; i < kA; ++i) s.particles.y[static_cast<std::size_t>(i)] = y;
-    contact.compute_forces(s.particles);
+    contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
   }
 };
 
 TEST(SphCohesion, ParticleMatchingBondsEveryCrowdedParticle) {
-  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
   CrowdedRows t(law, BondMatching::particle);
   t.move_row_a_to(0.8e-6);
   t.move_row_a_to(0.8e-6);
@@ -178,7 +183,7 @@ TEST(SphCohesion, ParticleMatchingBondsEveryCrowdedParticle) {
 }
 
 TEST(SphCohesion, OneToOneMatchingBondsEachSubstrateParticleOnce) {
-  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
   CrowdedRows t(law, BondMatching::one_to_one);
   for (int step = 0; step < 3; ++step) t.move_row_a_to(0.8e-6);  // proposals repeat, stay refused
   ASSERT_EQ(t.contact.intact_bonds(), static_cast<std::size_t>(CrowdedRows::kB));
@@ -197,7 +202,7 @@ TEST(SphCohesion, OneToOneRefusedParticleBondsItsNextChoice) {
   // a0 (x = 0.1 µm) and a1 (x = 0.4 µm), 0.7 µm above b0, b1, b2 (x = 0, 1, 2 µm):
   // both are closest to b0, which takes a0 (0.71 µm against 0.81 µm); a1 then
   // bonds to b1 (0.92 µm < d0), its next choice, at the following step.
-  const cs::mat::DugdaleBarenblatt law(50e6, 0.2e-6);
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
   ParticleSystem s{1e-6};
   const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
   s.add_body("a", m, 300.0);
@@ -208,9 +213,9 @@ TEST(SphCohesion, OneToOneRefusedParticleBondsItsNextChoice) {
   NeighborSearch nbr;
   nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
   contact.rebuild(nbr, s);
-  contact.compute_forces(s.particles);
+  contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
   EXPECT_EQ(contact.intact_bonds(), 1u);  // b0 refused a1
-  contact.compute_forces(s.particles);
+  contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
   EXPECT_EQ(contact.intact_bonds(), 2u);
   const ContactPairs& c = contact.pairs();
   for (std::size_t q = 0; q < c.size(); ++q)
@@ -219,7 +224,91 @@ TEST(SphCohesion, OneToOneRefusedParticleBondsItsNextChoice) {
     }
 }
 
+// A bonded pair turned rigidly about b: the bond's frame turns with the
+// pair's spin, so the opening stays normal and the pull keeps its
+// magnitude. Without the spin the same rotation is read as a shear opening.
+double rotated_pull(bool with_spin, bool& broken) {
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::bilinear, 50e6, 0.2e-6, 1.0);
+  ParticleSystem s{1e-6};
+  const cs::mat::MaterialModel m(cs::mat::find_material("aluminium-seed"));
+  s.add_body("a", m, 300.0);
+  s.add_particle(0.0, 0.95e-6, 0.0, 0.0);
+  s.add_body("b", m, 300.0);
+  s.add_particle(0.0, 0.0, 0.0, 0.0);
+  ContactInterface contact(0, 1, PenaltyContact(1e10, 1e-6), law, 1e-6, BondMatching::particle,
+                           BondArea::lattice);
+  NeighborSearch nbr;
+  nbr.build(s.particles, 3e-6, 2e-6, 0, 1);
+  contact.rebuild(nbr, s);
+  contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);  // pressed: bonded
+  const double r = 1.05e-6;                                // opened by 0.05 µm
+  s.particles.y[0] = r;
+  contact.compute_forces(s.particles, nbr, kNoSpin, 0.0);
+  const int steps = 600;
+  const double omega = (M_PI / 3.0) / steps;  // 60° in 600 steps of dt = 1
+  const std::vector<double> spin(2, with_spin ? omega : 0.0);
+  double worst = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    const double angle = M_PI / 2.0 + k * omega;
+    s.particles.x[0] = r * std::cos(angle);
+    s.particles.y[0] = r * std::sin(angle);
+    contact.compute_forces(s.particles, nbr, spin, 1.0);
+    double fx = 0.0, fy = 0.0;
+    contact.gather(0, 0, fx, fy);
+    worst = std::max(worst, std::abs(std::hypot(fx, fy) / (law.envelope(0.05e-6) * 1e-6) - 1.0));
+  }
+  broken = contact.intact_bonds() == 0;
+  return worst;
+}
+
 }  // namespace
+
+TEST(SphBond, RigidRotationOfABondedPairOpensNothing) {
+  bool broken = true;
+  EXPECT_LT(rotated_pull(true, broken), 1e-9);  // measured 4e-12
+  EXPECT_FALSE(broken);
+  // The same turn read in a fixed frame: a slide of r sin 60° ≫ δc breaks it.
+  rotated_pull(false, broken);
+  EXPECT_TRUE(broken);
+}
+
+// A bond slid along the interface at constant height pulls back along it
+// with the law's Tt and holds down with its Tn (bilinear, β = 0.8).
+TEST(SphBond, ShearOpeningPullsBackAlongTheInterface) {
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::bilinear, 50e6, 0.2e-6, 0.8);
+  TwoRows t(law);
+  t.move_row_a_to(0.98e-6);
+  t.move_row_a_to(1.03e-6);
+  for (int i = 0; i < TwoRows::kN; ++i) t.s.particles.x[static_cast<std::size_t>(i)] += 0.05e-6;
+  t.contact.compute_forces(t.s.particles, t.nbr, kNoSpin, 0.0);
+  // Each pair: d = (0.05, 1.03) µm, δn = |d| − d0, δt = 0.05 µm along the frame t = −x̂.
+  const double r = std::hypot(0.05e-6, 1.03e-6);
+  cs::mat::CohesiveBond probe;
+  law.traction(0.03e-6, 0.0, probe);  // the history: opened to 0.03 µm
+  const cs::mat::CohesiveTraction T = law.traction(r - 1e-6, -0.05e-6, probe);
+  double fx = 0.0, fy = 0.0;
+  t.contact.gather(2, 0, fx, fy);
+  // Force on a: −ℓ (Tn e_r + Tt t), e_r = d/r, t = (−1, 0), ℓ = dx = 1 µm.
+  EXPECT_NEAR(fx, -1e-6 * (T.normal * 0.05e-6 / r - T.tangential), 1e-9 * std::abs(fx));
+  EXPECT_NEAR(fy, -1e-6 * T.normal * 1.03e-6 / r, 1e-9 * std::abs(fy));
+  EXPECT_LT(fx, 0.0);  // slid to +x, pulled back towards −x
+}
+
+// Crowded particles share the length they span: nine bonds 0.5 µm apart
+// measure 9 × 0.5 µm (each end takes its one neighbour's spacing), not the
+// lattice count 9 × dx.
+TEST(SphBond, TributaryLengthOfCrowdedBondsIsTheirSpacing) {
+  const cs::mat::CohesiveLaw law(cs::mat::CohesiveShape::dugdale, 50e6, 0.2e-6);
+  for (BondArea area : {BondArea::tributary, BondArea::lattice}) {
+    CrowdedRows t(law, BondMatching::particle, area);
+    t.move_row_a_to(0.8e-6);
+    t.move_row_a_to(0.8e-6);
+    ASSERT_EQ(t.contact.intact_bonds(), static_cast<std::size_t>(CrowdedRows::kA));
+    const double expected = (area == BondArea::tributary ? 0.5e-6 : 1e-6) * CrowdedRows::kA;
+    EXPECT_NEAR(t.contact.bonded_length(), expected, 1e-12 * expected);
+    EXPECT_EQ(t.contact.bonded_area(), t.contact.bonded_length());  // plane strain: per unit depth
+  }
+}
 
 
 // The rigid wall (rigid_wall.hpp): f_y = k (d0 − r) with r = y − y_wall + d0/2,

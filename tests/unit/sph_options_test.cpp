@@ -80,6 +80,7 @@ TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   EXPECT_EQ(o.contact_stiffness, d.contact_stiffness);
   EXPECT_EQ(o.contact_distance, d.contact_distance);
   EXPECT_EQ(o.one_to_one_bonds, d.one_to_one_bonds);
+  EXPECT_EQ(o.tributary_bond_area, d.tributary_bond_area);
   EXPECT_EQ(o.fixed_layers, d.fixed_layers);
   EXPECT_EQ(o.absorbing_width, d.absorbing_width);
   EXPECT_EQ(o.absorbing_strength, d.absorbing_strength);
@@ -97,6 +98,7 @@ density = "summation"
 xsph_epsilon = 0.5
 contact_stiffness = 2.0
 bond_matching = "one_to_one"
+bond_area = "tributary"
 absorbing_width = "10 um"
 disc_lattice = "square"
 )");
@@ -111,6 +113,7 @@ disc_lattice = "square"
   EXPECT_DOUBLE_EQ(o.xsph_epsilon, 0.5);
   EXPECT_DOUBLE_EQ(o.contact_stiffness, 2.0);
   EXPECT_TRUE(o.one_to_one_bonds);
+  EXPECT_TRUE(o.tributary_bond_area);
   EXPECT_DOUBLE_EQ(o.absorbing_width, 10e-6);
   EXPECT_FALSE(o.ring_disc);
 }

@@ -3,6 +3,7 @@
 // compiles as booktabs tabulars.
 #include "compare.hpp"
 #include "cs/io/result_record.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,7 +40,7 @@ io::ResultRecord record(const std::string& method, double v, bool cohesion, bool
 class Compare : public ::testing::Test {
 protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / "cs_test_compare";
+    root_ = cs::test::scratch_dir("compare");
     fs::remove_all(root_);
     // SPH: 600 rebound, 700 bonded, 800 bonded (cohesion on); FEM: 600
     // rebound, 700 failed, no 800 (missing).

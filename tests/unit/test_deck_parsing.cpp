@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -144,6 +145,35 @@ TEST(DeckParsing, NonPositiveCriticalOpeningIsImpossible) {
   EXPECT_NE(msg.find("cohesion.critical_opening: critical opening (delta_c) must be > 0"),
             std::string::npos)
       << msg;
+}
+
+// The seed deck's law is the seed's: Dugdale–Barenblatt, shear-free. A
+// fracture energy gives δc by each shape's Gc(σc, δc) (cohesive_law.hpp):
+// 1.22 J/m² at 6.1 MPa is δc = 0.2 µm (dugdale), 0.4 µm (bilinear),
+// 0.2/e µm (exponential).
+TEST(DeckParsing, CohesiveLawByNameAndByFractureEnergy) {
+  const Case seed = parse_case(seed_text(), "seed.toml");
+  EXPECT_EQ(seed.cohesion.law, cs::mat::CohesiveShape::dugdale);
+  EXPECT_EQ(seed.cohesion.shear_weight, 0.0);
+  const struct {
+    const char* law;
+    double critical_opening;
+  } cases[] = {{"dugdale", 0.2e-6}, {"bilinear", 0.4e-6}, {"exponential", 0.2e-6 / std::exp(1.0)}};
+  for (const auto& k : cases) {
+    std::string deck = seed_text();
+    for (const auto& [from, to] :
+         {std::pair<std::string, std::string>{"law = \"dugdale\"", std::string("law = \"") + k.law + "\""},
+          {"critical_opening = \"0.2 um\"", "fracture_energy = \"1.22 J/m^2\""},
+          {"shear_weight = 0.0", "shear_weight = 0.7"}}) {
+      ASSERT_NE(deck.find(from), std::string::npos) << from;
+      deck.replace(deck.find(from), from.size(), to);
+    }
+    const Case c = parse_case(deck, "g.toml");
+    EXPECT_EQ(cs::mat::to_string(c.cohesion.law), std::string(k.law));
+    EXPECT_NEAR(c.cohesion.critical_opening, k.critical_opening, 1e-9 * k.critical_opening) << k.law;
+    EXPECT_NEAR(c.cohesion.cohesive_law().fracture_energy(), 1.22, 1e-12) << k.law;
+    EXPECT_EQ(c.cohesion.shear_weight, 0.7);
+  }
 }
 
 TEST(DeckParsing, WrongUnitNamesTheAcceptedOnes) {

@@ -14,6 +14,7 @@
 #include "cs/impact/impact_outcome.hpp"
 #include "cs/impact/impact_series.hpp"
 #include "cs/impact/material_point_frames.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -197,7 +198,7 @@ TEST(MaterialPointFrames, RoundTripThroughFramesH5) {
   add_block(p, 0, -2e-6, 0.0, 4, 3, 1e-6);
   p.temperature[5] = 612.345678901234;
   p.y[7] -= 1.23456789e-7;
-  const auto dir = std::filesystem::temp_directory_path() / "cs_material_point_frames";
+  const auto dir = cs::test::scratch_dir("material_point_frames");
   std::filesystem::create_directories(dir);
   {
     cs::io::PointFrameWriter w(dir, "frames.h5", "");

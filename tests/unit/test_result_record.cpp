@@ -2,6 +2,7 @@
 // time series written to CSV.
 #include "cs/io/result_record.hpp"
 #include "cs/io/time_series.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,7 +41,7 @@ TEST(ResultRecord, RoundTripThroughFile) {
   r.energy.cohesive = 1.5e-7;
   r.n_steps = 1234567890123LL;
   r.provenance = current_provenance("abc");
-  const auto dir = std::filesystem::temp_directory_path() / "cs_test_result_record";
+  const auto dir = cs::test::scratch_dir("result_record");
   std::filesystem::remove_all(dir);
   write_result(r, dir / "summary.json");
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json.tmp"));
@@ -63,7 +64,8 @@ TEST(TimeSeries, ColumnsAndCsv) {
   EXPECT_DOUBLE_EQ(ts.column("v")[1], 770.5);
   EXPECT_THROW(ts.append({1.0}), std::invalid_argument);
   EXPECT_THROW(ts.column("x"), std::out_of_range);
-  const auto file = std::filesystem::temp_directory_path() / "cs_test_series.csv";
+  const auto file = cs::test::scratch_dir("series") / "series.csv";
+  std::filesystem::create_directories(file.parent_path());
   ts.write_csv(file);
   std::ifstream in(file);
   std::string header, row;
@@ -71,6 +73,6 @@ TEST(TimeSeries, ColumnsAndCsv) {
   std::getline(in, row);
   EXPECT_EQ(header, "t,v");
   EXPECT_EQ(row, "0,780");
-  ts.write_hdf5(std::filesystem::temp_directory_path() / "cs_test_series.h5");
-  EXPECT_GT(std::filesystem::file_size(std::filesystem::temp_directory_path() / "cs_test_series.h5"), 0u);
+  ts.write_hdf5(file.parent_path() / "series.h5");
+  EXPECT_GT(std::filesystem::file_size(file.parent_path() / "series.h5"), 0u);
 }

@@ -8,6 +8,7 @@
 #include "compare.hpp"
 #include "output_lock.hpp"
 #include "sweep.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -85,7 +86,7 @@ TEST(RunSize, SeedCaseEstimateAndLimits) {
 }
 
 TEST(OutputLock, SecondWriterIsRefusedUntilTheFirstLetsGo) {
-  const fs::path dir = fs::temp_directory_path() / "cs_test_output_lock" / "run";
+  const fs::path dir = cs::test::scratch_dir("output_lock") / "run";
   fs::remove_all(dir.parent_path());
   {
     const bench::OutputLock first(dir);
@@ -114,7 +115,7 @@ TEST(RunIdentity, AStaleRecordIsNotReused) {
 }
 
 TEST(KeptAside, CompareSkipsTheDirectoriesKeptBesideARun) {
-  const fs::path sweep = fs::temp_directory_path() / "cs_test_kept_aside";
+  const fs::path sweep = cs::test::scratch_dir("kept_aside");
   fs::remove_all(sweep);
   io::ResultRecord r;
   r.method = "sph";

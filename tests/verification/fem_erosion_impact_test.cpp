@@ -13,6 +13,7 @@
 // distortion".
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/run.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -44,7 +45,7 @@ TEST(FemErosionImpact, SeedCaseAt700CompletesAndRebounds) {
   req.cohesion = false;
   req.progress = false;
   req.threads = 1;
-  req.out_dir = std::filesystem::temp_directory_path() / "cs_fem_erosion_impact_test";
+  req.out_dir = cs::test::scratch_dir("fem_erosion_impact_test");
   std::filesystem::remove_all(req.out_dir);
   const io::ResultRecord r = fem::run(c, req);
   std::printf("erosion 700 m/s: %s; COR %.4f, bonded %d, contact %.1f ns, flattening %.3f, "

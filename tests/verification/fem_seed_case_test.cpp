@@ -12,6 +12,7 @@
 // the assertions hold either way.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/run.hpp"
+#include "scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
   req.cohesion = false;
   req.progress = false;
   req.threads = 1;  // a loaded 2-core CI box: barriers of 2 threads cost more than they gain
-  req.out_dir = std::filesystem::temp_directory_path() / "cs_fem_seed_case_test";
+  req.out_dir = cs::test::scratch_dir("fem_seed_case_test");
   std::filesystem::remove_all(req.out_dir);
   const io::ResultRecord r = fem::run(c, req);
   std::printf("seed 780 m/s: %s; flattening %.3f, crater %.2f um, penetration %.2f um, COR %.3f, "

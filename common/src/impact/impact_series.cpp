@@ -14,7 +14,8 @@ const std::vector<std::string> kColumns = {
     "internal",      "plastic",         "thermal",         "viscous",          "contact",
     "cohesive",      "absorbed",        "eroded",          "external",         "total",
     "total_error_rel", "contact_pairs", "dt",              "intact_bonds",     "broken_bonds",
-    "bonded_length", "eroded_points",   "eroded_mass",     "eroded_particle_mass"};
+    "bonded_length", "bonded_area",     "eroded_points",   "eroded_mass",
+    "eroded_particle_mass"};
 
 }  // namespace
 
@@ -31,6 +32,7 @@ io::TimeSeries make_impact_series(deck::Geometry geometry) {
                         "eroded_points"})
     s.set_units(c, "1");
   s.set_units("bonded_length", "m");
+  s.set_units("bonded_area", per_depth ? "m^2/m" : "m^2");
   for (const char* c : {"eroded_mass", "eroded_particle_mass"}) s.set_units(c, mass);
   return s;
 }
@@ -43,7 +45,7 @@ void append(io::TimeSeries& series, const Sample& s, double e0) {
                  e.contact, e.cohesive, e.absorbed, e.eroded, e.external, e.in_model,
                  e.error_rel(e0), static_cast<double>(c.pairs_in_compression), s.dt,
                  static_cast<double>(c.intact_bonds), static_cast<double>(c.broken_bonds),
-                 c.bonded_length, static_cast<double>(s.erosion.points), s.erosion.mass,
+                 c.bonded_length, c.bonded_area, static_cast<double>(s.erosion.points), s.erosion.mass,
                  s.erosion.particle_mass});
 }
 

@@ -7,6 +7,7 @@
 #include "cs/deck/deck_materials.hpp"
 #include "cs/deck/deck_reader.hpp"
 #include "cs/deck/geometry.hpp"
+#include "cs/mat/cohesive_law.hpp"
 #include "cs/mat/material_params.hpp"
 
 #include <filesystem>
@@ -53,11 +54,19 @@ struct ImpactSpec {
   double gap = 0.0;               ///< initial particle–substrate gap [m]
 };
 
-/// Dugdale–Barenblatt interface bonding (seed Sect. 2.3).
+/// Interface bonding, [cohesion]: the mixed-mode law of cs/mat/cohesive_law.hpp
+/// (the seed's, Sect. 2.3: law = "dugdale", shear_weight = 0).
 struct CohesionSpec {
   bool enabled = false;
-  double traction = 0.0;          ///< cohesive traction σc [Pa]
-  double critical_opening = 0.0;  ///< δc [m]
+  mat::CohesiveShape law = mat::CohesiveShape::dugdale;
+  double traction = 0.0;          ///< σc [Pa] (the exponential's peak)
+  /// δc [m]: given, or from fracture_energy by the shape's Gc(σc, δc).
+  double critical_opening = 0.0;
+  double shear_weight = 0.0;      ///< β of δ_eff = sqrt(δn² + β² δt²)
+  /// The law these numbers define.
+  mat::CohesiveLaw cohesive_law() const {
+    return mat::CohesiveLaw(law, traction, critical_opening, shear_weight);
+  }
 };
 
 struct SimulationSpec {

@@ -22,6 +22,9 @@ struct ContactState {
   std::size_t intact_bonds = 0;
   std::size_t broken_bonds = 0;
   double bonded_length = 0.0;  ///< Σ tributary interface length of the intact bonds [m]
+  /// Their interface area: plane strain per unit depth [m²/m], axisymmetric
+  /// the rings' area 2π r ℓ [m²].
+  double bonded_area = 0.0;
 };
 
 class ImpactMonitor {

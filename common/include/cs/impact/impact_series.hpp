@@ -8,7 +8,8 @@
 //   kinetic … external              the EnergyLedger terms (energy_ledger.hpp)
 //   total                           EnergyLedger::in_model
 //   total_error_rel                 EnergyLedger::error_rel(E0)
-//   contact_pairs, dt [s], intact_bonds, broken_bonds, bonded_length [m]  (ContactState)
+//   contact_pairs, dt [s], intact_bonds, broken_bonds, bonded_length [m],
+//   bonded_area [m²/m plane strain, m² axisymmetric]                 (ContactState)
 //   eroded_points, eroded_mass, eroded_particle_mass             (FEM erosion)
 // Energies are J/m in plane strain and J in axisymmetry, masses kg/m or kg.
 #pragma once

@@ -55,9 +55,9 @@ struct Problem {
   bool rigid_substrate = false;
 
   // --- interface
-  bool cohesion = false;             ///< Dugdale–Barenblatt bonds on the contact pairs
-  double cohesive_traction = 0.0;    ///< σc [Pa]
-  double critical_opening = 0.2e-6;  ///< δc [m]
+  bool cohesion = false;             ///< cohesive bonds on the contact pairs
+  /// The deck's mixed-mode law (cs/mat/cohesive_law.hpp).
+  mat::CohesiveLaw cohesive_law{mat::CohesiveShape::dugdale, 0.0, 0.2e-6};
 
   double end_time = 150.0e-9;  ///< [s]
   /// Past end_time the run goes on only while the particle is attached but
@@ -142,6 +142,8 @@ public:
   std::size_t pairs_in_compression() const;
   /// Tributary length (half the adjacent segments) of the intact bonds in the last step [m].
   double bonded_length() const;
+  /// Their area: plane strain per unit depth [m²/m], axisymmetric × 2πr [m²].
+  double bonded_area() const;
   /// Number of intact cohesive bonds (created and not broken).
   std::size_t intact_bonds() const;
   /// Number of broken cohesive bonds.

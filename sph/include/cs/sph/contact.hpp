@@ -8,14 +8,29 @@
 // and K = ρ0 c0² the bulk modulus, so a column of particles pressed through
 // the contact layer responds like a layer of modulus κK and thickness dx.
 //
-// The pairs carry a Dugdale–Barenblatt bond slot (cs/mat/cohesive_law.hpp).
-// Each particle of the powder particle holds at most one intact bond: it
-// forms on the particle's closest touching pair (compression) that never
-// carried one, and, while intact, pulls with σc ℓ for openings
-// 0 < r − d0 < δc; ℓ = dx is the particle's tributary interface length per
-// unit depth (plane strain: bond area dx × 1 m), so the bonded interface is
-// (intact bonds) × dx long. Beyond δc the bond is broken for good; the
-// particle may weld again on a fresh contact.
+// The pairs carry a bond slot with the deck's mixed-mode cohesive law
+// (cs/mat/cohesive_law.hpp). Each particle of the powder particle holds at
+// most one intact bond: it forms on the particle's closest touching pair
+// (compression) that never carried one. Its openings are
+//   δn = r − d0 (the centre distance beyond contact),
+//   δt = (x_a − x_b)·t, t ⊥ n the bond's frame,
+// with the frame n set to the pair direction while the pair is compressed
+// (the weld follows the surfaces under pressure: no shear opening in
+// compression) and, once it opens, turned with the mean spin ½(ω_a + ω_b) of
+// the two particles, so that a rigid rotation of the pair opens nothing.
+// The bond pulls the particle by −A (Tn e_r + Tt t), A its area. Beyond the
+// law's breaking opening the bond is broken for good; the particle may weld
+// again on a fresh contact.
+//
+// Bond area (`[sph] bond_area`). `tributary` (the default) measures it: the
+// bond belongs to its powder-particle particle (under both matchings), and
+// its length along the interface is half the distance to the nearest
+// interface particle of the powder particle on each side along t (a
+// particle with a contact pair within reach, bonded or not; the axis
+// reflection counts in axisymmetry); with one side free it is that of the
+// other side, with both free dx. So crowded particles share the length they
+// span, and a stretched splat bonds over its stretched length. `lattice` is
+// the seed's count: ℓ = dx per bond, (intact bonds) × dx.
 //
 // Bond matching. With `particle` matching (the default) only the powder
 // particle's side is limited: a substrate particle may hold bonds of several
@@ -36,8 +51,8 @@
 // Axisymmetric: a pair is two rings, and its forces, energies and bond
 // tractions per unit length act along the pair's mean circumference
 // 2π (r_a + r_b)/2 (the pair weight), so the force on ring a is minus that on
-// ring b (z-momentum conserved) and a bond of length ℓ = dx holds the area
-// 2π r̄ dx. The weight follows the rings as they move, which the penalty
+// ring b (z-momentum conserved) and a bond of length ℓ holds the area
+// 2π r̄ ℓ. The weight follows the rings as they move, which the penalty
 // energy ½kδ² × weight does not differentiate: its radial derivative is not
 // applied (a second-order term in the overlap δ, measured with the energy
 // budget).
@@ -76,6 +91,9 @@ struct ContactPairs {
   std::vector<double> fx, fy;        ///< force on a; b gets −(fx, fy) [N/m]
   std::vector<double> energy;        ///< stored penalty energy of the pair [J/m]
   std::vector<double> cohesive;      ///< work of the pair's cohesive traction so far [J/m]
+  std::vector<double> ref_nx, ref_ny;///< bond frame: normal n (see above)
+  std::vector<double> bond_length;   ///< tributary length ℓ of the bond this step [m]
+  std::vector<double> bond_energy;   ///< the law's energy per area at the last step [J/m²]
   std::vector<std::uint8_t> touching;///< pair in compression this step
   std::vector<std::uint8_t> bonded;  ///< a cohesive bond formed on this pair
   std::vector<std::uint8_t> proposed;///< bond proposed this step (one_to_one matching)
@@ -84,7 +102,7 @@ struct ContactPairs {
   std::vector<mat::CohesiveBond> bond;
   std::vector<int> a_offset;         ///< pairs of A-particle i: [a_offset[i−A.begin], a_offset[i−A.begin+1])
   std::vector<int> b_offset, b_pairs;///< pairs of B-particle j: b_pairs[b_offset[j−B.begin] …]
-  double dissipated_cohesive = 0.0;  ///< σc ℓ δc of broken bonds that left the list [J/m]
+  double dissipated_cohesive = 0.0;  ///< work of separation of bonds that left the list [J/m]
   std::size_t departed_bonds = 0;    ///< bonds that left the list (broken)
 
   std::size_t size() const { return a.size(); }
@@ -94,7 +112,8 @@ struct ContactPairs {
     ar(at + "a", a), ar(at + "b", b), ar(at + "fx", fx), ar(at + "fy", fy);
     ar(at + "energy", energy), ar(at + "cohesive", cohesive), ar(at + "touching", touching);
     ar(at + "bonded", bonded), ar(at + "proposed", proposed), ar(at + "distance", distance);
-    ar(at + "weight", weight);
+    ar(at + "weight", weight), ar(at + "ref_nx", ref_nx), ar(at + "ref_ny", ref_ny);
+    ar(at + "bond_length", bond_length), ar(at + "bond_energy", bond_energy);
     ar(at + "bond", bond), ar(at + "a_offset", a_offset), ar(at + "b_offset", b_offset);
     ar(at + "b_pairs", b_pairs), ar(at + "dissipated_cohesive", dissipated_cohesive);
     ar(at + "departed_bonds", departed_bonds);
@@ -107,25 +126,35 @@ enum class BondMatching {
   one_to_one  ///< and at most one per substrate particle
 };
 
+/// How a bond's interface area is found (see the file comment).
+enum class BondArea {
+  tributary,  ///< measured from the interface particles' positions (default)
+  lattice     ///< dx per bond, the seed's count
+};
+
 class ContactInterface {
 public:
   ContactInterface() = default;
   ContactInterface(int body_a, int body_b, PenaltyContact penalty,
-                   std::optional<mat::DugdaleBarenblatt> cohesion, double bond_length,
-                   BondMatching matching = BondMatching::particle, bool rings = false)
+                   std::optional<mat::CohesiveLaw> cohesion, double spacing,
+                   BondMatching matching = BondMatching::particle,
+                   BondArea area = BondArea::tributary, bool rings = false)
       : body_a_(body_a), body_b_(body_b), penalty_(penalty), cohesion_(cohesion),
-        bond_length_(bond_length), matching_(matching), rings_(rings) {}
+        spacing_(spacing), matching_(matching), area_(area), rings_(rings) {}
 
   /// Re-collects the pairs from fresh neighbour lists, carrying bond states over.
   void rebuild(const NeighborSearch& nbr, const ParticleSystem& s);
-  /// Pair forces and energies at the current positions (updates bonds).
-  void compute_forces(const ParticleData& p);
+  /// Pair forces and energies at the current positions (updates bonds);
+  /// `spin` ω = ½(∂v_y/∂x − ∂v_x/∂y) per particle turns the open bonds'
+  /// frames over the step `dt` (0 before the first step).
+  void compute_forces(const ParticleData& p, const NeighborSearch& nbr,
+                      const std::vector<double>& spin, double dt);
   /// Adds particle i's contact force to (fx, fy) [N/m; N on a ring].
   void gather(std::size_t i, int body, double& fx, double& fy) const;
 
   /// Largest distance at which a pair can still interact [m].
   double reach() const {
-    return penalty_.distance() + (cohesion_ ? cohesion_->critical_opening() : 0.0);
+    return penalty_.distance() + (cohesion_ ? cohesion_->breaking_opening() : 0.0);
   }
   int body_a() const { return body_a_; }
   int body_b() const { return body_b_; }
@@ -140,6 +169,10 @@ public:
 
   std::size_t touching_pairs() const;
   std::size_t intact_bonds() const;
+  /// Σ ℓ of the intact bonds [m], and their area Σ ℓ × weight (plane
+  /// strain: per unit depth [m²/m]; axisymmetric: the rings' area [m²]).
+  double bonded_length() const;
+  double bonded_area() const;
   /// Bonds broken so far (still in the pair list, or left it broken).
   std::size_t broken_bonds() const;
   /// Stored penalty energy [J/m].
@@ -152,22 +185,33 @@ public:
   void checkpoint(Archive& ar, const std::string& at) {
     pairs_.checkpoint(ar, at + "pairs.");
     ar(at + "ever_bonded", ever_bonded_), ar(at + "b_intact", b_intact_);
+    ar(at + "interface", interface_);
     ar(at + "a_begin", a_begin_), ar(at + "b_begin", b_begin_);
   }
 
 private:
   void mark_substrate_particles_with_intact_bonds();
   void accept_one_bond_per_substrate_particle();
+  /// ℓ of the bond of A-particle i with frame tangent (tx, ty) (see above).
+  double tributary_length(const ParticleData& p, const NeighborSearch& nbr, std::size_t i,
+                          double tx, double ty) const;
+  /// Opens, turns and loads the bond of pair q; returns the force on a
+  /// along (e_r, t) per unit weight [N/m] and books its work.
+  void load_bond(std::size_t q, const ParticleData& p, const NeighborSearch& nbr,
+                 const std::vector<double>& spin, double dt, double& f_radial,
+                 double& f_tangent);
 
   int body_a_ = 0, body_b_ = 1;
   PenaltyContact penalty_;
-  std::optional<mat::DugdaleBarenblatt> cohesion_;
-  double bond_length_ = 0.0;
+  std::optional<mat::CohesiveLaw> cohesion_;
+  double spacing_ = 0.0;  ///< dx: the lattice bond length
   BondMatching matching_ = BondMatching::particle;
+  BondArea area_ = BondArea::tributary;
   bool rings_ = false;  ///< axisymmetric: pairs of rings (see the file comment)
   ContactPairs pairs_;
   std::vector<std::uint8_t> ever_bonded_;  ///< per A particle: has held a bond
   std::vector<std::uint8_t> b_intact_;     ///< per B particle: holds an intact bond (one_to_one)
+  std::vector<std::uint8_t> interface_;    ///< per A particle: has a pair within reach (this step)
   std::size_t a_begin_ = 0, b_begin_ = 0;
 };
 

@@ -88,7 +88,7 @@ struct DomainBox {
 /// plane (rigid_wall.hpp) instead of through particle pairs; no cohesion.
 struct ContactSetup {
   int body_a = -1, body_b = -1;
-  std::optional<mat::DugdaleBarenblatt> cohesion;
+  std::optional<mat::CohesiveLaw> cohesion;
   bool rigid_wall = false;
 };
 
@@ -199,6 +199,7 @@ private:
   std::vector<double> eta_, hoop_;
   std::vector<double> mu_max_;           // largest approach μ_ij of the step
   std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
+  std::vector<double> spin_;             // ω = ½(∂v_y/∂x − ∂v_x/∂y), turns the bond frames
   std::vector<double> xsph_vx_, xsph_vy_;
   std::vector<double> damping_rate_;     // absorbing layer [1/s]
   std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]
