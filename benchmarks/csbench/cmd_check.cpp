@@ -62,7 +62,9 @@ void add_check_command(CLI::App& app) {
       std::printf("          1D shock pressure at contact %.2f GPa (csbench hugoniot)\n",
                   sh.pressure * 1e-9);
     }
-    {
+    if (!(c.cohesion.critical_opening > 0.0)) {
+      std::printf("cohesion  none (the deck has no [cohesion])\n");
+    } else {
       const mat::CohesiveLaw law = c.cohesion.cohesive_law();
       std::printf("cohesion  %s, %s: traction %.3g MPa, delta_c %.3g um, G_c %.3g J/m^2, "
                   "shear weight %.3g\n",

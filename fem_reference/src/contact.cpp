@@ -23,8 +23,8 @@
 // node's tributary area A, step by step since A changes.
 //
 // Erosion: a bond whose node is orphaned, or whose anchor face is no longer
-// substrate surface, is booked as broken with the rest of its work of
-// separation, not passed to the faces newly exposed. An eroded element has
+// substrate surface, is booked as broken, with the work done on it so far,
+// not passed to the faces newly exposed. An eroded element has
 // failed (its strain passed the erosion limit), and the faces it exposes
 // were never pressed onto the other body, so no weld formed on them; a
 // passed bond would be a bond without a weld.
@@ -90,7 +90,8 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
     if (orphan[s[0]] || orphan[s[1]]) continue;
     const double ax = x[s[0]][0], ay = x[s[0]][1], bx = x[s[1]][0], by = x[s[1]][1];
     const double h0 = h0s[j];
-    const double reach = std::max(h0, problem.cohesive_law.breaking_opening()) * 1.5;
+    const double reach =
+        std::max(h0, problem.cohesion ? problem.cohesive_law.breaking_opening() : 0.0) * 1.5;
     if (px < std::min(ax, bx) - reach || px > std::max(ax, bx) + reach ||
         py < std::min(ay, by) - reach || py > std::max(ay, by) + reach)
       continue;
@@ -187,7 +188,6 @@ void ExplicitSolver::Impl::contact_forces() {
           const double e = law.energy(best_g, 0.0, bond->state);
           C.cohesive_work += A * (e - bond->last_energy);
           bond->last_energy = e;
-          bond->area = A;
         }
       } else if (bond && bond->created && !bond->state.broken) {
         double slide = 0.0;
@@ -206,7 +206,6 @@ void ExplicitSolver::Impl::contact_forces() {
         const double e = law.energy(best_g, slide, bond->state);
         C.cohesive_work += A * (e - bond->last_energy);
         bond->last_energy = e;
-        bond->area = A;
       }
       if (bond && bond->created && !bond->state.broken) {
         C.bonded_length += length[slave][n];
@@ -287,13 +286,11 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
   break_bonds_on_lost_faces();
 }
 
+// The work done on the bond so far stays booked (now dissipated); the rest
+// of its separation work is not: no force did it.
 void ExplicitSolver::Impl::break_bond(unsigned n) {
   internal::Bond& b = contact.bonds[n];
-  if (!b.created || b.state.broken) return;
-  b.state.broken = true;
-  const double e = cohesive_law().separation_work();
-  contact.cohesive_work += b.area * (e - b.last_energy);
-  b.last_energy = e;
+  if (b.created) b.state.broken = true;
 }
 
 void ExplicitSolver::Impl::break_bonds_on_lost_faces() {

@@ -33,7 +33,7 @@ Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   p.fix_base = c.substrate.fix_base;
   p.fix_sides = c.substrate.fix_sides;
   p.cohesion = request.cohesion;
-  p.cohesive_law = c.cohesion.cohesive_law();
+  if (p.cohesion) p.cohesive_law = c.cohesion.cohesive_law();  // a deck may have no [cohesion]
   p.end_time = c.simulation.end_time;
   p.max_end_time = c.simulation.max_end_time;
   p.threads = request.threads;

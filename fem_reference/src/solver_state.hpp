@@ -45,7 +45,6 @@ struct Bond {
   std::array<unsigned, 2> anchor_face{0, 0};
   double anchor_xi = 0.0;
   double last_energy = 0.0;  ///< the law's energy per area at the last step [J/m²]
-  double area = 0.0;         ///< the node's tributary area at the last step
   mat::CohesiveBond state;
 };
 
@@ -168,7 +167,7 @@ struct ExplicitSolver::Impl {
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
   void erode(std::size_t e, ErosionCause cause);
   void rebuild_surfaces();                          // (contact.cpp)
-  /// Breaks node n's bond and books the rest of its work of separation.
+  /// Breaks node n's bond (its work so far stays booked).
   void break_bond(unsigned n);
   /// Breaks the bonds whose anchor face is no longer a substrate surface.
   void break_bonds_on_lost_faces();
