@@ -14,6 +14,10 @@
 //     at most 1.5e-11 (FEM contact time), linearly (the 10th digit: 1.5e-9),
 //     so no discrete event (an erosion, a contact pair, the stopping step)
 //     flips at r = 12. The tolerance, 1e-10, is seven times the second.
+//  3. Mixed-mode bonds (cs/mat/cohesive_law.hpp) do the work they book: the
+//     seed case bonded by an exponential law with shear (β = 1, σc = 30 MPa,
+//     SPH tributary bond areas) closes its energy budget as the seed's
+//     bonds do.
 #include "cs/fem/run.hpp"
 #include "cs/impact/impact_metrics.hpp"
 #include "cs/impact/material_point_frames.hpp"
@@ -40,11 +44,11 @@ deck::Case seed_case() {
 }
 
 io::ResultRecord run(const std::string& method, const deck::Case& c, double v, int r,
-                     const std::filesystem::path& out) {
+                     const std::filesystem::path& out, bool cohesion = false) {
   io::RunRequest q;
   q.velocity = v;
   q.resolution = r;
-  q.cohesion = false;
+  q.cohesion = cohesion;
   q.progress = false;
   q.threads = 1;
   q.out_dir = out;
@@ -150,6 +154,27 @@ TEST_P(OutcomeOfBothMethods, CommittedMainJobNumbersAt800) {
     EXPECT_NEAR(value, committed, half_digit * (1.0 + 1e-9) + kPinnedTolerance * std::abs(committed))
         << method << " " << column;
   }
+}
+
+// Measured at 700 m/s, r = 12: both bond (COR 0), energy error 0.17 % (SPH)
+// and 0.47 % (FEM) against 0.17 % and 0.39 % with the seed's bonds (results/
+// main); the bound is the suite's 1 % budget (FemEnergy, SphSeedImpact).
+TEST_P(OutcomeOfBothMethods, MixedModeBondsCloseTheEnergyBudget) {
+  const std::string method = GetParam();
+  const deck::Case c = deck::load_case(
+      std::filesystem::path(CS_SOURCE_DIR) / "benchmarks/cases/al_on_al_seed.toml",
+      {"cohesion.law=exponential", "cohesion.shear_weight=1", "cohesion.traction=30 MPa",
+       "sph.bond_area=tributary"});
+  const auto out = cs::test::scratch_dir("mixed_mode_" + method);
+  const io::ResultRecord r = run(method, c, 700.0, 12, out, true);
+  ASSERT_EQ(r.status, "ok") << method;
+  EXPECT_TRUE(r.bonded) << method;
+  EXPECT_LT(r.energy.total_error_rel, 0.01) << method;
+  EXPECT_GT(r.energy.cohesive, 0.0) << method;
+  const auto last = last_series_row(out / "series.csv");
+  EXPECT_GT(last.at("intact_bonds"), 0.0) << method;
+  EXPECT_GT(last.at("bonded_area"), 0.0) << method;
+  std::filesystem::remove_all(out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, OutcomeOfBothMethods, ::testing::Values("sph", "fem"));
