@@ -170,6 +170,52 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
      --out results
 }
 
+run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both methods
+  # The exponential law (Xu & Needleman) with shear weight 1 and measured SPH
+  # bond areas, in axisymmetry; 500, 700, 900 m/s at r = 12 and 20; brackets
+  # <= 12.5 MPa, first run at 100 MPa, x1.5 steps within 30-500 MPa until
+  # bracketed, then bisection (about 6 runs a point; the threshold in RZ is
+  # several times the plane-strain one).
+  # max_end_time 450 ns: a particle bouncing on its bonds near the threshold
+  # needs the time to resolve. Then the noise floor at r = 12, 700 m/s: the
+  # velocity +-0.5 % and the gap (0.25 um) +-1 %, with and without cohesion.
+  # Each run 1 thread, CS_JOBS at once.
+  local T=scripts/traction_threshold.py
+  local law=(--set case.geometry=axisymmetric --set cohesion.law=exponential
+             --set cohesion.shear_weight=1 --set sph.bond_area=tributary
+             --set "simulation.max_end_time=450 ns")
+  local common=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --range 30:500
+                --start 100 --tolerance 12.5 "${law[@]}")
+  local m o
+  for m in sph fem; do
+    o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities 500,700,900 --out $o
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 696.5 --out $o.v-
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 703.5 --out $o.v+
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
+       --set "impact.gap=0.2475 um" --out $o.gap-
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
+       --set "impact.gap=0.2525 um" --out $o.gap+
+  done
+  local nc=(--methods sph,fem --cohesion off --set case.geometry=axisymmetric)
+  $B sweep "$DECK" "${nc[@]}" --velocities 500,700,900 --resolutions 12,20 --out runs/mixed_mode_rz_off
+  $B sweep "$DECK" "${nc[@]}" --velocities 696.5,703.5 --resolutions 12 --out runs/mixed_mode_rz_off.v
+  $B sweep "$DECK" "${nc[@]}" --velocities 700 --resolutions 12 --set "impact.gap=0.2475 um" \
+     --out runs/mixed_mode_rz_off.gap-
+  $B sweep "$DECK" "${nc[@]}" --velocities 700 --resolutions 12 --set "impact.gap=0.2525 um" \
+     --out runs/mixed_mode_rz_off.gap+
+  local ens=()
+  for m in sph fem; do
+    o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
+    ens+=(--ensemble "$m:v-0.5%=$o.v-" --ensemble "$m:v+0.5%=$o.v+"
+          --ensemble "$m:gap-1%=$o.gap-" --ensemble "$m:gap+1%=$o.gap+")
+  done
+  /usr/bin/python3 scripts/mixed_mode_table.py --ladder sph=runs/mixed_mode_rz \
+     --ladder fem=runs/mixed_mode_rz_fem "${ens[@]}" --no-cohesion deck=runs/mixed_mode_rz_off \
+     "v±0.5%=runs/mixed_mode_rz_off.v" "gap-1%=runs/mixed_mode_rz_off.gap-" \
+     "gap+1%=runs/mixed_mode_rz_off.gap+" --out results
+}
+
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)
   local v=600,780,950 args=()
   while read -r name sets; do
@@ -204,6 +250,7 @@ case "$step" in
   sensitivity) run_sensitivity ;;
   threshold) run_threshold ;;
   numerics) run_numerics ;;
+  mixed_mode) run_mixed_mode ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|all]" >&2; exit 2 ;;
 esac

@@ -88,6 +88,8 @@ def main(argv=None):
     ap.add_argument("--velocities", required=True, help="comma list [m/s]")
     ap.add_argument("--range", default="10:40", help="lowest:highest traction tried [MPa]")
     ap.add_argument("--tolerance", type=float, default=1.25, help="bracket width to stop at [MPa]")
+    ap.add_argument("--start", type=float, default=None,
+                    help="first traction tried [MPa] (default: the range's low end)")
     ap.add_argument("--seed", action="append", default=[], help="SIGMA_MPA=DIR ({r}: any resolution)")
     ap.add_argument("--set", action="append", default=[], help="extra deck override for every run")
     ap.add_argument("--jobs", type=int, default=max(1, os.cpu_count() or 1))
@@ -114,7 +116,7 @@ def main(argv=None):
                 t = threshold(outcomes)
                 if t and t[1] - t[0] <= args.tolerance:
                     continue
-                nxt, state = bracket(outcomes, lo_limit, hi_limit)
+                nxt, state = bracket(outcomes, lo_limit, hi_limit, args.start)
                 if nxt is None:
                     continue
                 if (r, v, round(nxt, 4)) in tried:  # ran and failed: leave this bracket
@@ -138,7 +140,7 @@ def main(argv=None):
             entries = table.get((r, v), {})
             outcomes = outcomes_of(entries)
             t = threshold(outcomes)
-            state = "bracketed" if t else bracket(outcomes, lo_limit, hi_limit)[1]
+            state = "bracketed" if t else bracket(outcomes, lo_limit, hi_limit, args.start)[1]
             if t and t[1] - t[0] > args.tolerance:
                 state = "wider than the tolerance"
             failed = failures.get((r, v), {})

@@ -193,15 +193,16 @@ def threshold(outcomes):
     return max(below), hi, len(below) == len(rebound)
 
 
-def bracket(outcomes, lo_limit, hi_limit):
+def bracket(outcomes, lo_limit, hi_limit, start=None):
     """Next traction to run for one (resolution, velocity): (sigma, "bisect")
     inside the bracket, (sigma, "extend") towards a missing side, or
-    (None, "always bonded" | "never bonded") at the range's limits."""
+    (None, "always bonded" | "never bonded") at the range's limits. The first
+    run is at `start` (default: the range's low end); extensions step by 1.5."""
     t = threshold(outcomes)
     if t:
         return bracket_estimate(t[0], t[1]), "bisect"
     if not outcomes:
-        return lo_limit, "extend"
+        return (lo_limit if start is None else start), "extend"
     bonded = [s for s, b in outcomes.items() if b]
     if not bonded:
         top = max(outcomes)

@@ -97,6 +97,25 @@ TEST(ImpactOutcome, ReboundBondedNeverTouchedUnresolved) {
   const Outcome u = decide_outcome(stays, -580.0, 700.0, 1e-7);
   EXPECT_FALSE(u.bonded);
   EXPECT_NE(u.status.find("unresolved"), std::string::npos) << u.status;
+
+  // Bouncing on its bonds: it moved away while attached and is pulled back
+  // at 2 % of V: it stays. Once it separates, the pull-back is forgotten.
+  ImpactMonitor bouncing;
+  bouncing.observe(1e-9, touching());
+  bouncing.note_motion(-600.0);
+  EXPECT_FALSE(bouncing.pulled_back());
+  bouncing.observe(2e-9, bonded());
+  bouncing.note_motion(15.0);
+  bouncing.observe(3e-9, bonded());
+  bouncing.note_motion(-14.0);
+  EXPECT_TRUE(bouncing.pulled_back());
+  const Outcome p = decide_outcome(bouncing, -14.0, 700.0, 1e-7);
+  EXPECT_EQ(p.status, "ok");
+  EXPECT_TRUE(p.bonded);
+  bouncing.observe(4e-9, free_of_contact());
+  bouncing.observe(5e-9, touching());  // fell back: a second impact under way
+  EXPECT_FALSE(bouncing.pulled_back());
+  EXPECT_NE(decide_outcome(bouncing, -14.0, 700.0, 1e-7).status.find("unresolved"), std::string::npos);
 }
 
 // A square lattice of n × n cells of size a, the cell centres as points of one body.

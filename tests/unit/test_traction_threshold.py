@@ -17,14 +17,14 @@ import sweep_figures  # noqa: E402
 import traction_threshold as tt  # noqa: E402
 
 
-def bisect_against(true_threshold, lo=10.0, hi=40.0, tol=1.25, seed=None):
+def bisect_against(true_threshold, lo=10.0, hi=40.0, tol=1.25, seed=None, start=None):
     """Runs the driver's logic against an oracle: bonded iff sigma > threshold."""
     outcomes = dict(seed or {})
     for _ in range(40):
         t = tt.threshold(outcomes)
         if t and t[1] - t[0] <= tol:
             return t, len(outcomes)
-        nxt, state = tt.bracket(outcomes, lo, hi)
+        nxt, state = tt.bracket(outcomes, lo, hi, start)
         if nxt is None:
             return state, len(outcomes)
         outcomes[nxt] = nxt > true_threshold
@@ -32,6 +32,22 @@ def bisect_against(true_threshold, lo=10.0, hi=40.0, tol=1.25, seed=None):
 
 
 class Bisection(unittest.TestCase):
+    def test_a_start_inside_the_range_extends_both_ways(self):
+        # First run at 100 MPa of 30-500: a threshold of 47 is reached downwards
+        # (100, 66.7, 44.4) and one of 260 upwards (100, 150, 225, 337.5).
+        for true, first_steps in ((47.0, [100.0, 100.0 / 1.5]), (260.0, [100.0, 150.0])):
+            outcomes, runs = {}, []
+            for _ in range(2):
+                nxt, _ = tt.bracket(outcomes, 30.0, 500.0, 100.0)
+                runs.append(nxt)
+                outcomes[nxt] = nxt > true
+            self.assertEqual(runs, first_steps)
+            (lo, hi, _), n = bisect_against(true, 30.0, 500.0, 12.5, start=100.0)
+            self.assertLess(lo, true)
+            self.assertGreater(hi, true)
+            self.assertLessEqual(hi - lo, 12.5)
+            self.assertLessEqual(n, 8)
+
     def test_brackets_the_threshold_within_the_tolerance(self):
         for true in (11.0, 17.3, 22.2, 29.9, 39.0):
             (lo, hi, monotone), _ = bisect_against(true)

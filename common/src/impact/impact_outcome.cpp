@@ -13,7 +13,11 @@ Outcome decide_outcome(const ImpactMonitor& m, double normal_velocity, double im
         "failed: the particle never touched the substrate before " + io::format("%.1f ns", end_time * 1e9);
     return o;
   }
-  const bool approaching = normal_velocity < -kUnresolvedApproach * impact_velocity;
+  // Approaching fast at the end: still in its first compression (the run was
+  // too short), unless it had moved away while attached and is being pulled
+  // back (a particle bouncing on elastic bonds: it stays).
+  const bool approaching =
+      normal_velocity < -kUnresolvedApproach * impact_velocity && !m.pulled_back();
   if (approaching) {
     o.status = std::string("failed: unresolved: the particle still moves into the substrate at ") +
                io::format("%.3g m/s", -normal_velocity) + " at the end (" + (m.attached() ? "attached" : "separated") +

@@ -193,6 +193,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
     }
     monitor.observe(probe.time(), probe.contact());
     loop.vn = probe.particle_com_velocity()[1];
+    monitor.note_motion(loop.vn);
     if (probe.steps() % every == 0) append(series, sample_of(probe), e0);
     if (frames.due(probe.time())) probe.write_frame();
     progress.update(probe.steps(), probe.time(), probe.time_step());

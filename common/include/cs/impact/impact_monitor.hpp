@@ -38,10 +38,20 @@ public:
     }
     const bool attached = in_contact || (contacted_ && c.intact_bonds > 0);
     if (contacted_ && attached_ && !attached) separated_since_ = time;
+    if (!attached) moved_away_attached_ = false;
     attached_ = attached;
   }
 
+  /// The particle's normal centre-of-mass velocity after the step observed
+  /// last (+ away from the substrate).
+  void note_motion(double normal_velocity) {
+    if (contacted_ && attached_ && normal_velocity > 0.0) moved_away_attached_ = true;
+  }
+
   bool contacted() const { return contacted_; }
+  /// Has moved away from the substrate since it last became attached, while
+  /// attached: an approach now is the bonds (or the jet) pulling it back.
+  bool pulled_back() const { return attached_ && moved_away_attached_; }
   bool attached() const { return attached_; }
   bool separated() const { return contacted_ && !attached_; }
   /// Still attached but moving away (normal centre-of-mass velocity > 0):
@@ -59,11 +69,11 @@ public:
   void checkpoint(Archive& ar, const std::string& at) {
     ar(at + "contacted", contacted_), ar(at + "attached", attached_);
     ar(at + "first_contact", first_contact_), ar(at + "last_contact", last_contact_);
-    ar(at + "separated_since", separated_since_);
+    ar(at + "separated_since", separated_since_), ar(at + "moved_away_attached", moved_away_attached_);
   }
 
 private:
-  bool contacted_ = false, attached_ = false;
+  bool contacted_ = false, attached_ = false, moved_away_attached_ = false;
   double first_contact_ = 0.0, last_contact_ = 0.0, separated_since_ = 0.0;
 };
 

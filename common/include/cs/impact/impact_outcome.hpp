@@ -22,10 +22,13 @@ struct Outcome {
   std::string status = "ok";      ///< "ok" or "failed: <reason>"
 };
 
-/// Attached and approaching faster than this fraction of the impact speed at
-/// the end: unresolved. Above the splat's vibration after an impact, which
-/// moves the centre of mass at well under 1 % of V (SPH and FEM series of the
-/// seed case, 500–1000 m/s).
+/// Approaching faster than this fraction of the impact speed at the end:
+/// unresolved, unless the particle had moved away while attached and is
+/// being pulled back (ImpactMonitor::pulled_back). Above the splat's
+/// vibration after an impact, which moves the centre of mass at well under
+/// 1 % of V (SPH and FEM series of the seed case, 500–1000 m/s); a particle
+/// bouncing on elastic bonds (bilinear, exponential) moves faster (14–16 m/s
+/// at 700–900 m/s, RZ, 100–125 MPa exponential).
 inline constexpr double kUnresolvedApproach = 0.01;
 
 Outcome decide_outcome(const ImpactMonitor& m, double normal_velocity, double impact_velocity,
