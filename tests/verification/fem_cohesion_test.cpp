@@ -49,4 +49,32 @@ TEST(FemCohesion, BondsBreakAndAbsorbTheirWorkOfSeparation) {
   EXPECT_NEAR(on.contact_time_s, off.contact_time_s, 5e-3 * off.contact_time_s);
 }
 
+// The same impact bonded by the exponential law with shear (β = 1) at the
+// seed's fracture energy (σc = 6.1 MPa / e at the seed's δc, so Gc = e σc δc
+// = 1.22 J/m²): every bond still breaks, and the work against them is again
+// about Gc π a² (measured 4.4e-11 J, as with the seed's law; the estimate
+// 3.2e-11 J; the same factor-2 band).
+TEST(FemCohesion, MixedModeBondsAbsorbTheirWorkOfSeparation) {
+  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/fem_hertz_elastic.toml");
+  c.cohesion.law = mat::CohesiveShape::exponential;
+  c.cohesion.traction = 6.1e6 / std::exp(1.0);
+  c.cohesion.critical_opening = 0.2e-6;
+  c.cohesion.shear_weight = 1.0;
+  io::RunRequest req;
+  req.velocity = 50.0;
+  req.resolution = 32;
+  req.progress = false;
+  req.threads = 1;
+  req.cohesion = true;
+  const io::ResultRecord on = fem::run(c, req);
+  const double a = 2.9e-6, W_est = c.cohesion.cohesive_law().fracture_energy() * M_PI * a * a;
+  std::printf("mixed-mode cohesion: COR %.4f, cohesive work %.3g J (estimate %.3g J), energy error %.3g\n",
+              on.cor, on.energy.cohesive, W_est, on.energy.total_error_rel);
+  ASSERT_EQ(on.status, "ok");
+  EXPECT_FALSE(on.bonded);
+  EXPECT_GT(on.cor, 0.9);
+  EXPECT_GT(on.energy.cohesive, 0.5 * W_est);
+  EXPECT_LT(on.energy.cohesive, 2.0 * W_est);
+}
+
 }  // namespace
