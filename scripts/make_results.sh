@@ -190,6 +190,9 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
   for m in sph fem; do
     o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities 500,700,900 --out $o
+    # SPH r = 30 (about 2.5 min a run) where r = 12 -> 20 moves most per run.
+    [[ $m == sph ]] && /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30 \
+       --velocities 500,700 --out $o
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 696.5 --out $o.v-
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 703.5 --out $o.v+
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
@@ -197,8 +200,17 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
        --set "impact.gap=0.2525 um" --out $o.gap+
   done
+  # The seed's law beside it (Dugdale-Barenblatt, no shear, SPH bond length
+  # dx): its threshold is higher (Gc = sigma_c delta_c, not e sigma_c delta_c).
+  local seed_law=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --range 30:800
+                  --start 200 --tolerance 25 --set case.geometry=axisymmetric
+                  --set "simulation.max_end_time=450 ns" --resolutions 12,20 --velocities 500,700,900)
+  /usr/bin/python3 $T "${seed_law[@]}" --method sph --out runs/seed_law_rz
+  /usr/bin/python3 $T "${seed_law[@]}" --method fem --out runs/seed_law_rz_fem
   local nc=(--methods sph,fem --cohesion off --set case.geometry=axisymmetric)
   $B sweep "$DECK" "${nc[@]}" --velocities 500,700,900 --resolutions 12,20 --out runs/mixed_mode_rz_off
+  $B sweep "$DECK" --methods sph --cohesion off --set case.geometry=axisymmetric --velocities 500,700 \
+     --resolutions 30 --out runs/mixed_mode_rz_off.r30
   $B sweep "$DECK" "${nc[@]}" --velocities 696.5,703.5 --resolutions 12 --out runs/mixed_mode_rz_off.v
   $B sweep "$DECK" "${nc[@]}" --velocities 700 --resolutions 12 --set "impact.gap=0.2475 um" \
      --out runs/mixed_mode_rz_off.gap-
@@ -211,7 +223,9 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
           --ensemble "$m:gap-1%=$o.gap-" --ensemble "$m:gap+1%=$o.gap+")
   done
   /usr/bin/python3 scripts/mixed_mode_table.py --ladder sph=runs/mixed_mode_rz \
-     --ladder fem=runs/mixed_mode_rz_fem "${ens[@]}" --no-cohesion deck=runs/mixed_mode_rz_off \
+     --ladder fem=runs/mixed_mode_rz_fem "${ens[@]}" --contrast sph=runs/seed_law_rz \
+     --contrast fem=runs/seed_law_rz_fem --no-cohesion deck=runs/mixed_mode_rz_off \
+     deck=runs/mixed_mode_rz_off.r30 \
      "v±0.5%=runs/mixed_mode_rz_off.v" "gap-1%=runs/mixed_mode_rz_off.gap-" \
      "gap+1%=runs/mixed_mode_rz_off.gap+" --out results
 }

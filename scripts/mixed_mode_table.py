@@ -16,16 +16,22 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
+from sweep_figures import richardson  # noqa: E402
 
 
 def estimate(row):
     """(estimate, text) of a threshold.json row [MPa]."""
     if row["lo_MPa"] is None:
+        lo, hi = row["range_MPa"]
+        if row["state"].startswith("always bonded"):
+            return None, f"< {lo:g} (bonded at {lo:g})"
+        if row["state"].startswith("never bonded"):
+            return None, f"> {hi:g} (rebounds at {hi:g})"
         return None, row["state"]
     lo, hi = row["lo_MPa"], row["hi_MPa"]
     est = csbench_runs.bracket_estimate(lo, hi)
     note = "" if row["monotone"] else " (not monotone)"
-    return est, f"{est:.0f} [{lo:g}, {hi:g}]{note}"
+    return est, f"{est:.0f} [{lo:.1f}, {hi:.1f}]{note}"
 
 
 def rows_of(directory):
@@ -100,16 +106,58 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
                 continue
             work = GC_PER_SIGMA_DELTA[law] * row["hi_MPa"] * 1e6 * delta_c * area
             reb = rebound.get((method, r, v))
-            ratio = f"{work / reb:.2f}" if reb else ""
+            ratio = f"{work / reb:.2f}" if reb else ("held without cohesion" if reb == 0.0 else "")
             out.append(f"| {method} | {r} | {v:g} | {area * 1e12:.0f} | {work:.3g} | "
                        f"{'' if reb is None else f'{reb:.3g}'} | {ratio} |")
     return out
+
+
+def threshold_table(ladders):
+    """Markdown lines: σc* per velocity, method and resolution, each ladder
+    step's change and the methods' difference at their finest common r."""
+    lines = []
+    res = {m: sorted({k[0] for k in rows}) for m, (_, rows) in ladders.items()}
+    velocities = sorted({k[1] for _, rows in ladders.values() for k in rows})
+    head = ["v [m/s]"] + [f"{m} r = {r}" for m in ladders for r in res[m]]
+    # Each step of each method's ladder, and the methods at the finest common resolution.
+    steps = [(m, lo, hi) for m in ladders for lo, hi in zip(res[m], res[m][1:])]
+    head += [f"{m} r = {hi} vs {lo}" for m, lo, hi in steps]
+    three = [m for m in ladders if len(res[m]) >= 3]
+    head += [f"{m} order p, Richardson [MPa]" for m in three]
+    common = sorted(set.intersection(*(set(r) for r in res.values()))) if res else []
+    if len(ladders) == 2 and common:
+        m0, m1 = list(ladders)
+        head.append(f"{m0} vs {m1} at r = {common[-1]}")
+    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for v in velocities:
+        cells, est = [f"{v:g}"], {}
+        for m, (_, rows) in ladders.items():
+            for r in res[m]:
+                row = rows.get((r, v))
+                e, text = estimate(row) if row else (None, "")
+                est[(m, r)] = e
+                cells.append(text)
+        cells += [pct(est[(m, hi)], est[(m, lo)]) for m, lo, hi in steps]
+        for m in three:
+            pts = [(1.0 / r, est[(m, r)]) for r in res[m][-3:] if est[(m, r)] is not None]
+            if len(pts) < 3:
+                cells.append("")
+                continue
+            order, value = richardson(*zip(*pts))
+            cells.append(value if order is None else f"{order:.1f}, {value:.0f}")
+        if len(ladders) == 2 and common:
+            cells.append(pct(est[(m0, common[-1])], est[(m1, common[-1])]))
+        lines.append("| " + " | ".join(cells) + " |")
+
+    return lines
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ladder", action="append", default=[], metavar="METHOD=DIR")
     ap.add_argument("--ensemble", action="append", default=[], metavar="METHOD:LABEL=DIR")
+    ap.add_argument("--contrast", action="append", default=[], metavar="METHOD=DIR",
+                    help="ladders of the seed's law, for contrast")
     ap.add_argument("--no-cohesion", nargs="*", default=[], metavar="LABEL=DIR",
                     help="sweeps without cohesion; LABEL names the ensemble member (default: deck)")
     ap.add_argument("--ensemble-velocity", type=float, default=700.0,
@@ -129,29 +177,17 @@ def main():
               "rebounds at the bracket's low end and stays at its high end). Deck: the seed case "
               "with " + ", ".join(f"`{s}`" for s in sets) + ".", ""]
 
-    resolutions = sorted({k[0] for _, rows in ladders.values() for k in rows})
-    velocities = sorted({k[1] for _, rows in ladders.values() for k in rows})
-    head = ["v [m/s]"] + [f"{m} r = {r}" for m in ladders for r in resolutions]
-    finest = resolutions[-1] if resolutions else None
-    head += [f"{m} r = {resolutions[-1]} vs {resolutions[-2]}" for m in ladders] if len(resolutions) > 1 else []
-    if len(ladders) == 2:
-        m0, m1 = list(ladders)
-        head.append(f"{m0} vs {m1} at r = {finest}")
-    lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    for v in velocities:
-        cells, est = [f"{v:g}"], {}
-        for m, (_, rows) in ladders.items():
-            for r in resolutions:
-                row = rows.get((r, v))
-                e, text = estimate(row) if row else (None, "")
-                est[(m, r)] = e
-                cells.append(text)
-        if len(resolutions) > 1:
-            for m in ladders:
-                cells.append(pct(est[(m, resolutions[-1])], est[(m, resolutions[-2])]))
-        if len(ladders) == 2:
-            cells.append(pct(est[(m0, finest)], est[(m1, finest)]))
-        lines.append("| " + " | ".join(cells) + " |")
+    lines += threshold_table(ladders)
+    if a.contrast:
+        contrast = {}
+        for item in a.contrast:
+            method, d = item.split("=", 1)
+            contrast[method] = (d, rows_of(d))
+        csets = sorted({x for d, _ in contrast.values() for x in csbench_runs.read_threshold(d)["sets"]})
+        lines += ["", "## The seed's law beside it", "",
+                  "The same bisection with the seed deck's own law (Dugdale–Barenblatt, no shear, "
+                  "SPH bond length dx): " + ", ".join(f"`{x}`" for x in csets) + ".", ""]
+        lines += threshold_table(contrast)
 
     if a.ensemble:
         lines += ["", "## Noise floor: perturbation ensemble", "",
@@ -169,8 +205,16 @@ def main():
                 lines.append(f"| {method} | {r} | {v:g} | {label} | {text} |")
         for (method, r), values in sorted(by_method.items()):
             row = ladders[method][1].get((r, a.ensemble_velocity)) if method in ladders else None
-            s = spread(values + ([estimate(row)[0]] if row else []))
-            lines.append(f"| {method} | {r} | | **spread** | {'n/a' if s is None else f'±{s:.1f} %'} |")
+            members = values + ([estimate(row)[0]] if row else [])
+            open_ = sum(1 for x in members if x is None)
+            s = spread(members)
+            if open_:
+                text = f"n/a: {open_} of {len(members)} members not bracketed (outside the range)"
+            elif len(set(members)) == 1:
+                text = "below the bracket: every member in the same bracket"
+            else:
+                text = f"±{s:.1f} %"
+            lines.append(f"| {method} | {r} | | **spread** | {text} |")
 
     if a.no_cohesion:
         lines += ["", "## Without cohesion: COR, and the energy error against the rebound energy", "",
@@ -199,10 +243,12 @@ def main():
                 lines.append(f"| {method} | {r} | | **COR spread** | ±{s_cor:.1f} % | | | |")
 
     lines += energy_ratio_lines(ladders, a.no_cohesion, sets, a.delta_c)
-    lines += ["", "## Cost", "", "| ladder | runs | failed | wall [min, sum of 1-thread runs] |",
-              "|---|---|---|---|"]
+    lines += ["", "## Cost", "", "Wall times are those of 1-thread runs that shared the 2-core "
+              "machine with one or two others (and, for part of the time, a build): for orientation.", "",
+              "| ladder | runs | failed | wall [min, sum of 1-thread runs] |", "|---|---|---|---|"]
     for label, d in [(m, d) for m, (d, _) in ladders.items()] + \
-                    [(item.split("=", 1)[0], item.split("=", 1)[1]) for item in a.ensemble]:
+                    [(item.split("=", 1)[0], item.split("=", 1)[1]) for item in a.ensemble] + \
+                    [("seed law " + item.split("=", 1)[0], item.split("=", 1)[1]) for item in a.contrast]:
         n, wall, failed = cost(d)
         lines.append(f"| {label} (`{d}`) | {n} | {failed} | {wall / 60:.1f} |")
     os.makedirs(a.out, exist_ok=True)
