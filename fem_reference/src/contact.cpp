@@ -174,7 +174,6 @@ void ExplicitSolver::Impl::contact_forces() {
       was_in = best_g < 0.0 ? 1 : 0;
       if (best_g >= 0.0) offset = 0.0;
       double fn = 0.0;  // force on the slave along +n
-      double ft = 0.0, tx = 0.0, ty = 0.0;  // bond shear force along the anchor face's t
       if (best_g < 0.0) {
         if (g_pen < 0.0) {
           const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
@@ -190,10 +189,10 @@ void ExplicitSolver::Impl::contact_forces() {
           bond->last_energy = e;
         }
       } else if (bond && bond->created && !bond->state.broken) {
-        double slide = 0.0;
+        const auto [p0, p1] = bond->anchor_face;
+        const double xi = bond->anchor_xi;
+        double slide = 0.0, tx = 0.0, ty = 0.0;  // along the anchor face's t
         if (law.shear_weight() > 0.0) {
-          const auto [p0, p1] = bond->anchor_face;
-          const double xi = bond->anchor_xi;
           const double len = std::hypot(x[p1][0] - x[p0][0], x[p1][1] - x[p0][1]);
           tx = (x[p1][0] - x[p0][0]) / len;
           ty = (x[p1][1] - x[p0][1]) / len;
@@ -202,7 +201,14 @@ void ExplicitSolver::Impl::contact_forces() {
         }
         const mat::CohesiveTraction T = law.traction(best_g, slide, bond->state);
         fn = -T.normal * A;
-        ft = -T.tangential * A;
+        if (const double ft = -T.tangential * A; ft != 0.0) {  // shear pull, reaction at the anchor
+          f_con[n][0] += ft * tx;
+          f_con[n][1] += ft * ty;
+          f_con[p0][0] -= (1.0 - xi) * ft * tx;
+          f_con[p0][1] -= (1.0 - xi) * ft * ty;
+          f_con[p1][0] -= xi * ft * tx;
+          f_con[p1][1] -= xi * ft * ty;
+        }
         const double e = law.energy(best_g, slide, bond->state);
         C.cohesive_work += A * (e - bond->last_energy);
         bond->last_energy = e;
@@ -210,16 +216,6 @@ void ExplicitSolver::Impl::contact_forces() {
       if (bond && bond->created && !bond->state.broken) {
         C.bonded_length += length[slave][n];
         C.bonded_area += A;
-      }
-      if (ft != 0.0) {  // the shear pull, its reaction at the anchor
-        const auto [p0, p1] = bond->anchor_face;
-        const double xi = bond->anchor_xi;
-        f_con[n][0] += ft * tx;
-        f_con[n][1] += ft * ty;
-        f_con[p0][0] -= (1.0 - xi) * ft * tx;
-        f_con[p0][1] -= (1.0 - xi) * ft * ty;
-        f_con[p1][0] -= xi * ft * tx;
-        f_con[p1][1] -= xi * ft * ty;
       }
       // Only a force makes contact: a forgiven overlap alone holds nothing.
       if (fn == 0.0) continue;

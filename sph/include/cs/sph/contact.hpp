@@ -185,7 +185,6 @@ public:
   void checkpoint(Archive& ar, const std::string& at) {
     pairs_.checkpoint(ar, at + "pairs.");
     ar(at + "ever_bonded", ever_bonded_), ar(at + "b_intact", b_intact_);
-    ar(at + "interface", interface_);
     ar(at + "a_begin", a_begin_), ar(at + "b_begin", b_begin_);
   }
 
@@ -211,7 +210,7 @@ private:
   ContactPairs pairs_;
   std::vector<std::uint8_t> ever_bonded_;  ///< per A particle: has held a bond
   std::vector<std::uint8_t> b_intact_;     ///< per B particle: holds an intact bond (one_to_one)
-  std::vector<std::uint8_t> interface_;    ///< per A particle: has a pair within reach (this step)
+  std::vector<std::uint8_t> interface_;    ///< per A particle: an interface particle (this step; not state)
   std::size_t a_begin_ = 0, b_begin_ = 0;
 };
 
