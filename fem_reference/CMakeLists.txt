@@ -15,6 +15,7 @@ add_library(cs_fem STATIC
   src/erosion.cpp
   src/time_step.cpp
   src/energies.cpp
+  src/absorbing_layer.cpp
   src/solver_queries.cpp
   src/solver_output.cpp
   src/checkpoint.cpp

@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|agreement|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -242,13 +242,69 @@ baseline
 av_half --set sph.av_alpha=0.5 --set sph.av_beta=1
 av_low --set sph.av_alpha=0.2 --set sph.av_beta=0
 balsara --set sph.av_balsara=true
-reflecting --set "sph.absorbing_width=0 um"
+reflecting --set "substrate.absorbing_width=0 um"
 no_artificial_stress --set sph.artificial_stress=false
 VARIANTS
   $B sweep "$DECK" --methods sph --velocities 780 --cohesion off \
      --resolutions ${CS_NUMERICS_RESOLUTIONS:-12,20,30} --out runs/numerics_resolution
   args+=("resolution=runs/numerics_resolution")
   /usr/bin/python3 $F numerics "${args[@]}" --out results
+}
+
+run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resolution ladders
+  # The seed case in axisymmetry, 500-1000 m/s: SPH at r = 12, 20, 30 and 40,
+  # FEM at r = 12, 20 and 40; at r = 20 (500, 700, 900 m/s) the perturbation
+  # ensemble (velocity +-0.5 %, gap +-1 %) and one-at-a-time variants of the
+  # numerical parameters. SPH and FEM run side by side, 1 thread each.
+  local o=runs/agreement
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1)
+  local v3=500,700,900 vpm=497.5,502.5,696.5,703.5,895.5,904.5
+  members() {       # $1 = method: the ensemble and the variants at r = 20
+    local m=$1
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $vpm --resolutions 20 --out $o/ens_${m}_v
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "impact.gap=0.2475 um" --out $o/ens_${m}_gap-
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "impact.gap=0.2525 um" --out $o/ens_${m}_gap+
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "substrate.absorbing_width=0 um" --out $o/var_${m}_reflecting
+  }
+  sph_chain() {
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500:1000:100 --resolutions 12,20,30 --out $o/rz_sph
+    members sph
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.av_alpha=0.5 --set sph.av_beta=1 --out $o/var_sph_av_half
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.contact_stiffness=2 --out $o/var_sph_contact_x2
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.h_over_dx=1.6 --out $o/var_sph_h1.6
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_sph_r40
+  }
+  fem_chain() {
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 12,20 --out $o/rz_fem
+    members fem
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.contact_penalty=1.0 --out $o/var_fem_penalty_x2
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.q_quadratic=0.75 --set fem.q_linear=0.03 --out $o/var_fem_q_half
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.erosion_jacobian_ratio=0.02 --set fem.erosion_dt_ratio=0.02 --out $o/var_fem_erode_later
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_fem_r40
+  }
+  sph_chain & local sph_pid=$!
+  fem_chain & local fem_pid=$!
+  wait $sph_pid
+  wait $fem_pid
+  local args=(--ladder sph=$o/rz_sph --ladder sph=$o/rz_sph_r40 --ladder fem=$o/rz_fem --ladder fem=$o/rz_fem_r40)
+  local m
+  for m in sph fem; do
+    args+=(--ensemble "$m v±0.5%=$o/ens_${m}_v" --ensemble "$m gap-1%=$o/ens_${m}_gap-"
+           --ensemble "$m gap+1%=$o/ens_${m}_gap+" --variant "$m reflecting=$o/var_${m}_reflecting")
+  done
+  args+=(--variant "sph α 0.5 β 1=$o/var_sph_av_half" --variant "sph contact ×2=$o/var_sph_contact_x2"
+         --variant "sph h/dx 1.6=$o/var_sph_h1.6" --variant "fem penalty ×2=$o/var_fem_penalty_x2"
+         --variant "fem bulk viscosity ½=$o/var_fem_q_half" --variant "fem erosion later=$o/var_fem_erode_later")
+  /usr/bin/python3 scripts/agreement_table.py "${args[@]}" --out results --name agreement
 }
 
 case "$step" in
@@ -265,6 +321,7 @@ case "$step" in
   threshold) run_threshold ;;
   numerics) run_numerics ;;
   mixed_mode) run_mixed_mode ;;
+  agreement) run_agreement ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|agreement|all]" >&2; exit 2 ;;
 esac

@@ -47,6 +47,13 @@ void add_check_command(CLI::App& app) {
                         : (std::string("base ") + (s.fix_base ? "fixed" : "free") + ", sides " +
                            (s.fix_sides ? "fixed" : "free"))
                               .c_str());
+    if (!s.rigid && s.absorbing.enabled()) {
+      std::printf("          absorbing layer along base and sides (both methods): %.1f um, "
+                  "peak damping rate %.2f c_L / width\n",
+                  s.absorbing.width * 1e6, s.absorbing.strength);
+    } else if (!s.rigid) {
+      std::printf("          reflecting base and sides (absorbing_width 0)\n");
+    }
     print_material("particle", mp, p.temperature);
     print_material("substrate", ms, s.temperature);
     std::printf("impact    %.1f m/s across a %.3f um gap; sweep %zu velocities", c.impact.velocity,

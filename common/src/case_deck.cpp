@@ -198,6 +198,12 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     c.substrate.fix_base = r.boolean_or("fix_base", true);
     c.substrate.fix_sides = r.boolean_or("fix_sides", false);
     c.substrate.rigid = r.boolean_or("rigid", false);
+    c.substrate.absorbing.width = r.quantity_or("absorbing_width", Dimension::length,
+                                                impact::kAbsorbingWidthInDiameters * D);
+    r.require("absorbing_width", c.substrate.absorbing.width >= 0.0, "must be >= 0 (0: reflecting)");
+    c.substrate.absorbing.strength =
+        r.quantity_or("absorbing_strength", Dimension::dimensionless, c.substrate.absorbing.strength);
+    r.require("absorbing_strength", c.substrate.absorbing.strength >= 0.0, "must be >= 0");
     r.finish();
   }
   {

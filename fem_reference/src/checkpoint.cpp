@@ -36,6 +36,7 @@ void checkpoint_state(Archive& ar, Solver& m) {
   ar("fem.node.f_int", m.f_int), ar("fem.node.f_con", m.f_con), ar("fem.node.mass", m.mass);
   ar("fem.node.fixed", m.fixed), ar("fem.node.v_fixed", m.v_fixed);
   ar("fem.node.active_elements", m.active_elements), ar("fem.node.orphan", m.orphan);
+  ar("fem.node.absorbed", m.node_absorbed);
   // Elements and their quadrature points.
   ar("fem.element.mass", m.el_mass), ar("fem.element.length", m.el_length);
   ar("fem.element.dt", m.el_dt), ar("fem.element.node_mass", m.el_node_mass);

@@ -7,8 +7,9 @@
 // (element_kernel.cpp, Σ m_q Δw_p), the bulk-viscosity work (−q tr D̄ Δt V),
 // the work against the cohesive tractions (contact.cpp), the energy carried
 // out by eroded elements (erosion.cpp) and the work of the prescribed
-// velocities (explicit_solver.cpp, finish_step()). With these,
-// kinetic + internal + contact + cohesive + eroded − external is conserved
+// velocities (explicit_solver.cpp, finish_step()), the kinetic energy the
+// absorbing layer took (absorbing_layer.cpp). With these,
+// kinetic + internal + contact + cohesive + eroded + absorbed − external is conserved
 // to O(Δt²) (Belytschko, Liu & Moran 2000, §6.5 on energy balance checks).
 #include "solver_state.hpp"
 
@@ -26,6 +27,7 @@ Energies ExplicitSolver::Impl::energies() const {
   E.cohesive = contact.cohesive_work;
   E.eroded = ledger.energy();
   E.eroded_heat = ledger.dissipated;
+  for (double w : node_absorbed) E.absorbed += w;  // in node order: the same bits for any thread count
   return E;
 }
 

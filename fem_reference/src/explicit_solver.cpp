@@ -27,7 +27,10 @@
 //                         pass 1: a node that touched carries a bond that pulls
 //                         with σc × its tributary area while 0 < g < δc
 //                         (contact.cpp)
-//   5. finish_step():     a^{n+1} = (f_c − f_int)/m, v^{n+1} = v^{n+½} + ½Δt a^{n+1}
+//   5. finish_step():     a^{n+1} = (f_c − f_int)/m, v^{n+1} = v^{n+½} + ½Δt a^{n+1};
+//      absorb():          the substrate's absorbing layer damps v^{n+1} there
+//                         (cs/impact/absorbing_layer.hpp, the SPH's layer;
+//                         absorbing_layer.cpp)
 //   6. erode_elements():  with [fem] erosion on, the elements that meet the
 //                         criterion of cs/fem/erosion.hpp (a folding corner, a
 //                         collapsed stable step) leave the model: their share
@@ -122,6 +125,7 @@ void ExplicitSolver::Impl::setup_system() {
   erosion_criterion.max_eqps = problem.options.erosion_eqps;
   erosion_criterion.damage = problem.model.damage_mode == mat::DamageMode::degrade;
   setup_time_step();  // time_step.cpp
+  setup_absorbing_layer();
 }
 
 /// Lumped (row-sum) mass, element masses, point masses, initial states:
@@ -205,6 +209,7 @@ bool ExplicitSolver::Impl::step() {
   double dt_stable = internal_forces();       // 3.
   contact_forces();                           // 4.
   finish_step();                              // 5.
+  absorb();                                   // 5b.
   clock.t += clock.dt;
   ++clock.steps;
   if (problem.options.erosion) erode_elements(dt_stable);  // 6.

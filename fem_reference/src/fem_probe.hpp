@@ -44,8 +44,9 @@ public:
     e.contact = E.contact;
     e.cohesive = E.cohesive;
     e.eroded = E.eroded;
+    e.absorbed = E.absorbed;
     e.external = s_.external_work();
-    e.in_model = E.total() - E.eroded;
+    e.in_model = E.total() - E.eroded - E.absorbed;
     return e;
   }
   impact::ErosionState erosion() const override {

@@ -32,6 +32,7 @@ Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   p.substrate_depth = c.substrate.depth;
   p.fix_base = c.substrate.fix_base;
   p.fix_sides = c.substrate.fix_sides;
+  if (!p.rigid_substrate) p.absorbing = c.substrate.absorbing;  // a rigid plate has nothing to damp
   p.cohesion = request.cohesion;
   if (p.cohesion) p.cohesive_law = c.cohesion.cohesive_law();  // a deck may have no [cohesion]
   p.end_time = c.simulation.end_time;

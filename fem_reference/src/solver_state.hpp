@@ -11,6 +11,7 @@
 //   erosion.cpp          erode(), erode_elements() (and the criterion, ledger)
 //   time_step.cpp        the stable step, the Δt halvings of a step, the
 //                        failure diagnoses
+//   absorbing_layer.cpp  the substrate's absorbing layer (its damping, its sink)
 //   energies.cpp         the energy ledger (Energies)
 //   solver_queries.cpp   the public accessors
 //   solver_output.cpp    frames and material points
@@ -119,6 +120,8 @@ struct ExplicitSolver::Impl {
   NodeVectors v_fixed;                     // its prescribed velocity
   std::vector<int> active_elements;        // adjacent elements not eroded
   std::vector<char> orphan;                // no element left (eroded away)
+  std::vector<double> damping_rate;        // absorbing layer k [1/s] (0 outside it)
+  std::vector<double> node_absorbed;       // kinetic energy it took from the node, cumulative
 
   // Elements.
   std::size_t n_el = 0;
@@ -153,6 +156,7 @@ struct ExplicitSolver::Impl {
   void setup_boundary_conditions();
   void setup_contact();
   void setup_time_step();
+  void setup_absorbing_layer();                     // (absorbing_layer.cpp)
 
   // ---- one step (explicit_solver.cpp) and its parts
   bool step();
@@ -164,6 +168,7 @@ struct ExplicitSolver::Impl {
   void contact_forces();                            // 4. (contact.cpp)
   internal::SegmentHit nearest_segment(int master, double px, double py) const;
   void finish_step();                               // 5. a^{n+1}, v^{n+1}
+  void absorb();                                    // 5b. the absorbing layer (absorbing_layer.cpp)
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
   void erode(std::size_t e, ErosionCause cause);
   void rebuild_surfaces();                          // (contact.cpp)

@@ -100,22 +100,19 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   s.domain = DomainBox{axi ? -dx : -x_right - margin, x_right + margin,
                        -(ny + base) * dx - margin, top + margin};
 
-  // Absorbing layer inside the substrate along its base and sides: damping rate
-  // strength · c_L/width · (penetration into the layer / width)².
+  // Absorbing layer inside the substrate along its base and sides (the outer
+  // side only in axisymmetry): cs/impact/absorbing_layer.hpp, on the free
+  // substrate particles, with the lattice's edges as the boundaries.
   s.damping_rate.assign(s.system.size(), 0.0);
-  if (o.absorbing_width > 0.0) {
+  if (o.absorbing.enabled()) {
     const ParticleData& p = s.system.particles;
     const Body& sub = s.system.bodies[static_cast<std::size_t>(s.substrate_body)];
-    const double w = o.absorbing_width;
-    const double rate = o.absorbing_strength * sub.model.params().longitudinal_wave_speed() / w;
+    const double c_L = sub.model.params().longitudinal_wave_speed();
     const double bottom = -ny * dx, left = x_left, right = axi ? nx * dx : -x_left;
     for (std::size_t i = sub.begin; i < sub.end; ++i) {
       if (p.constraint[i] != Constraint::free) continue;
-      // Along the base and the sides (the outer side only in axisymmetry).
-      const double to_left = axi ? std::numeric_limits<double>::infinity() : p.x[i] - left;
-      const double to_edge = std::min({p.y[i] - bottom, to_left, right - p.x[i]});
-      const double depth = w - to_edge;
-      if (depth > 0.0) s.damping_rate[i] = rate * (depth / w) * (depth / w);
+      const double d = impact::AbsorbingLayer::to_boundary(p.x[i], p.y[i], left, right, bottom, axi);
+      s.damping_rate[i] = o.absorbing.rate(d, c_L);
     }
   }
   return s;

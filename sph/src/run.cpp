@@ -32,7 +32,7 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
     ImpactSetup setup = build_impact(c, opt, rec.velocity_m_s, rec.resolution, rec.cohesion);
     std::vector<double> damping = std::move(setup.damping_rate);
     Solver solver(std::move(setup.system), opt, setup.contact, setup.domain);
-    if (opt.absorbing_width > 0.0) solver.set_absorbing_layer(std::move(damping));
+    if (opt.absorbing.enabled()) solver.set_absorbing_layer(std::move(damping));
     rec.n_points = static_cast<long long>(solver.system().size());
     SphProbe probe(solver, setup.particle_body, req.out_dir, c.output.frames);
 

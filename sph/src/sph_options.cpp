@@ -10,7 +10,7 @@ const char* to_string(DensityMode m) {
 
 SphOptions parse_sph_options(const deck::Case& c) {
   SphOptions o;
-  o.absorbing_width = kAbsorbingWidthInDiameters * c.particle.diameter;  // the deck default
+  o.absorbing = c.substrate.absorbing;  // one layer for both methods, from [substrate]
   if (!c.sph) return o;
   using deck::Dimension;
   deck::DeckReader r(*c.sph, c.file, "sph");
@@ -69,10 +69,9 @@ SphOptions parse_sph_options(const deck::Case& c) {
 
   o.fixed_layers = r.integer_or("fixed_layers", o.fixed_layers);
   r.require("fixed_layers", o.fixed_layers >= 1 && o.fixed_layers <= 10, "must lie in [1, 10]");
-  o.absorbing_width = r.quantity_or("absorbing_width", Dimension::length, o.absorbing_width);
-  r.require("absorbing_width", o.absorbing_width >= 0.0, "must be >= 0");
-  o.absorbing_strength = number("absorbing_strength", o.absorbing_strength);
-  r.require("absorbing_strength", o.absorbing_strength >= 0.0, "must be >= 0");
+  // The absorbing layer is the same for both methods now (cs/impact/absorbing_layer.hpp).
+  for (const char* moved : {"absorbing_width", "absorbing_strength"})
+    r.require(moved, !r.has(moved), std::string("moved to [substrate] ") + moved);
 
   // The end rule is the same for both methods now (cs/impact/end_rule.hpp).
   for (const char* moved : {"settle_time", "stop_when_separated"})

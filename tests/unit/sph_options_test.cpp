@@ -44,8 +44,8 @@ TEST(SphOptions, DefaultsWithoutSection) {
   EXPECT_TRUE(o.kernel_correction);
   EXPECT_EQ(o.density, cs::sph::DensityMode::continuity);
   EXPECT_DOUBLE_EQ(o.xsph_epsilon, 0.0);
-  EXPECT_DOUBLE_EQ(o.absorbing_width, 2.0 * c.particle.diameter);  // deck default: 2 D
-  EXPECT_DOUBLE_EQ(cs::sph::SphOptions{}.absorbing_width, 0.0);    // programs: off
+  EXPECT_DOUBLE_EQ(o.absorbing.width, 2.0 * c.particle.diameter);  // deck default: 2 D
+  EXPECT_DOUBLE_EQ(cs::sph::SphOptions{}.absorbing.width, 0.0);    // programs: off
   EXPECT_TRUE(o.ring_disc);
 }
 
@@ -82,8 +82,8 @@ TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   EXPECT_EQ(o.one_to_one_bonds, d.one_to_one_bonds);
   EXPECT_EQ(o.tributary_bond_area, d.tributary_bond_area);
   EXPECT_EQ(o.fixed_layers, d.fixed_layers);
-  EXPECT_EQ(o.absorbing_width, d.absorbing_width);
-  EXPECT_EQ(o.absorbing_strength, d.absorbing_strength);
+  EXPECT_EQ(o.absorbing.width, d.absorbing.width);
+  EXPECT_EQ(o.absorbing.strength, d.absorbing.strength);
 }
 
 TEST(SphOptions, ReadsEverySwitch) {
@@ -99,7 +99,6 @@ xsph_epsilon = 0.5
 contact_stiffness = 2.0
 bond_matching = "one_to_one"
 bond_area = "tributary"
-absorbing_width = "10 um"
 disc_lattice = "square"
 )");
   const auto o = cs::sph::parse_sph_options(c);
@@ -114,7 +113,6 @@ disc_lattice = "square"
   EXPECT_DOUBLE_EQ(o.contact_stiffness, 2.0);
   EXPECT_TRUE(o.one_to_one_bonds);
   EXPECT_TRUE(o.tributary_bond_area);
-  EXPECT_DOUBLE_EQ(o.absorbing_width, 10e-6);
   EXPECT_FALSE(o.ring_disc);
 }
 

@@ -3,8 +3,11 @@
 // the jet at the contact edge distorts the coarse Lagrangian mesh within
 // ~10 ns; see fem_seed_case_test.cpp). The budget
 // E = kinetic + internal (elastic, EOS, plastic and viscous heat) + the
-// penalty springs' energy must stay within 1 % of the initial kinetic energy
-// (the fixed base does no work), and its parts must be consistent.
+// penalty springs' energy + what the substrate's absorbing layer took
+// (cs/impact/absorbing_layer.hpp; here D/2 wide on a 4 D substrate, which the
+// waves reach within 10 ns) must stay within 1 % of the
+// initial kinetic energy (the fixed base does no work), and its parts must be
+// consistent.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "verification_record.hpp"
@@ -26,6 +29,7 @@ TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
   req.cohesion = false;
   fem::Problem p = fem::make_problem(c, req);
   p.substrate_width = p.substrate_depth = 4.0 * p.particle_diameter;  // coarse and quick
+  p.absorbing.width = 0.5 * p.particle_diameter;                       // within the small block
   p.threads = 1;
   p.options.erosion = false;  // the pure Lagrangian budget (erosion would add a sink)
   fem::ExplicitSolver s(p);
@@ -41,15 +45,17 @@ TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
     }
   }
   const fem::Energies E = s.energies();
-  std::printf("energy: KE %.3g, internal %.3g (plastic %.3g, viscous %.3g), contact %.3g; "
-              "worst |dE|/E0 = %.3g %% over %lld steps\n",
+  std::printf("energy: KE %.3g, internal %.3g (plastic %.3g, viscous %.3g), contact %.3g, "
+              "absorbed %.3g; worst |dE|/E0 = %.3g %% over %lld steps\n",
               E.kinetic / E0, E.internal / E0, E.plastic / E0, E.viscous / E0, E.contact / E0,
+              E.absorbed / E0,
               100.0 * worst, s.n_steps());
   cs::test::expect_bounded("fem_energy_300", "max |E(t) - E0| / E0, no erosion", worst, 0.01,
                            "energy conservation: exact zero");
   EXPECT_GT(E.plastic, 0.3 * E0);  // a good part of the kinetic energy goes into plastic work
   EXPECT_LT(E.plastic, E.internal);
   EXPECT_DOUBLE_EQ(s.external_work(), 0.0);
+  EXPECT_GT(E.absorbed, 1e-3 * E0);  // the layer did work (0 would be no layer)
 }
 
 }  // namespace

@@ -131,7 +131,9 @@ TEST(FemErosionImpact, SeedCaseAt700CompletesAndRebounds) {
   for (const char* field : {"velocity", "eqps", "temperature", "damage", "pressure"})
     EXPECT_GT(H5Lexists(g, field, H5P_DEFAULT), 0) << field;
   H5Gclose(g);
-  EXPECT_GT(H5Lexists(f, "frame_00002", H5P_DEFAULT), 0);
+  // 0 and 75 ns are due, but the rebound settles before 75 ns: the second
+  // frame is the final state (cs/impact/frame_schedule.hpp).
+  EXPECT_GT(H5Lexists(f, "frame_00001", H5P_DEFAULT), 0);
   H5Fclose(f);
 }
 

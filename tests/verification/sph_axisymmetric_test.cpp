@@ -176,7 +176,7 @@ TEST(SphAxisymmetric, ZMomentumOfIsolatedImpactToRoundOff) {
   c.substrate.width = 4.0 * c.particle.diameter;
   c.substrate.depth = 2.0 * c.particle.diameter;
   SphOptions o = parse_sph_options(c);
-  o.absorbing_width = 0.0;
+  o.absorbing.width = 0.0;
   auto setup = build_impact(c, o, 780.0, 10, false);
   Solver s(std::move(setup.system), o, setup.contact, setup.domain);
   const auto& p = s.system().particles;

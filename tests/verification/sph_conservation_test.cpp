@@ -39,7 +39,7 @@ Conservation run_impact(const cs::deck::Case& c, const cs::sph::SphOptions& o, d
                         int resolution, double end_time, bool cohesion = false) {
   auto setup = cs::sph::build_impact(c, o, velocity, resolution, cohesion);
   cs::sph::Solver s(std::move(setup.system), o, setup.contact, setup.domain);
-  if (o.absorbing_width > 0.0) s.set_absorbing_layer(setup.damping_rate);
+  if (o.absorbing.enabled()) s.set_absorbing_layer(setup.damping_rate);
   const auto p0 = s.momentum();
   const double p0_norm = std::hypot(p0[0], p0[1]);
   const double e0 = s.energy().total();
@@ -101,7 +101,7 @@ TEST(SphConservation, TotalEnergyWithinOnePercent) {
 TEST(SphConservation, EnergyBudgetClosesWithCohesionAndAbsorbingLayer) {
   const auto c = seed_case(true);
   cs::sph::SphOptions o;
-  o.absorbing_width = 0.5 * c.particle.diameter;
+  o.absorbing.width = 0.5 * c.particle.diameter;
   const auto r = run_impact(c, o, 780.0, 10, 60e-9, true);
   std::cout << "cohesion + absorbing layer: max energy error " << r.max_energy_error
             << ", absorbed " << r.final_absorbed_fraction << ", cohesive "

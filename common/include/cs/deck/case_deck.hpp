@@ -7,6 +7,7 @@
 #include "cs/deck/deck_materials.hpp"
 #include "cs/deck/deck_reader.hpp"
 #include "cs/deck/geometry.hpp"
+#include "cs/impact/absorbing_layer.hpp"
 #include "cs/mat/cohesive_law.hpp"
 #include "cs/mat/material_params.hpp"
 
@@ -46,6 +47,9 @@ struct SubstrateSpec {
   bool fix_base = true;      ///< base held fixed
   bool fix_sides = false;    ///< sides held fixed (normal motion)
   bool rigid = false;        ///< every substrate point held fixed (a rigid plate)
+  /// Along the base and sides (cs/impact/absorbing_layer.hpp); deck keys
+  /// absorbing_width (default 2 D, 0 = reflecting) and absorbing_strength.
+  impact::AbsorbingLayer absorbing;
 };
 
 struct ImpactSpec {

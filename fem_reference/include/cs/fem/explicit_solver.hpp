@@ -12,6 +12,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/fem_options.hpp"
+#include "cs/impact/absorbing_layer.hpp"
 #include "cs/impact/material_points.hpp"
 #include "cs/io/checkpoint.hpp"
 #include "cs/io/point_frames.hpp"
@@ -50,6 +51,9 @@ struct Problem {
   double substrate_depth = 175.0e-6;   ///< [m]
   bool fix_base = true;                ///< substrate base held fixed
   bool fix_sides = false;              ///< substrate sides: no normal motion
+  /// Velocity damping along the substrate's base and sides (the SPH's layer,
+  /// cs/impact/absorbing_layer.hpp); off unless the deck's [substrate] sets it.
+  impact::AbsorbingLayer absorbing;
   /// Every substrate node held: its top surface y = 0 is a rigid,
   /// frictionless wall for the node-to-segment contact (contact.cpp).
   bool rigid_substrate = false;
@@ -87,8 +91,10 @@ struct Energies {
   /// `plastic` and `viscous`, which are cumulative): the elastic energy stored
   /// now is internal − (plastic + viscous − eroded_heat).
   double eroded_heat = 0.0;
-  /// The conserved sum, with the eroded energy as a sink.
-  double total() const { return kinetic + internal + contact + cohesive + eroded; }
+  /// Kinetic energy taken out by the substrate's absorbing layer, cumulative.
+  double absorbed = 0.0;
+  /// The conserved sum, with the eroded and the absorbed energy as sinks.
+  double total() const { return kinetic + internal + contact + cohesive + eroded + absorbed; }
   double stored_elastic() const { return internal - (plastic + viscous - eroded_heat); }
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
+#include "cs/impact/absorbing_layer.hpp"
 
 #include <string>
 
@@ -16,9 +17,6 @@ enum class DensityMode {
 };
 
 const char* to_string(DensityMode m);
-
-/// Width of a deck's default absorbing layer, in particle diameters.
-inline constexpr double kAbsorbingWidthInDiameters = 2.0;
 
 struct SphOptions {
   // --- Kernel and neighbours --------------------------------------------------
@@ -88,17 +86,11 @@ struct SphOptions {
   /// Fixed particle layers added below the substrate base (and beside it when
   /// fix_sides): 3 ≥ kernel support 2h/dx = 2.6 for full support.
   int fixed_layers = 3;
-  /// Absorbing layer inside the substrate along its base and sides [m]; 0 = off
-  /// (the default of programs that set up their own bodies). A deck's default
-  /// is kAbsorbingWidthInDiameters particle diameters: the 7 D × 7 D substrate
-  /// stands for a semi-infinite one, and without the layer the waves its base
-  /// and sides reflect (round trip 2 × 7 D / c_L = 54 ns in the seed case)
-  /// return while the particle is still in contact or held by its bonds and
-  /// kick it off again, so the bonded/rebound outcome flips between
-  /// neighbouring velocities and with the end time (results/README.md).
-  double absorbing_width = 0.0;
-  /// Peak damping rate of the absorbing layer in units of c_L / width.
-  double absorbing_strength = 1.0;
+  /// Absorbing layer inside the substrate along its base and sides
+  /// (cs/impact/absorbing_layer.hpp, the FEM's too): off for programs that set
+  /// up their own bodies; a deck's comes from [substrate] absorbing_width
+  /// (default 2 D) and absorbing_strength.
+  impact::AbsorbingLayer absorbing;
 };
 
 /// The case's [sph] section (defaults where it is absent); throws

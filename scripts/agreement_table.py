@@ -1,0 +1,362 @@
+#!/usr/bin/env python3
+"""Cross-method agreement at converged resolution (issue 17): SPH against FEM
+on the seed case without cohesion, from the resolution ladders of
+`scripts/make_results.sh agreement`.
+
+For every metric of the result record and every velocity it writes
+  - the value per method and resolution, the observed order and the
+    Richardson estimate where the three finest are monotone and converging,
+    and "not converging" with the reason where they are not;
+  - the SPH-FEM difference at the finest resolution of each, and the
+    difference at each resolution both methods ran (its trend);
+  - the noise floor: the spread of a perturbation ensemble (gap +-1 %,
+    velocity +-0.5 %) at one resolution, and the target the issue sets;
+  - what drives a difference: per run, the energy eroded (FEM), the viscous
+    work (SPH artificial viscosity, FEM bulk viscosity), the energy absorbed
+    by the substrate's layer, the energy error against the rebound energy
+    COR^2 E0; and one-at-a-time variants (a numerical parameter changed);
+  - the cost of every ladder.
+Writes OUT/NAME.md, OUT/NAME.csv and OUT/NAME.png.
+
+Usage: agreement_table.py --ladder sph=DIR [--ladder fem=DIR ...]
+         [--ensemble LABEL=DIR ...] [--variant LABEL=DIR ...] --out results [--name agreement]
+A ladder directory is a sweep directory (or several, repeated); ensemble and
+variant directories are sweeps of the same case with one change each.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
+import csbench_runs  # noqa: E402
+from sweep_figures import richardson  # noqa: E402
+
+# (record key, label, unit scale, unit, target relative difference or None)
+METRICS = [
+    ("flattening_ratio", "flattening", 1.0, "", 0.05),
+    ("crater_depth_m", "crater depth", 1e6, "µm", 0.05),
+    ("penetration_depth_m", "penetration", 1e6, "µm", None),
+    ("contact_time_s", "contact time", 1e9, "ns", 0.15),
+    ("cor", "COR", 1.0, "", 0.20),
+    ("max_eqps", "max εp", 1.0, "", None),
+    ("max_temperature_K", "max T", 1.0, "K", None),
+]
+# Adiabatic Johnson-Cook flow has no length scale: the shear band narrows with
+# h, so its peak strain and temperature need not converge (issue 17 item 3).
+LOCALISING = {"max_eqps", "max_temperature_K"}
+
+
+def load_ladders(items):
+    """{method: {(velocity, resolution): (run_dir, record)}} of the ok runs."""
+    out = {}
+    for item in items:
+        method, d = item.split("=", 1)
+        for run_dir, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
+            if rec.get("method") == method and not rec.get("cohesion"):
+                out.setdefault(method, {})[(rec["velocity_m_s"], rec["resolution"])] = (run_dir, rec)
+    return out
+
+
+def final_energies(run_dir):
+    """{column: value} of the series' last row and E0 (its first total)."""
+    s = csbench_runs.read_series(run_dir, required=False)
+    if s is None:
+        return None
+    last = {k: float(v[-1]) for k, v in s.items()}
+    last["E0"] = float(s["total"][0]) if "total" in s else float("nan")
+    return last
+
+
+def rel(a, b):
+    return None if a is None or b is None or b == 0 else a / b - 1.0
+
+
+def fmt_pct(x, digits=0):
+    return "" if x is None else f"{100.0 * x:+.{digits}f} %"
+
+
+def pct_cell(x, prefix, digits):
+    return "" if x is None else f"{prefix}{100.0 * x:.{digits}f} %"
+
+
+def value(rec, key):
+    if rec is None or rec.get("status") != "ok":
+        return None
+    return rec.get(key)
+
+
+def convergence(points, key):
+    """(order, estimate or reason) of the three finest (resolution, value)."""
+    pts = [(r, v) for r, v in sorted(points) if v is not None]
+    if len(pts) < 3:
+        return None, "fewer than three resolutions"
+    top = pts[-3:]
+    p, f = richardson([1.0 / r for r, _ in top], [v for _, v in top])
+    if p is None:
+        reason = f
+        if key in LOCALISING:
+            reason += "; adiabatic localisation (no length scale)"
+        return None, reason
+    return p, f
+
+
+def spread(values):
+    """Half the range over the mean (relative), None for fewer than two."""
+    v = [x for x in values if x is not None]
+    if len(v) < 2:
+        return None
+    mean = sum(v) / len(v)
+    return 0.5 * (max(v) - min(v)) / abs(mean) if mean else None
+
+
+def nominal(v, velocities):
+    """The ladder velocity a perturbed member belongs to (within 1 %)."""
+    best = min(velocities, key=lambda x: abs(x - v))
+    return best if abs(best / v - 1.0) < 0.01 else None
+
+
+def ensemble_spreads(ladders, items):
+    """{(method, velocity, resolution, key): relative spread} over the members
+    of `items` (LABEL=DIR) and the unperturbed ladder run."""
+    members = {}
+    for item in items:
+        _, d = item.split("=", 1)
+        for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
+            m = rec.get("method")
+            vels = sorted({v for v, _ in ladders.get(m, {})})
+            v0 = nominal(rec["velocity_m_s"], vels) if vels else None
+            if v0 is not None and rec.get("status") == "ok":
+                members.setdefault((m, v0, rec["resolution"]), []).append(rec)
+    out = {}
+    for (m, v0, r), recs in members.items():
+        base = ladders[m].get((v0, r))
+        all_recs = recs + ([base[1]] if base else [])
+        for key, *_ in METRICS:
+            out[(m, v0, r, key)] = spread([value(x, key) for x in all_recs])
+        out[(m, v0, r, "members")] = len(all_recs)
+    return out
+
+
+def ladder_tables(ladders, velocities):
+    lines = []
+    for key, label, scale, unit, _ in METRICS:
+        head = ["v [m/s]"]
+        for m in sorted(ladders):
+            rs = sorted({r for _, r in ladders[m]})
+            head += [f"{m} r={r}" for r in rs] + [f"{m}: order p, Richardson"]
+        lines += ["", f"### {label}" + (f" [{unit}]" if unit else ""), "",
+                  "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+        for v in velocities:
+            row = [f"{v:g}"]
+            for m in sorted(ladders):
+                rs = sorted({r for _, r in ladders[m]})
+                pts = []
+                for r in rs:
+                    x = value(ladders[m].get((v, r), (None, None))[1], key)
+                    pts.append((r, x))
+                    row.append("" if x is None else f"{scale * x:.4g}")
+                p, f = convergence(pts, key)
+                row.append(f"{p:.2f}, {scale * f:.4g}" if p is not None else f"not converging: {f}")
+            lines.append("| " + " | ".join(row) + " |")
+    return lines
+
+
+def agreement_rows(ladders, velocities, spreads, spread_r):
+    """One row per (metric, velocity): finest values, difference, trend, target."""
+    rows = []
+    common = sorted(set.intersection(*[{r for _, r in ladders[m]} for m in ("sph", "fem")]))
+    for key, label, scale, unit, target in METRICS:
+        for v in velocities:
+            fin = {}
+            for m in ("sph", "fem"):
+                rs = [r for (vv, r) in ladders[m] if vv == v and value(ladders[m][(vv, r)][1], key) is not None]
+                fin[m] = (max(rs), value(ladders[m][(v, max(rs))][1], key)) if rs else (None, None)
+            d = rel(fin["sph"][1], fin["fem"][1])
+            trend = {r: rel(value(ladders["sph"].get((v, r), (0, None))[1], key),
+                            value(ladders["fem"].get((v, r), (0, None))[1], key)) for r in common}
+            s = [spreads.get((m, v, spread_r, key)) for m in ("sph", "fem")]
+            s = max([x for x in s if x is not None], default=None)
+            tol = None if target is None else (max(target, 2.0 * s) if key == "cor" and s else target)
+            verdict = "" if tol is None or d is None else ("meets" if abs(d) <= tol else "misses")
+            rows.append(dict(metric=label, key=key, velocity=v, scale=scale, unit=unit,
+                             sph_r=fin["sph"][0], sph=fin["sph"][1], fem_r=fin["fem"][0], fem=fin["fem"][1],
+                             diff=d, trend=trend, spread=s, target=tol, verdict=verdict))
+    return rows, common
+
+
+def driver_lines(ladders, velocities):
+    lines = ["", "## What the energy says (finest run of each method)", "",
+             "Shares of the impact energy E0 at the end of each run (series.csv): the viscous work "
+             "(SPH artificial viscosity and stress, FEM bulk viscosity), the energy the FEM's eroded "
+             "elements carried out and the particle mass they took, the energy the substrate's "
+             "absorbing layer took; and the energy error against the rebound energy COR² E0 (a run "
+             "whose error is not well below it cannot resolve its COR).", "",
+             "| v [m/s] | method | r | viscous [% E0] | plastic [% E0] | eroded [% E0] | eroded particle mass [%] "
+             "| absorbed [% E0] | energy error [% E0] | COR² E0 [% E0] | error / COR² E0 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for v in velocities:
+        for m in sorted(ladders):
+            rs = [r for (vv, r) in ladders[m] if vv == v]
+            if not rs:
+                continue
+            run_dir, rec = ladders[m][(v, max(rs))]
+            e = final_energies(run_dir)
+            if e is None or rec.get("status") != "ok":
+                continue
+            E0 = e["E0"]
+            cor, err = rec["cor"], rec["energy"]["total_error_rel"]
+            ratio = f"{err / cor ** 2:.2f}" if cor > 0 else "∞ (no rebound)"
+            ke0 = 0.5 * v * v
+            mass = E0 / ke0 if ke0 > 0 else float("nan")  # the particle's: E0 = ½ m v²
+            ep = e.get("eroded_particle_mass", 0.0)
+            lines.append(f"| {v:g} | {m} | {max(rs)} | {100 * e['viscous'] / E0:.1f} | {100 * e['plastic'] / E0:.1f} | "
+                         f"{100 * e['eroded'] / E0:.1f} | {100 * ep / mass:.2f} | {100 * e['absorbed'] / E0:.1f} | "
+                         f"{100 * err:.2f} | {100 * cor * cor:.3f} | {ratio} |")
+    return lines
+
+
+def variant_lines(ladders, items):
+    """Each variant run against the ladder run of its method, velocity and resolution."""
+    if not items:
+        return []
+    keys = [k for k, *_ in METRICS]
+    lines = ["", "## Sensitivity: one numerical parameter changed", "",
+             "Each row: the variant's value and its change against the ladder run of the same method, "
+             "velocity and resolution.", "",
+             "| variant | method | r | v [m/s] | " + " | ".join(l for _, l, *_ in METRICS) + " |",
+             "|---|---|---|---|" + "---|" * len(keys)]
+    for item in items:
+        label, d = item.split("=", 1)
+        for _, rec in sorted(csbench_runs.find_runs([d], on_error=lambda *_: None),
+                             key=lambda t: (t[1].get("method"), t[1].get("velocity_m_s"))):
+            m, v, r = rec.get("method"), rec.get("velocity_m_s"), rec.get("resolution")
+            base = ladders.get(m, {}).get((v, r))
+            cells = []
+            for key, _, scale, _, _ in METRICS:
+                x, b = value(rec, key), value(base[1], key) if base else None
+                cells.append("" if x is None else f"{scale * x:.3g} ({fmt_pct(rel(x, b))})")
+            if rec.get("status") != "ok":
+                cells = [f"failed: {rec.get('status')}"] + [""] * (len(keys) - 1)
+            lines.append(f"| {label} | {m} | {r} | {v:g} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def cost_lines(ladders, extra):
+    lines = ["", "## Cost", "", "1-thread runs; two ran at a time on the 2-core machine (one per core), "
+             "sometimes beside a build: wall times are for orientation.", "",
+             "| runs | method | r | count | steps (mean) | wall [s] (mean) | wall [min] (sum) |",
+             "|---|---|---|---|---|---|---|"]
+    for m in sorted(ladders):
+        for r in sorted({r for _, r in ladders[m]}):
+            recs = [rec for (v, rr), (_, rec) in ladders[m].items() if rr == r]
+            walls = [x.get("wall_s", 0.0) for x in recs]
+            steps = [x.get("n_steps", 0) for x in recs]
+            lines.append(f"| ladder | {m} | {r} | {len(recs)} | {sum(steps) / len(steps):.0f} | "
+                         f"{sum(walls) / len(walls):.0f} | {sum(walls) / 60:.1f} |")
+    for item in extra:
+        label, d = item.split("=", 1)
+        recs = [rec for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None)]
+        if recs:
+            walls = [x.get("wall_s", 0.0) for x in recs]
+            lines.append(f"| {label} | {recs[0].get('method')} | {recs[0].get('resolution')} | {len(recs)} | "
+                         f"{sum(x.get('n_steps', 0) for x in recs) / len(recs):.0f} | "
+                         f"{sum(walls) / len(walls):.0f} | {sum(walls) / 60:.1f} |")
+    return lines
+
+
+def plot(ladders, velocities, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    shown = [m for m in METRICS if m[0] != "penetration_depth_m"]
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.2))
+    styles = {"sph": ("o", "-"), "fem": ("s", "--")}
+    for ax, (key, label, scale, unit, _) in zip(axes.flat, shown):
+        for m in sorted(ladders):
+            rs = sorted({r for _, r in ladders[m]})
+            cmap = plt.get_cmap("Blues" if m == "sph" else "Oranges")
+            for n, r in enumerate(rs):
+                pts = [(v, value(ladders[m].get((v, r), (0, None))[1], key)) for v in velocities]
+                pts = [(v, scale * x) for v, x in pts if x is not None]
+                if pts:
+                    marker, ls = styles.get(m, ("^", ":"))
+                    ax.plot(*zip(*pts), marker=marker, ls=ls, ms=4,
+                            color=cmap(0.4 + 0.6 * (n + 1) / len(rs)), label=f"{m} r={r}")
+        ax.set_title(label + (f" [{unit}]" if unit else ""))
+        ax.set_xlabel("impact velocity [m/s]")
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=7, ncol=2)
+    fig.suptitle("Seed case in RZ without cohesion: SPH (blue, solid) and FEM (orange, dashed) by resolution")
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ladder", action="append", default=[], metavar="METHOD=DIR")
+    ap.add_argument("--ensemble", action="append", default=[], metavar="LABEL=DIR")
+    ap.add_argument("--variant", action="append", default=[], metavar="LABEL=DIR")
+    ap.add_argument("--spread-resolution", type=int, default=20,
+                    help="the resolution of the ensemble whose spread sets the noise floor")
+    ap.add_argument("--title", default="the seed case in RZ (axisymmetric), no cohesion")
+    ap.add_argument("--out", default="results")
+    ap.add_argument("--name", default="agreement")
+    a = ap.parse_args()
+
+    ladders = load_ladders(a.ladder)
+    if not {"sph", "fem"} <= set(ladders):
+        sys.exit("agreement_table.py: needs an sph and an fem ladder with ok runs")
+    velocities = sorted({v for m in ladders.values() for v, _ in m})
+    spreads = ensemble_spreads(ladders, a.ensemble)
+    rows, common = agreement_rows(ladders, velocities, spreads, a.spread_resolution)
+
+    lines = [f"# SPH against FEM: {a.title}", "",
+             "`scripts/make_results.sh agreement` (ladders in `runs/agreement/`, restartable). Both "
+             "methods measure every metric with the one outcome layer (docs/design.md) and use the "
+             "same substrate boundary: fixed base and a 2 D absorbing layer along base and sides "
+             "(`[substrate] absorbing_width`, cs/impact/absorbing_layer.hpp). Both are frictionless.", "",
+             "## Agreement at the finest resolution of each method", "",
+             "Difference = SPH / FEM − 1 at the finest resolution of each; trend = the same difference "
+             f"at each resolution both ran ({', '.join(f'r = {r}' for r in common)}). Spread: the "
+             f"perturbation ensemble at r = {a.spread_resolution} (gap ±1 %, velocity ±0.5 %; half the "
+             "range over the mean, the larger of the two methods). Target (issue 17): flattening and "
+             "crater depth 5 %, contact time 15 %, COR max(20 %, 2 × spread).", "",
+             "| metric | v [m/s] | SPH (r) | FEM (r) | difference | trend | spread | target | |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for row in rows:
+        sc, u = row["scale"], row["unit"]
+        cell = lambda x, r: "" if x is None else f"{sc * x:.4g}{(' ' + u) if u else ''} ({r})"
+        trend = " → ".join(fmt_pct(row["trend"][r]) or "–" for r in common)
+        lines.append(f"| {row['metric']} | {row['velocity']:g} | {cell(row['sph'], row['sph_r'])} | "
+                     f"{cell(row['fem'], row['fem_r'])} | {fmt_pct(row['diff'], 1)} | {trend} | "
+                     f"{pct_cell(row['spread'], '±', 1)} | {pct_cell(row['target'], '', 0)} | {row['verdict']} |")
+    lines += ["", "## Each method's ladder", "",
+              "Observed order p and Richardson estimate from the three finest resolutions "
+              "(generalised Richardson extrapolation, Roache 1998), where they are monotone and the "
+              "differences shrink; otherwise the reason."]
+    lines += ladder_tables(ladders, velocities)
+    lines += driver_lines(ladders, velocities)
+    lines += variant_lines(ladders, a.variant)
+    lines += cost_lines(ladders, a.ensemble + a.variant)
+
+    os.makedirs(a.out, exist_ok=True)
+    md = os.path.join(a.out, a.name + ".md")
+    with open(md, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(a.out, a.name + ".csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["metric", "velocity_m_s", "sph_resolution", "sph", "fem_resolution", "fem",
+                    "difference_rel"] + [f"difference_rel_r{r}" for r in common] +
+                   ["ensemble_spread_rel", "target_rel", "verdict"])
+        for row in rows:
+            w.writerow([row["key"], row["velocity"], row["sph_r"], row["sph"], row["fem_r"], row["fem"],
+                        row["diff"]] + [row["trend"][r] for r in common] +
+                       [row["spread"], row["target"], row["verdict"]])
+    plot(ladders, velocities, os.path.join(a.out, a.name + ".png"))
+    print(f"wrote {md}, {a.name}.csv, {a.name}.png")
+
+
+if __name__ == "__main__":
+    main()
