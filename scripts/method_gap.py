@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""How much of the SPH-FEM difference was bookkeeping.
+"""How much of the SPH-FEM difference was bookkeeping and boundary.
 
-Compares two comparison.csv tables of the main job (csbench compare), one made
-before the impact-outcome layer (each solver with its own end rule, metric
-code and heat path) and one after it (cs/impact/, one definition of each),
-and writes, per metric, the mean over the velocities of |SPH - FEM| / FEM in
-each, without and with cohesion.
+Compares comparison.csv tables of the main job (csbench compare) made at
+successive stages, and writes, per metric, the mean over the velocities of
+|SPH - FEM| / FEM at each stage, without and with cohesion. The stages of
+results/method_gap.md:
+  - before the impact-outcome layer (each solver with its own end rule,
+    metric code and heat path);
+  - after it (cs/impact/, one definition of each), FEM substrate reflecting;
+  - after one absorbing layer for both methods (cs/impact/absorbing_layer.hpp;
+    before it, only SPH absorbed at the substrate's base and sides).
 
-    scripts/method_gap.py OLD.csv NEW.csv > results/method_gap.md
+    scripts/method_gap.py LABEL=A.csv LABEL=B.csv [...] > results/method_gap.md
 """
 import csv
 import sys
@@ -40,25 +44,28 @@ def gaps(rows, cohesion, metric):
     return out
 
 
-def main(old_path, new_path):
-    old, new = table(old_path), table(new_path)
-    print("# The SPH-FEM gap before and after one outcome layer\n")
-    print(f"Made by `scripts/method_gap.py {old_path} {new_path}`. Per metric, the mean "
-          "over the main job's velocities (500-1000 m/s, r = 12) of |SPH - FEM| / |FEM|, "
-          "before (each solver measured its own way) and after (one definition in "
-          "common/, cs/impact/). The change is the share of the gap that was "
-          "bookkeeping (and heat path); what is left is the methods and the resolution.\n")
+def main(stages):
+    tables = [(label, path, table(path)) for label, path in stages]
+    print("# The SPH-FEM gap, stage by stage\n")
+    print("Made by `scripts/method_gap.py " + " ".join(f'"{l}={p}"' for l, p, _ in tables) + "`. "
+          "Per metric, the mean over the main job's velocities (500-1000 m/s, plane strain, r = 12) "
+          "of |SPH - FEM| / |FEM| at each stage. Stages: "
+          + "; ".join(f"**{l}** (`{p}`)" for l, p, _ in tables) + ". "
+          "What a stage removes was bookkeeping, heat path or boundary; what is left is the methods "
+          "and the resolution (results/agreement.md).\n")
     for cohesion in ("off", "on"):
         print(f"\n## Cohesion {cohesion}\n")
-        print("| metric | before | after | velocities (before / after) |")
-        print("|---|---|---|---|")
+        print("| metric | " + " | ".join(l for l, _, _ in tables) + " | velocities |")
+        print("|---|" + "---|" * len(tables) + "---|")
         for m in METRICS:
-            a, b = gaps(old, cohesion, m), gaps(new, cohesion, m)
-            mean = lambda g: f"{100 * sum(g.values()) / len(g):.0f} %" if g else "n/a"
-            print(f"| {m} | {mean(a)} | {mean(b)} | {len(a)} / {len(b)} |")
+            g = [gaps(t, cohesion, m) for _, _, t in tables]
+            mean = lambda x: f"{100 * sum(x.values()) / len(x):.0f} %" if x else "n/a"
+            print(f"| {m} | " + " | ".join(mean(x) for x in g) + " | "
+                  + " / ".join(str(len(x)) for x in g) + " |")
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    if len(args) < 2 or any("=" not in a for a in args):
         sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2])
+    main([tuple(a.split("=", 1)) for a in args])
