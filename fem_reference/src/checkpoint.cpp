@@ -17,6 +17,7 @@ void checkpoint_contact(Archive& ar, internal::ContactState& c) {
   ar("fem.contact.n_compression", c.n_compression);
   ar("fem.contact.bonded_length", c.bonded_length), ar("fem.contact.bonded_area", c.bonded_area);
   ar("fem.contact.penetrating", c.penetrating), ar("fem.contact.pen_offset", c.pen_offset);
+  ar("fem.contact.pen_last", c.pen_last);
   ar("fem.contact.fresh_pending", c.fresh_pending), ar("fem.contact.fresh_node", c.fresh_node);
   ar("fem.contact.fresh_segment", c.fresh_segment);
 }

@@ -69,6 +69,7 @@ void ExplicitSolver::Impl::setup_contact() {
   for (int pass = 0; pass < 2; ++pass) {
     C.penetrating[pass].assign(n_nodes, 0);
     C.pen_offset[pass].assign(n_nodes, 0.0);
+    C.pen_last[pass].assign(n_nodes, 0.0);
     C.fresh_segment[pass].assign(C.segments[pass].size(), 0);
   }
   C.fresh_node.assign(n_nodes, 0);
@@ -156,22 +157,38 @@ void ExplicitSolver::Impl::contact_forces() {
       const double best_g = hit.gap;
       const auto& s = C.segments[master][best];
       const double A = area[slave][n];
-      // With erosion, a pair that starts overlapped is penalised only for
-      // the penetration beyond that initial overlap, and the offset shrinks
-      // as the overlap does (LS-DYNA *CONTACT IGNORE = 1): a pair on a face
-      // (or of a node) exposed by the last erosion, or one created deeper
-      // than a quarter of the segment, which no approach within one step
-      // reaches (|v| Δt < 0.1 h at the Courant limit and 1000 m/s).
+      // With erosion, a pair whose penalised penetration deepens in one step
+      // by more than any approach explains, 0.1 h (|v| Δt < 0.1 h at the
+      // Courant limit and 1000 m/s) and twice the node's normal displacement
+      // towards the face, Δt (v_node − v_face)·(−n) at v^{n+½}, was found
+      // with an overlap: it is forgiven as an offset that shrinks as the
+      // overlap does (LS-DYNA *CONTACT IGNORE = 1). So is all the overlap of
+      // a pair on a face (or of a node) exposed by the last erosion. Such
+      // jumps come where the jet folds: a node that was outside, or behind a
+      // shallower face, finds itself 0.22–0.25 h behind a face (FEM, RZ,
+      // r = 12, 700 and 1000 m/s). A full penalty stored ½ ε g² A that no
+      // work paid for: 3 % and 40 % of E0 at once, and before this rule
+      // covered the node behind a shallower face, a run reported COR 0.076
+      // with an energy error of 5e7 (results/agreement.md).
       double g_pen = best_g;
+      double& last = C.pen_last[pass][n];
       if (best_g < 0.0 && problem.options.erosion) {
-        if (!was_in) {
-          const bool fresh = C.fresh_pending && (C.fresh_node[n] || C.fresh_segment[master][best]);
-          offset = (fresh || best_g < -0.25 * C.segment_h0[master][best]) ? best_g : 0.0;
-        }
+        const bool fresh = C.fresh_pending && (C.fresh_node[n] || C.fresh_segment[master][best]);
+        if (!was_in) offset = fresh ? best_g : 0.0;
+        const double xi = hit.xi;
+        const double vx = v[n][0] - (1.0 - xi) * v[s[0]][0] - xi * v[s[1]][0];
+        const double vy = v[n][1] - (1.0 - xi) * v[s[0]][1] - xi * v[s[1]][1];
+        const double reach = std::max(0.1 * C.segment_h0[master][best],
+                                      2.0 * std::max(0.0, -(vx * hit.nx + vy * hit.ny)) * clock.dt);
         offset = std::max(offset, best_g);  // never more than the overlap now
+        if (last - (best_g - offset) > reach) offset = best_g - last;
         g_pen = best_g - offset;
       }
       was_in = best_g < 0.0 ? 1 : 0;
+      // The depth to measure the next step's deepening from: this one's, or
+      // while in front (or taken as outside, the side of a thin part it
+      // may be behind for a step) the last one less the clearance.
+      last = best_g < 0.0 ? std::min(g_pen, 0.0) : std::min(0.0, last + best_g);
       if (best_g >= 0.0) offset = 0.0;
       double fn = 0.0;  // force on the slave along +n
       if (best_g < 0.0) {

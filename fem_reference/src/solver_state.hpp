@@ -68,6 +68,7 @@ struct ContactState {
   // its pair was created with (≤ 0; penalised is only g − offset < 0).
   std::array<std::vector<char>, 2> penetrating;
   std::array<std::vector<double>, 2> pen_offset;
+  std::array<std::vector<double>, 2> pen_last;    // the penalised g − offset of the last step (≤ 0)
   // Surface parts exposed by the last erosion, until the next contact pass.
   bool fresh_pending = false;
   std::vector<char> fresh_node;
