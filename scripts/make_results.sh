@@ -252,10 +252,12 @@ VARIANTS
 }
 
 run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resolution ladders
-  # The seed case in axisymmetry, 500-1000 m/s: SPH at r = 12, 20, 30 and 40,
-  # FEM at r = 12, 20 and 40; at r = 20 (500, 700, 900 m/s) the perturbation
-  # ensemble (velocity +-0.5 %, gap +-1 %) and one-at-a-time variants of the
-  # numerical parameters. SPH and FEM run side by side, 1 thread each.
+  # The seed case in axisymmetry, 500-1000 m/s: SPH at r = 12, 20, 30 and 40
+  # (60 at 500, 700, 900 m/s), FEM at r = 12, 20 and 40; at r = 20 (500,
+  # 700, 900 m/s) the perturbation ensemble (velocity +-0.5 %, gap +-1 %) and
+  # one-at-a-time variants of the numerical parameters. Two chains side by
+  # side, 1 thread a run: SPH then FEM's coarse runs, and FEM at r = 40
+  # (about 50 min each on the 2-core machine).
   local o=runs/agreement
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1)
   local v3=500,700,900 vpm=497.5,502.5,696.5,703.5,895.5,904.5
@@ -280,6 +282,9 @@ run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resoluti
        --set sph.h_over_dx=1.6 --out $o/var_sph_h1.6
     $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_sph_r40
   }
+  sph_finest() {
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 60 --out $o/rz_sph_r60
+  }
   fem_chain() {
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 12,20 --out $o/rz_fem
     members fem
@@ -289,13 +294,16 @@ run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resoluti
        --set fem.q_quadratic=0.75 --set fem.q_linear=0.03 --out $o/var_fem_q_half
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
        --set fem.erosion_jacobian_ratio=0.02 --set fem.erosion_dt_ratio=0.02 --out $o/var_fem_erode_later
+  }
+  fem_fine() {
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_fem_r40
   }
-  sph_chain & local sph_pid=$!
-  fem_chain & local fem_pid=$!
-  wait $sph_pid
-  wait $fem_pid
-  local args=(--ladder sph=$o/rz_sph --ladder sph=$o/rz_sph_r40 --ladder fem=$o/rz_fem --ladder fem=$o/rz_fem_r40)
+  (sph_chain; fem_chain; sph_finest) & local a_pid=$!
+  fem_fine & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  local args=(--ladder sph=$o/rz_sph --ladder sph=$o/rz_sph_r40 --ladder sph=$o/rz_sph_r60
+              --ladder fem=$o/rz_fem --ladder fem=$o/rz_fem_r40)
   local m
   for m in sph fem; do
     args+=(--ensemble "$m v±0.5%=$o/ens_${m}_v" --ensemble "$m gap-1%=$o/ens_${m}_gap-"
