@@ -183,6 +183,8 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   FrameSchedule& frames = loop.frames;
 
   bool failed = false;
+  std::string blow_up;  // the energy budget's diagnosis, when it breaks
+  EnergyLedger last_energy = probe.energy();
   while (rule.go_on(probe.time(), monitor, loop.vn)) {
     const auto t0 = Clock::now();
     const bool ok = probe.advance();
@@ -194,13 +196,25 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
     monitor.observe(probe.time(), probe.contact());
     loop.vn = probe.particle_com_velocity()[1];
     monitor.note_motion(loop.vn);
-    if (probe.steps() % every == 0) append(series, sample_of(probe), e0);
+    if (probe.steps() % every == 0) {
+      const Sample s = sample_of(probe);
+      append(series, s, e0);
+      blow_up = energy_blow_up(s.energy, last_energy, e0);
+      last_energy = s.energy;
+      if (!blow_up.empty()) {
+        char at[96];
+        std::snprintf(at, sizeof at, " at t = %.3f ns (step %lld)", probe.time() * 1e9, probe.steps());
+        blow_up += at;
+        failed = true;
+        break;
+      }
+    }
     if (frames.due(probe.time())) probe.write_frame();
     progress.update(probe.steps(), probe.time(), probe.time_step());
     checkpoint_if_due(setup, loop, series, probe);
   }
   progress.finish(probe.steps(), probe.time());
-  if (probe.steps() % every != 0 || failed) append(series, sample_of(probe), e0);
+  if (probe.steps() % every != 0 || (failed && blow_up.empty())) append(series, sample_of(probe), e0);
   if (frames.final_due(probe.time(), failed)) probe.write_frame();
   const double vn = loop.vn, stepping_s = loop.stepping_s;
 
@@ -227,7 +241,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   rec.rebound_velocity_m_s = o.rebound_velocity;
   rec.status = o.status;
   if (failed)
-    rec.status = "failed: " + probe.failure();
+    rec.status = "failed: " + (blow_up.empty() ? probe.failure() : blow_up);
   else if (rec.ok() && m.penetration_depth > m.crater_depth + setup.diameter)
     // The splat's bottom lies a diameter below the deepest crater point: it
     // went through the substrate surface instead of pressing into it.

@@ -7,6 +7,8 @@
 #include "cs/io/result_record.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 namespace cs::impact {
 
@@ -35,5 +37,34 @@ struct EnergyLedger : io::EnergyBudget {
     return b;
   }
 };
+
+/// A budget error beyond this share of E0 is a numerical blow-up, not a
+/// scheme's error: the largest error of a run that completed sanely is 11 %
+/// (FEM, RZ, 900 m/s, r = 20, results/mixed_mode.md), and the blow-ups seen
+/// reached 57 % (an FEM substrate element at 125 ns) and 5e7.
+inline constexpr double kBlowUpEnergyError = 0.2;
+
+/// "" while the budget holds; else the diagnosis of a blow-up: the error, and
+/// the term that changed most since the sample `before` (where it went).
+inline std::string energy_blow_up(const EnergyLedger& now, const EnergyLedger& before, double e0) {
+  const double error = now.error_rel(e0);
+  if (!(error > kBlowUpEnergyError) || !(e0 > 0.0)) return "";
+  const struct { const char* name; double now, before; } terms[] = {
+      {"kinetic", now.kinetic, before.kinetic},    {"internal", now.internal, before.internal},
+      {"plastic", now.plastic, before.plastic},    {"viscous", now.viscous, before.viscous},
+      {"contact", now.contact, before.contact},    {"cohesive", now.cohesive, before.cohesive},
+      {"absorbed", now.absorbed, before.absorbed}, {"eroded", now.eroded, before.eroded},
+      {"external", now.external, before.external}};
+  const auto* worst = &terms[0];
+  for (const auto& t : terms)
+    if (std::abs(t.now - t.before) > std::abs(worst->now - worst->before)) worst = &t;
+  char text[256];
+  std::snprintf(text, sizeof text,
+                "numerical blow-up: the energy budget is off by %.0f %% of E0 (more than %.0f %%); "
+                "since the last sample the %s energy changed by %+.1f %% of E0",
+                100.0 * error, 100.0 * kBlowUpEnergyError, worst->name,
+                100.0 * (worst->now - worst->before) / e0);
+  return text;
+}
 
 }  // namespace cs::impact
