@@ -34,6 +34,24 @@ Sample sample_of(const ImpactProbe& p) {
 
 std::string um(double x) { return io::format("%f um", x * 1e6); }
 
+/// Where a blow-up shows in the material: the hottest and the coldest
+/// material point, with their body and position.
+std::string temperature_extremes(const MaterialPoints& mp, int particle_body) {
+  if (mp.temperature.empty()) return "";
+  std::size_t hot = 0, cold = 0;
+  for (std::size_t i = 1; i < mp.temperature.size(); ++i) {
+    if (mp.temperature[i] > mp.temperature[hot]) hot = i;
+    if (mp.temperature[i] < mp.temperature[cold]) cold = i;
+  }
+  const auto at = [&](std::size_t i) {
+    char s[160];
+    std::snprintf(s, sizeof s, "T = %.0f K at point %zu of the %s, (%.2f, %.2f) um", mp.temperature[i], i,
+                  mp.body[i] == particle_body ? "particle" : "substrate", mp.x[i] * 1e6, mp.y[i] * 1e6);
+    return std::string(s);
+  };
+  return "; hottest " + at(hot) + ", coldest " + at(cold);
+}
+
 }  // namespace
 
 io::RunIdentity run_identity(const std::string& method, const deck::Case& c,
@@ -204,7 +222,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
       if (!blow_up.empty()) {
         char at[96];
         std::snprintf(at, sizeof at, " at t = %.3f ns (step %lld)", probe.time() * 1e9, probe.steps());
-        blow_up += at;
+        blow_up += at + temperature_extremes(probe.material_points(), setup.particle_body);
         failed = true;
         break;
       }
