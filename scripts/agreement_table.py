@@ -81,8 +81,26 @@ def pct_cell(x, prefix, digits):
     return "" if x is None else f"{prefix}{100.0 * x:.{digits}f} %"
 
 
+def crater_lost(rec):
+    """The crater is measured on the substrate points of the undeformed top
+    surface (docs/design.md). Where FEM erodes the surface elements under the
+    particle those points are gone, and what is left reads a crater a
+    hundredth of the particle's penetration: not a measurement."""
+    return rec.get("crater_depth_m", 0.0) < 0.2 * rec.get("penetration_depth_m", 0.0)
+
+
+def why_missing(rec):
+    if rec is None:
+        return ""
+    if rec.get("status") != "ok":
+        return "failed"
+    return "lost†"
+
+
 def value(rec, key):
     if rec is None or rec.get("status") != "ok":
+        return None
+    if key == "crater_depth_m" and crater_lost(rec):
         return None
     return rec.get(key)
 
@@ -95,11 +113,19 @@ def convergence(points, key):
     top = pts[-3:]
     p, f = richardson([1.0 / r for r, _ in top], [v for _, v in top])
     if p is None:
-        reason = f
+        reason = {"not converging": "the changes shrink slower than order 0.05"}.get(f, f)
         if key in LOCALISING:
             reason += "; adiabatic localisation (no length scale)"
         return None, reason
     return p, f
+
+
+def last_change(points):
+    """The relative change between the two finest resolutions with values."""
+    pts = [(r, v) for r, v in sorted(points) if v is not None]
+    if len(pts) < 2 or pts[-2][1] == 0:
+        return ""
+    return f" (last step {100.0 * (pts[-1][1] / pts[-2][1] - 1.0):+.1f} %)"
 
 
 def spread(values):
@@ -154,11 +180,13 @@ def ladder_tables(ladders, velocities):
                 rs = sorted({r for _, r in ladders[m]})
                 pts = []
                 for r in rs:
-                    x = value(ladders[m].get((v, r), (None, None))[1], key)
+                    rec = ladders[m].get((v, r), (None, None))[1]
+                    x = value(rec, key)
                     pts.append((r, x))
-                    row.append("" if x is None else f"{scale * x:.4g}")
+                    row.append(f"{scale * x:.4g}" if x is not None else why_missing(rec))
                 p, f = convergence(pts, key)
-                row.append(f"{p:.2f}, {scale * f:.4g}" if p is not None else f"not converging: {f}")
+                row.append((f"{p:.2f}, {scale * f:.4g}" if p is not None else f"not converging: {f}")
+                           + last_change(pts))
             lines.append("| " + " | ".join(row) + " |")
     return lines
 
@@ -335,7 +363,10 @@ def main():
     lines += ["", "## Each method's ladder", "",
               "Observed order p and Richardson estimate from the three finest resolutions "
               "(generalised Richardson extrapolation, Roache 1998), where they are monotone and the "
-              "differences shrink; otherwise the reason."]
+              "differences shrink; otherwise the reason. failed: the run failed (its record says "
+              "why); lost†: the FEM eroded the substrate's surface elements under the particle, and "
+              "with them the points that measure the crater (it read below 0.2 × the particle's "
+              "penetration)."]
     lines += ladder_tables(ladders, velocities)
     lines += driver_lines(ladders, velocities)
     lines += variant_lines(ladders, a.variant)
