@@ -132,3 +132,7 @@ set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "p
 add_test(NAME TractionThreshold.Bisection
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_traction_threshold.py)
 set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)
+# The agreement table of SPH against FEM (scripts/agreement_table.py).
+add_test(NAME AgreementTable.OrderDifferenceAndLostCrater
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_agreement_table.py)
+set_tests_properties(AgreementTable.OrderDifferenceAndLostCrater PROPERTIES LABELS unit)

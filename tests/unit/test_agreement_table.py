@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""scripts/agreement_table.py: the observed order and Richardson estimate of
+a ladder built from a known f(h) = f* + C h^p, the reasons when there is none,
+the crater that erosion took, and a whole table from two synthetic ladders
+(SPH and FEM records written as csbench writes them)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(__file__)
+SCRIPT = os.path.join(HERE, "..", "..", "scripts", "agreement_table.py")
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
+import agreement_table as at  # noqa: E402
+
+
+def record(method, v, r, flattening, crater=5e-6, cor=0.05):
+    return {"method": method, "velocity_m_s": v, "resolution": r, "cohesion": False, "status": "ok",
+            "flattening_ratio": flattening, "crater_depth_m": crater, "penetration_depth_m": 4.5e-6,
+            "contact_time_s": 40e-9, "cor": cor, "max_eqps": 1.0, "max_temperature_K": 600.0,
+            "energy": {"total_error_rel": 0.001}, "wall_s": 1.0, "n_steps": 100}
+
+
+class Convergence(unittest.TestCase):
+    def test_recovers_order_and_limit(self):
+        # f = 1.5 - 2 h^2 at h = 1/20, 1/30, 1/40: order 2, limit 1.5 (exact).
+        pts = [(r, 1.5 - 2.0 / r ** 2) for r in (12, 20, 30, 40)]
+        p, f = at.convergence(pts, "flattening_ratio")
+        self.assertAlmostEqual(p, 2.0, places=6)
+        self.assertAlmostEqual(f, 1.5, places=9)
+
+    def test_reasons(self):
+        self.assertEqual(at.convergence([(12, 1.0), (20, 1.2), (30, 1.1)], "cor")[1], "non-monotone")
+        p, why = at.convergence([(20, 1.0), (30, 2.0), (40, 3.0)], "max_eqps")  # growing changes
+        self.assertIsNone(p)
+        self.assertIn("adiabatic localisation", why)
+        self.assertEqual(at.convergence([(12, 1.0), (20, 1.1)], "cor")[1], "fewer than three resolutions")
+
+    def test_crater_lost_to_erosion_is_not_a_value(self):
+        rec = record("fem", 900, 20, 1.3, crater=0.05e-6)  # 1 % of the 4.5 µm penetration
+        self.assertIsNone(at.value(rec, "crater_depth_m"))
+        self.assertEqual(at.value(record("fem", 900, 20, 1.3), "crater_depth_m"), 5e-6)
+
+
+class WholeTable(unittest.TestCase):
+    def test_difference_at_the_finest_resolutions(self):
+        with tempfile.TemporaryDirectory() as d:
+            for method, rs, flat in (("sph", (12, 20, 40), (1.2, 1.3, 1.4)), ("fem", (12, 20), (1.5, 1.5))):
+                for r, f in zip(rs, flat):
+                    run = os.path.join(d, method, f"{method}_v700_r{r}")
+                    os.makedirs(run)
+                    with open(os.path.join(run, "summary.json"), "w") as out:
+                        json.dump(record(method, 700.0, r, f), out)
+            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            with open(os.path.join(d, "t.csv")) as f:
+                rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
+            flat = rows["flattening_ratio"]
+            # SPH r = 40 against FEM r = 20: 1.4 / 1.5 - 1.
+            self.assertAlmostEqual(float(flat[6]), 1.4 / 1.5 - 1.0, places=12)
+            self.assertEqual(flat[-1], "misses")  # 6.7 % > 5 %
+
+
+if __name__ == "__main__":
+    unittest.main()
