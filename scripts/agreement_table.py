@@ -85,8 +85,11 @@ def crater_lost(rec):
     """The crater is measured on the substrate points of the undeformed top
     surface (docs/design.md). Where FEM erodes the surface elements under the
     particle those points are gone, and what is left reads a crater a
-    hundredth of the particle's penetration: not a measurement."""
-    return rec.get("crater_depth_m", 0.0) < 0.2 * rec.get("penetration_depth_m", 0.0)
+    hundredth of the particle's penetration; where its folded jet drags
+    surface nodes tens of µm deep, the crater reads several times the
+    penetration. Neither is a measurement."""
+    crater, pen = rec.get("crater_depth_m", 0.0), rec.get("penetration_depth_m", 0.0)
+    return crater < 0.2 * pen or crater > 3.0 * pen
 
 
 def why_missing(rec):
@@ -366,7 +369,7 @@ def main():
               "differences shrink; otherwise the reason. failed: the run failed (its record says "
               "why); lost†: the FEM eroded the substrate's surface elements under the particle, and "
               "with them the points that measure the crater (it read below 0.2 × the particle's "
-              "penetration)."]
+              "penetration), or its folded jet dragged surface nodes deep (above 3 ×)."]
     lines += ladder_tables(ladders, velocities)
     lines += driver_lines(ladders, velocities)
     lines += variant_lines(ladders, a.variant)

@@ -42,6 +42,7 @@ class Convergence(unittest.TestCase):
     def test_crater_lost_to_erosion_is_not_a_value(self):
         rec = record("fem", 900, 20, 1.3, crater=0.05e-6)  # 1 % of the 4.5 µm penetration
         self.assertIsNone(at.value(rec, "crater_depth_m"))
+        self.assertIsNone(at.value(record("fem", 900, 40, 1.1, crater=90e-6), "crater_depth_m"))  # dragged
         self.assertEqual(at.value(record("fem", 900, 20, 1.3), "crater_depth_m"), 5e-6)
 
 
