@@ -36,7 +36,8 @@ PointResponse MaterialModel::update(const PointIncrement& inc, PointState& st) c
     const double q_trial = von_mises(s);
     if (st.T >= params_.T_melt) {
       s.setZero();  // molten: no deviatoric strength
-    } else if (q_trial > flow_.yield_stress(st.eqps, 0.0, st.T)) {
+    } else if (q_trial > flow_.yield_floor(st.T) &&
+               q_trial > flow_.yield_stress(st.eqps, 0.0, st.T)) {
       const ReturnMapping rm = flow_.radial_return(q_trial, G, st.eqps, inc.dt, st.T);
       delta_eqps = rm.delta_eqps;
       flow_stress = rm.yield_stress;

@@ -36,65 +36,52 @@ bool Solver::accelerate(double dt) {
   const double inv_w_dp = 1.0 / kernel_.value(dx_);  // f_ij = (W(r)/W(Δp))^n
   const double as_n = opt_.as_exponent;
   const double r2_max = kernel_.support() * kernel_.support();
-  // Plain pointers: the loop reads them only, and the compiler need not
-  // reload them through `this` after every store.
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict mass = p.mass.data();
-  const double* __restrict rho = kRZ ? eta_.data() : p.rho.data();
+  // The neighbours' fields from one packed array (update_stress wrote them):
+  // each gathered neighbour is two cache lines and one base address.
+  const NeighborState* __restrict nbs = packed_.data();
   const int n_real = static_cast<int>(n);
-  const double* __restrict c = p.sound_speed.data();
-  const double* __restrict bal = balsara_.data();
-  const double* __restrict axx = axx_.data();
-  const double* __restrict axy = axy_.data();
-  const double* __restrict ayx = ayx_.data();
-  const double* __restrict ayy = ayy_.data();
-  const double* __restrict rxx = rxx_.data();
-  const double* __restrict rxy = rxy_.data();
-  const double* __restrict ryy = ryy_.data();
   long long bad = n;
 
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
-    const double axx_i = axx[i], axy_i = axy[i], ayx_i = ayx[i], ayy_i = ayy[i];
-    const double rxx_i = rxx[i], rxy_i = rxy[i], ryy_i = ryy[i];
-    const double ci = c[i], rhoi = rho[i], bal_i = bal[i];
+    const NeighborState& me = nbs[i];
+    const double xi = me.x, yi = me.y, vxi = me.vx, vyi = me.vy;
+    const double axx_i = me.axx, axy_i = me.axy, ayx_i = me.ayx, ayy_i = me.ayy;
+    const double rxx_i = me.rxx, rxy_i = me.rxy, ryy_i = me.ryy;
+    const double ci = me.c, rhoi = me.rho, bal_i = me.balsara;
     double ax = 0.0, ay = 0.0, heat = 0.0, mu_max = 0.0;
     const double* __restrict slot_f = &pair_f_[i * stride];
     const double* __restrict slot_w = &pair_w_[i * stride];
-    const int* __restrict nb = nbr_.neighbors(i);
-    const int count = nbr_.count(i);
-    // Over the whole Verlet list, branch-free (SIMD lanes): entries beyond the
-    // support have ∇W = 0 and add exact zeros, and are kept out of μ_max;
+    const int* __restrict nb = &near_[i * stride];
+    const int count = near_count_[i];
+    // Over the neighbours inside the support, branch-free (SIMD lanes);
     // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
 #pragma omp simd reduction(+ : ax, ay, heat) reduction(max : mu_max)
     for (int k = 0; k < count; ++k) {
       const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x, rz terms flip
-      const double dx = xi - s * x[j], dy = yi - y[j];
+      const NeighborState& o = nbs[j];
+      const double dx = xi - s * o.x, dy = yi - o.y;
       const double r2 = dx * dx + dy * dy;
       const double F = slot_f[k];
       const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
-      const double vxij = vxi - s * vx[j], vyij = vyi - vy[j];
+      const double vxij = vxi - s * o.vx, vyij = vyi - o.vy;
       // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
       const double vr = std::min(vxij * dx + vyij * dy, 0.0);
       const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
-      const double pi = 0.5 * (bal_i + bal[j]) *
-                        (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) /
-                        (0.5 * (rhoi + rho[j]));
+      const double pi = 0.5 * (bal_i + o.balsara) *
+                        (-alpha * 0.5 * (ci + o.c) * mu + beta * mu * mu) /
+                        (0.5 * (rhoi + o.rho));
       mu_max = std::max(mu_max, r2 < r2_max ? -mu : 0.0);
       const double f1 = slot_w[k] * inv_w_dp;
       const double f2 = f1 * f1;
       const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);
-      const double sxx = -pi + (rxx_i + rxx[j]) * f;
-      const double sxy = (rxy_i + s * rxy[j]) * f;
-      const double syy = -pi + (ryy_i + ryy[j]) * f;
-      const double mj = mass[j];
-      const double txx = axx_i + axx[j] + sxx, txy = axy_i + s * axy[j] + sxy;
-      const double tyx = ayx_i + s * ayx[j] + sxy, tyy = ayy_i + ayy[j] + syy;
+      const double sxx = -pi + (rxx_i + o.rxx) * f;
+      const double sxy = (rxy_i + s * o.rxy) * f;
+      const double syy = -pi + (ryy_i + o.ryy) * f;
+      const double mj = o.mass;
+      const double txx = axx_i + o.axx + sxx, txy = axy_i + s * o.axy + sxy;
+      const double tyx = ayx_i + s * o.ayx + sxy, tyy = ayy_i + o.ayy + syy;
       ax += mj * (txx * gx + txy * gy);
       ay += mj * (tyx * gx + tyy * gy);
       // de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij

@@ -100,6 +100,7 @@ void Solver::rebuild_neighbors() {
 // (2001) Eq. 4.4: in the principal frame R^a = −ε σ^a/ρ² where σ^a > 0.
 // Axisymmetric (ring radius r): S/η² = σ/(2π r ρ²) in place of σ/ρ², the pair
 // density η = 2π r ρ, and the hoop acceleration σ_θθ/(ρ r) (solver.hpp).
+// Then what the momentum pass reads of the particle as a neighbour, packed.
 void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r) {
   ParticleData& p = sys_.particles;
   p.sxx[i] = sigma(0, 0);
@@ -116,18 +117,27 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
   axy_[i] = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
   ayx_[i] = (p.sxy[i] * b00 + p.syy[i] * b01) * inv_rho2;
   ayy_[i] = (p.sxy[i] * b01 + p.syy[i] * b11) * inv_rho2;
-  if (!opt_.artificial_stress) return;
-  const double mean = 0.5 * (p.sxx[i] + p.syy[i]);
-  const double half_diff = 0.5 * (p.sxx[i] - p.syy[i]);
-  const double radius = std::sqrt(half_diff * half_diff + p.sxy[i] * p.sxy[i]);
-  const double s1 = mean + radius, s2 = mean - radius;
-  const double r1 = s1 > 0.0 ? -opt_.as_epsilon * s1 * inv_rho2 : 0.0;
-  const double r2 = s2 > 0.0 ? -opt_.as_epsilon * s2 * inv_rho2 : 0.0;
-  const double theta = 0.5 * std::atan2(2.0 * p.sxy[i], p.sxx[i] - p.syy[i]);
-  const double c = std::cos(theta), s = std::sin(theta);
-  rxx_[i] = r1 * c * c + r2 * s * s;
-  ryy_[i] = r1 * s * s + r2 * c * c;
-  rxy_[i] = (r1 - r2) * c * s;
+  if (opt_.artificial_stress) {
+    // Principal stresses s1 ≥ s2 of the in-plane block; R = r1 n1n1 + r2 n2n2
+    // written with cos 2θ = (σxx − σyy)/(2ρ_M) and sin 2θ = σxy/ρ_M (ρ_M the
+    // Mohr radius), which needs no angle: n1n1 = ½(I + [cos 2θ, sin 2θ; sin 2θ, −cos 2θ]).
+    const double mean = 0.5 * (p.sxx[i] + p.syy[i]);
+    const double half_diff = 0.5 * (p.sxx[i] - p.syy[i]);
+    const double radius = std::sqrt(half_diff * half_diff + p.sxy[i] * p.sxy[i]);
+    const double s1 = mean + radius, s2 = mean - radius;
+    const double r1 = s1 > 0.0 ? -opt_.as_epsilon * s1 * inv_rho2 : 0.0;
+    const double r2 = s2 > 0.0 ? -opt_.as_epsilon * s2 * inv_rho2 : 0.0;
+    // A round Mohr circle (radius 0) has r1 = r2: any frame, take θ = 0.
+    const double cos2 = radius > 0.0 ? half_diff / radius : 1.0;
+    const double sin2 = radius > 0.0 ? p.sxy[i] / radius : 0.0;
+    const double r_mean = 0.5 * (r1 + r2), r_half = 0.5 * (r1 - r2);
+    rxx_[i] = r_mean + r_half * cos2;
+    ryy_[i] = r_mean - r_half * cos2;
+    rxy_[i] = r_half * sin2;
+  }
+  packed_[i] = {p.x[i],    p.y[i],    p.vx[i],   p.vy[i],   p.mass[i], axisymmetric_ ? eta_[i] : rho,
+                p.sound_speed[i], balsara_[i], axx_[i], axy_[i], ayx_[i], ayy_[i],
+                rxx_[i],   rxy_[i],   ryy_[i],   0.0};
 }
 
 void Solver::kick(double half_dt) {
@@ -175,8 +185,8 @@ void Solver::compute_xsph_in() {
     const std::size_t i = static_cast<std::size_t>(ii);
     double sx = 0.0, sy = 0.0;
     const double* slot_w = &pair_w_[i * stride];
-    const int* nb = nbr_.neighbors(i);
-    const int count = nbr_.count(i);
+    const int* nb = &near_[i * stride];
+    const int count = near_count_[i];
     const double rho_i = rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
 #pragma omp simd reduction(+ : sx, sy)
     for (int k = 0; k < count; ++k) {

@@ -34,7 +34,17 @@ bool Solver::update_stress_in(double dt) {
   if (pair_f_.size() < p.size() * stride) {
     pair_f_.resize(p.size() * stride);
     pair_w_.resize(p.size() * stride);
+    near_.resize(p.size() * stride);
   }
+  near_count_.resize(p.size());
+  packed_.resize(p.size());
+  motion_.resize(p.size());
+#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  for (long long ii = 0; ii < n; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    motion_[i] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.mass[i], {0.0, 0.0, 0.0}};
+  }
+  const NeighborMotion* __restrict nbm = motion_.data();
   long long bad = n;
 
 #pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad)
@@ -61,14 +71,15 @@ bool Solver::update_stress_in(double dt) {
 #pragma omp simd reduction(+ : g00, g01, g10, g11, m00, m01, m11, rho_sum)
     for (int k = 0; k < count; ++k) {
       const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x change sign
-      const double dx = xi - s * p.x[j], dy = yi - p.y[j];
+      const NeighborMotion& o = nbm[j];
+      const double dx = xi - s * o.x, dy = yi - o.y;
       const double r = std::sqrt(dx * dx + dy * dy);
       double w, F;
       kernel_.evaluate(r, w, F);
       slot_f[k] = F;
       slot_w[k] = w;
-      const double vf = p.mass[j] * inv_rho_i * F;  // (m_j/ρ_i)(dW/dr)/r
-      const double dvx = s * p.vx[j] - vxi, dvy = p.vy[j] - vyi;
+      const double vf = o.mass * inv_rho_i * F;  // (m_j/ρ_i)(dW/dr)/r
+      const double dvx = s * o.vx - vxi, dvy = o.vy - vyi;
       g00 += vf * dvx * dx;
       g01 += vf * dvx * dy;
       g10 += vf * dvy * dx;
@@ -76,8 +87,20 @@ bool Solver::update_stress_in(double dt) {
       m00 -= vf * dx * dx;
       m01 -= vf * dx * dy;
       m11 -= vf * dy * dy;
-      rho_sum += p.mass[j] * w;
+      rho_sum += o.mass * w;
     }
+    // Keep the entries inside the support (W > 0), in list order, with their
+    // kernel values: branch-free, every entry is written and the cursor moves
+    // on only for those inside.
+    int* near = &near_[i * stride];
+    int inside = 0;
+    for (int k = 0; k < count; ++k) {
+      near[inside] = nb[k];
+      slot_f[inside] = slot_f[k];
+      slot_w[inside] = slot_w[k];
+      inside += slot_w[k] > 0.0;
+    }
+    near_count_[i] = inside;
     // L = G B, B = M⁻¹ where M is well conditioned (else the plain gradient).
     // Well conditioned: the smallest eigenvalue of M above √0.1, so that every
     // eigenvalue of B stays below √10 ≈ 3.2. B scales the particle's pair terms

@@ -46,3 +46,24 @@ TEST(JohnsonCook, NoStrengthAtOrAboveMelting) {
   EXPECT_DOUBLE_EQ(seed_flow().yield_stress(0.3, 1e6, 1200.0), 0.0);
   EXPECT_DOUBLE_EQ(seed_flow().homologous_temperature(1200.0), 1.0);
 }
+
+// The pow-free floor that lets the material update skip σY for a trial stress
+// well inside the yield surface must lie under σY(εp, 0, T) everywhere, for
+// the seed's m < 1 (Bernoulli bound) and for m ≥ 1 (copper, m = 1.09), and
+// at room temperature be the slope-scaled A itself.
+TEST(JohnsonCook, YieldFloorIsUnderTheYieldStressEverywhere) {
+  for (const char* name : {"aluminium-seed", "copper-ofhc"}) {
+    const auto& mp = find_material(name);
+    const JohnsonCookFlow flow(mp.jc, mp.T_ref, mp.T_melt);
+    double tightest = 0.0;  // largest floor/σY seen
+    for (double T = mp.T_ref - 50.0; T < mp.T_melt; T += 7.3)
+      for (const double eqps : {0.0, 1e-6, 1e-3, 0.05, 0.5, 3.0}) {
+        const double sy = flow.yield_stress(eqps, 0.0, T);
+        EXPECT_LE(flow.yield_floor(T), sy) << name << " T " << T << " eqps " << eqps;
+        if (sy > 0.0) tightest = std::max(tightest, flow.yield_floor(T) / sy);
+      }
+    EXPECT_NEAR(flow.yield_floor(mp.T_ref), std::min(mp.jc.m, 1.0) * mp.jc.A, 1e-9 * mp.jc.A)
+        << name;
+    EXPECT_GT(tightest, 0.85) << name;  // a floor of 0 would pass the first check
+  }
+}

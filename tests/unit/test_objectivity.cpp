@@ -65,3 +65,17 @@ TEST(Objectivity, SpinTurnsStressWithTheMaterial) {
   const Mat3 R = rotation_z(n * 2.0 * std::atan(0.5 * theta));
   EXPECT_LT((s - R * s0 * R.transpose()).norm(), 1e-6 * s0.norm());
 }
+
+// The closed form for a spin in the x–y plane (every 2D step) is the same
+// Cayley rotation as the general (I − ΔW/2)⁻¹(I + ΔW/2): equal to round-off
+// on a full symmetric stress, for small and large spins of either sign.
+TEST(Objectivity, PlanarSpinClosedFormEqualsGeneralRotation) {
+  Mat3 s;
+  s << 50e6, 20e6, 5e6, 20e6, -30e6, -8e6, 5e6, -8e6, -20e6;
+  for (const double theta : {1e-9, -3e-4, 0.02, -0.7, 2.5}) {
+    const Mat3 Q = hughes_winget_rotation(spin_z(theta));
+    const Mat3 general = Q * s * Q.transpose();
+    EXPECT_LT((rotate_objectively(s, spin_z(theta)) - general).norm(), 1e-15 * s.norm())
+        << "spin " << theta;
+  }
+}

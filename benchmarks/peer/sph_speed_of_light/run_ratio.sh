@@ -20,7 +20,13 @@ if [[ ! -f "$ref_src/sph_sol.cpp" ]]; then
 fi
 export OMP_WAIT_POLICY=passive  # a spinning runtime steals the other code's core
 ref_build=$build/peer/sph_speed_of_light
-cmake -S "$ref_src" -B "$ref_build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+# The reference's fullbuf copy and fullvec variant call AVX-512 intrinsics; on a
+# CPU without AVX-512 (this project's CI machines have been Zen 3 and Zen 5)
+# avx512_shim.h maps them onto generic vectors so that it compiles unmodified.
+# The timed `half` variant calls none of them.
+shim=()
+grep -qw avx512f /proc/cpuinfo || shim=(-DCMAKE_CXX_FLAGS="-include $root/benchmarks/peer/sph_speed_of_light/avx512_shim.h -Wno-psabi")
+cmake -S "$ref_src" -B "$ref_build" -DCMAKE_BUILD_TYPE=Release "${shim[@]}" >/dev/null
 cmake --build "$ref_build" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

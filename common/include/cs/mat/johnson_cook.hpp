@@ -51,6 +51,16 @@ public:
     return p_.A + (eqps > 0.0 ? p_.B * std::pow(eqps, p_.n) : 0.0);
   }
 
+  /// A floor under σY(εp, 0, T) for every εp ≥ 0 that needs no pow: with
+  /// B ≥ 0 the hardening factor is ≥ A, and on T* ∈ [0, 1] the thermal factor
+  /// 1 − T*^m ≥ min(m, 1) (1 − T*) (T*^m ≤ T* for m ≥ 1; for 0 < m < 1 T*^m
+  /// lies under its tangent 1 + m (T* − 1), Bernoulli). Shrunk by 1e-12 against
+  /// the rounding of pow; 0 where B < 0 or m ≤ 0. A trial stress at or under it
+  /// is elastic without evaluating σY: the same decision as the full test.
+  double yield_floor(double T) const {
+    if (p_.B < 0.0 || !(p_.m > 0.0)) return 0.0;
+    return (1.0 - 1e-12) * p_.A * std::min(p_.m, 1.0) * (1.0 - homologous_temperature(T));
+  }
   /// Flow stress σY(εp, ε̇p, T), seed Eq. 10 [Pa].
   double yield_stress(double eqps, double eqps_rate, double T) const {
     return hardening_factor(eqps) * rate_factor(eqps_rate) * thermal_factor(T);

@@ -146,6 +146,7 @@ public:
              {"balsara", &balsara_}, {"xsph_vx", &xsph_vx_}, {"xsph_vy", &xsph_vy_},
              {"damping_rate", &damping_rate_}, {"absorbed", &absorbed_}, {"beta", &beta_}})
       ar(at + std::string(name), *v);
+    ar("sph.solver.near", near_), ar("sph.solver.near_count", near_count_);
     ar("sph.solver.t", t_), ar("sph.solver.dt", dt_), ar("sph.solver.dt_first", dt_first_);
     ar("sph.solver.steps", steps_), ar("sph.solver.failure", failure_);
   }
@@ -187,10 +188,25 @@ private:
 
   // Work arrays (per particle).
   std::vector<double> rho_next_;
-  // Kernel values per neighbour-list slot, (dW/dr)/r and W, computed in
-  // update_stress and reused by update_acceleration and XSPH at the same
-  // positions (zero for list entries beyond the support).
+  // The neighbours inside the support of the last update_stress, in Verlet-list
+  // order (the list also carries the skin, about a fifth of its entries):
+  // update_acceleration and XSPH run over these only. Their kernel values,
+  // (dW/dr)/r and W, in the same slots, reused at the same positions.
+  std::vector<int> near_, near_count_;
   std::vector<double> pair_f_, pair_w_;
+  // What the momentum pass reads of a neighbour j, packed per particle (two
+  // cache lines) by update_stress: one gather base instead of fifteen arrays.
+  struct alignas(64) NeighborState {
+    double x, y, vx, vy, mass, rho, c, balsara;
+    double axx, axy, ayx, ayy, rxx, rxy, ryy, unused;
+  };
+  std::vector<NeighborState> packed_;
+  // What the velocity-gradient pass reads of a neighbour, packed the same way
+  // (one cache line) at the start of update_stress.
+  struct alignas(64) NeighborMotion {
+    double x, y, vx, vy, mass, unused[3];
+  };
+  std::vector<NeighborMotion> motion_;
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
   std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
   std::vector<double> rxx_, rxy_, ryy_;  // artificial stress R
