@@ -8,6 +8,7 @@ add_library(cs_sph
   src/contact_bonds.cpp
   src/rigid_wall.cpp
   src/solver.cpp
+  src/integration.cpp
   src/stress_update.cpp
   src/momentum_update.cpp
   src/impact_setup.cpp

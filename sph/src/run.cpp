@@ -13,6 +13,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdio>
 
 namespace cs::sph {
 
@@ -40,6 +41,10 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
     run.particle_body = setup.particle_body;
     run.substrate_body = setup.substrate_body;
     impact::run_impact(probe, run, rec, series);
+    std::fprintf(stderr,
+                 "sph: pair work per particle-step: %.2f Verlet-list entries, %.2f neighbours "
+                 "inside the support\n",
+                 solver.list_entries_per_particle_step(), solver.neighbors_per_particle_step());
   } catch (const std::exception& ex) {
     rec.status = std::string("failed: ") + ex.what();
   }

@@ -73,6 +73,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   rebuild_neighbors();
   // A zero-length step: stresses of the initial states, the interacting pairs
   // and the initial accelerations.
+  pack_motion();
   if (update_stress(0.0)) {
     if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, 0.0);
     if (has_wall_) wall_.compute_forces(sys_);
@@ -140,26 +141,6 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
                 rxx_[i],   rxy_[i],   ryy_[i],   0.0};
 }
 
-void Solver::kick(double half_dt) {
-  ParticleData& p = sys_.particles;
-  const long long n = static_cast<long long>(p.size());
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    switch (p.constraint[i]) {
-      case Constraint::fixed:
-        break;
-      case Constraint::roller_x:
-        p.vy[i] += half_dt * p.ay[i];
-        break;
-      case Constraint::free:
-        p.vx[i] += half_dt * p.ax[i];
-        p.vy[i] += half_dt * p.ay[i];
-        break;
-    }
-  }
-}
-
 // XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij
 // (η̄_ij in axisymmetry, with the reflections across the axis).
 void Solver::compute_xsph() {
@@ -202,86 +183,26 @@ void Solver::compute_xsph_in() {
   }
 }
 
-bool Solver::drift(double dt) {
-  ParticleData& p = sys_.particles;
-  const long long n = static_cast<long long>(p.size());
-  long long bad = n;
-  double max_disp_sq = 0.0;
-  const DomainBox box = domain_;
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad) reduction(max : max_disp_sq)
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    p.x[i] += dt * (p.vx[i] + xsph_vx_[i]);
-    p.y[i] += dt * (p.vy[i] + xsph_vy_[i]);
-    const double x = p.x[i], y = p.y[i];
-    if (!(x >= box.x_min && x <= box.x_max && y >= box.y_min && y <= box.y_max)) bad = std::min(bad, ii);
-    max_disp_sq = std::max(max_disp_sq, nbr_.displacement_sq(p, i));
-  }
-  if (bad < n) {
-    const std::size_t i = static_cast<std::size_t>(bad);
-    const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]);
-    std::ostringstream m;
-    m << where(i) << ": " << (finite ? "left the domain" : "non-finite position")
-      << " (v = " << p.vx[i] << ", " << p.vy[i] << " m/s)";
-    return fail(m.str());
-  }
-  if (4.0 * max_disp_sq > skin_ * skin_) rebuild_neighbors();
-  return true;
-}
-
-void Solver::absorb(double dt) {
-  ParticleData& p = sys_.particles;
-  const long long n = static_cast<long long>(p.size());
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    if (damping_rate_[i] <= 0.0) continue;
-    const double before = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
-    const double f = std::exp(-damping_rate_[i] * dt);
-    p.vx[i] *= f;
-    p.vy[i] *= f;
-    absorbed_[i] += 0.5 * p.mass[i] * before * (1.0 - f * f);
-  }
-}
-
-// Δt = CFL min_i min(h/(c_i + |v_i|), h/(c_i + 0.6(α c_i + β max_j μ_ij)))
-// (Monaghan 1992 Eq. 4.12 with the particle speed of the brief), and the
-// contact-spring limit.
-double Solver::stable_time_step() const {
-  if (opt_.fixed_time_step > 0.0) return opt_.fixed_time_step;
-  const ParticleData& p = sys_.particles;
-  const long long n = static_cast<long long>(p.size());
-  const double alpha = opt_.artificial_viscosity ? opt_.av_alpha : 0.0;
-  const double beta = opt_.artificial_viscosity ? opt_.av_beta : 0.0;
-  double inv_dt = 0.0;  // max of the inverse steps
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(max : inv_dt)
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const double c = p.sound_speed[i];
-    const double speed = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
-    const double rate = std::max(c + speed, c + 0.6 * (alpha * c + beta * mu_max_[i]));
-    inv_dt = std::max(inv_dt, rate);
-  }
-  double dt = opt_.cfl * h_ / inv_dt;
-  if (has_contact_ || has_wall_) dt = std::min(dt, contact_dt_limit_);
-  return dt;
-}
-
+// One kick–drift–kick step. The per-particle parts of each half run fused in
+// one loop (integration.cpp), so that a step wakes the OpenMP team for four
+// loops, not eight (below: the phases, with the files that hold them).
 bool Solver::step() {
   if (!failure_.empty()) return false;
   const double dt = dt_;
-  kick(0.5 * dt);
-  if (opt_.xsph_epsilon > 0.0) compute_xsph();
-  if (!drift(dt)) return false;
-  if (!update_stress(dt)) return false;
+  const bool xsph = opt_.xsph_epsilon > 0.0;
+  if (xsph) {  // XSPH needs every particle's half-step velocity before any drifts
+    kick(0.5 * dt);
+    compute_xsph();
+  }
+  if (!kick_and_drift(dt, !xsph)) return false;  // integration.cpp
+  if (!update_stress(dt)) return false;          // stress_update.cpp
   if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, dt);
   if (has_wall_) wall_.compute_forces(sys_);
-  if (!update_acceleration(dt)) return false;
-  kick(0.5 * dt);
-  absorb(dt);
+  if (!update_acceleration(dt)) return false;    // momentum_update.cpp
+  const double inv_dt = kick_absorb_and_rate(dt);  // integration.cpp
   t_ += dt;
   ++steps_;
-  dt_ = stable_time_step();
+  dt_ = time_step_from(inv_dt);
   if (!(dt_ >= opt_.min_dt_ratio * dt_first_)) {
     std::ostringstream m;
     m << "time step collapsed to " << dt_ << " s (first step " << dt_first_ << " s)";

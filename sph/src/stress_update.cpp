@@ -38,16 +38,11 @@ bool Solver::update_stress_in(double dt) {
   }
   near_count_.resize(p.size());
   packed_.resize(p.size());
-  motion_.resize(p.size());
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    motion_[i] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.mass[i], {0.0, 0.0, 0.0}};
-  }
-  const NeighborMotion* __restrict nbm = motion_.data();
-  long long bad = n;
+  const NeighborMotion* __restrict nbm = motion_.data();  // packed by the drift
+  long long bad = n, listed = 0, inside_total = 0;  // integer sums: exact in any order
 
-#pragma omp parallel for schedule(static) if (worth_parallel(n)) reduction(min : bad)
+#pragma omp parallel for schedule(dynamic, 256) if (worth_parallel(n)) reduction(min : bad) \
+    reduction(+ : listed, inside_total)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
@@ -101,6 +96,8 @@ bool Solver::update_stress_in(double dt) {
       inside += slot_w[k] > 0.0;
     }
     near_count_[i] = inside;
+    listed += count;
+    inside_total += inside;
     // L = G B, B = M⁻¹ where M is well conditioned (else the plain gradient).
     // Well conditioned: the smallest eigenvalue of M above √0.1, so that every
     // eigenvalue of B stays below √10 ≈ 3.2. B scales the particle's pair terms
@@ -160,6 +157,9 @@ bool Solver::update_stress_in(double dt) {
       bad = std::min(bad, ii);
     store_stress(i, res.sigma, rho_new, r_i);
   }
+  list_entries_ += listed;
+  inside_entries_ += inside_total;
+  pair_passes_ += n;
   p.rho.swap(rho_next_);  // neighbours read the old densities throughout the loop
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);

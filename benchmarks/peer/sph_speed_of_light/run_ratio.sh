@@ -7,6 +7,10 @@
 # prints particle-steps per second of each and their ratio. The reference is a
 # measurement tool outside this repository: where it is absent (a clone
 # without ../shared) the script says so and exits 0.
+# It also prints the ratio per pair interaction: the particle-steps weighted by
+# the Verlet-list entries (our velocity-gradient pass, skin included) and by
+# the neighbours inside 2h (our momentum pass), against the reference's
+# neighbours in 2h (all its passes).
 #   benchmarks/peer/sph_speed_of_light/run_ratio.sh BUILD_DIR [THREADS="1 2"] [RESOLUTION=40]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -31,18 +35,27 @@ cmake --build "$ref_build" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 for t in $threads; do
-  ref=$(OMP_NUM_THREADS=$t "$ref_build/sph_sol" 80089 "$t" half 200 |
-        sed -n 's/.*=> \([0-9.e+]*\) particle-steps\/s.*/\1/p')
+  OMP_NUM_THREADS=$t "$ref_build/sph_sol" 80089 "$t" half 200 > "$work/ref$t.txt"
   OMP_NUM_THREADS=$t "$build/benchmarks/csbench" run "$root/benchmarks/cases/al_on_al_seed.toml" \
     --method sph --velocity 780 --resolution "$res" --threads "$t" \
     --set "simulation.end_time=40 ns" --set output.frames=0 --out "$work/r$t" --json \
     > "$work/r$t.json" 2> "$work/r$t.log" || true  # 40 ns ends "unresolved": the rate is what counts
   [[ -s "$work/r$t.json" ]] || { tail -3 "$work/r$t.log" >&2; exit 1; }
-  /usr/bin/python3 - "$work/r$t.json" "$ref" "$t" <<'PY'
-import json, sys
-r, ref, t = json.load(open(sys.argv[1])), float(sys.argv[2]), int(sys.argv[3])
+  /usr/bin/python3 - "$work/r$t.json" "$work/ref$t.txt" "$work/r$t.log" "$t" <<'PY'
+import json, re, sys
+r, t = json.load(open(sys.argv[1])), int(sys.argv[4])
+ref_out, log = open(sys.argv[2]).read(), open(sys.argv[3]).read()
+ref = float(re.search(r"=> ([0-9.e+]+) particle-steps/s", ref_out).group(1))
+# The reference counts its neighbours with the particle itself; its pair terms are the others.
+ref_nb = float(re.search(r"avg neighbours \(r<2h, incl. self\) ([0-9.]+)", ref_out).group(1)) - 1.0
+m = re.search(r"([0-9.]+) Verlet-list entries, ([0-9.]+) neighbours inside", log)
 ours = r["point_steps_per_s"]
 print(f"{t} thread(s): coldspraybench {ours:.3g} particle-steps/s ({r['n_points']} particles, "
       f"{r['n_steps']} steps), reference half {ref:.3g}: ratio {ours / ref:.2f}")
+if m:
+    listed, inside = float(m.group(1)), float(m.group(2))
+    print(f"  per pair: {listed:.1f} list entries and {inside:.1f} neighbours in 2h per particle "
+          f"(reference {ref_nb:.1f}): ratio {ours * listed / (ref * ref_nb):.2f} per list entry, "
+          f"{ours * inside / (ref * ref_nb):.2f} per neighbour")
 PY
 done

@@ -113,6 +113,11 @@ public:
   double smoothing_length() const { return h_; }
   long long neighbor_builds() const { return nbr_.builds(); }
   double mean_neighbors() const { return nbr_.mean_count(); }
+  /// Pair work of the steps so far (this process's, not checkpointed), per
+  /// particle-step: Verlet-list entries (the velocity-gradient pass, skin
+  /// included) and neighbours inside the support 2h (the momentum pass).
+  double list_entries_per_particle_step() const { return per_particle_step(list_entries_); }
+  double neighbors_per_particle_step() const { return per_particle_step(inside_entries_); }
 
   /// Damping rate [1/s] per particle of an absorbing layer (0 outside it).
   void set_absorbing_layer(std::vector<double> damping_rate);
@@ -159,15 +164,23 @@ private:
   void compute_xsph();
   template <bool kRZ>
   void compute_xsph_in();
+  // integration.cpp
   void kick(double half_dt);
-  bool drift(double dt);
+  bool kick_and_drift(double dt, bool kick_first);
+  double kick_absorb_and_rate(double dt);
+  double particle_rate(std::size_t i) const;
+  double time_step_from(double max_rate) const;
+  void pack_motion();
+  void pack_motion(std::size_t i) {
+    const ParticleData& p = sys_.particles;
+    motion_[i] = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.mass[i], {0.0, 0.0, 0.0}};
+  }
   bool update_stress(double dt);     // stress_update.cpp
   template <bool kRZ>
   bool update_stress_in(double dt);
   bool update_acceleration(double dt);  // momentum_update.cpp
   template <bool kExponentIs4, bool kRZ>
   bool accelerate(double dt);           // momentum_update.cpp
-  void absorb(double dt);
   double stable_time_step() const;
   std::string where(std::size_t i) const;
   bool fail(const std::string& what);
@@ -202,7 +215,7 @@ private:
   };
   std::vector<NeighborState> packed_;
   // What the velocity-gradient pass reads of a neighbour, packed the same way
-  // (one cache line) at the start of update_stress.
+  // (one cache line) by the drift.
   struct alignas(64) NeighborMotion {
     double x, y, vx, vy, mass, unused[3];
   };
@@ -220,6 +233,11 @@ private:
   std::vector<double> damping_rate_;     // absorbing layer [1/s]
   std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]
   std::vector<double> beta_;             // Taylor–Quinney per particle
+
+  double per_particle_step(long long entries) const {
+    return pair_passes_ > 0 ? static_cast<double>(entries) / static_cast<double>(pair_passes_) : 0.0;
+  }
+  long long list_entries_ = 0, inside_entries_ = 0, pair_passes_ = 0;  // sums over particle-steps
 
   double t_ = 0.0, dt_ = 0.0, dt_first_ = 0.0;
   long long steps_ = 0;
