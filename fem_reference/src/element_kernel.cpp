@@ -95,10 +95,14 @@ double ExplicitSolver::Impl::internal_forces() {
   double dt_min = std::numeric_limits<double>::max();
   // One parallel region for the element loop and the nodal gather (their
   // barrier is the implicit one of the first loop): each region's fork and
-  // join costs, most on a loaded machine.
+  // join costs, most on a loaded machine. The element loop is scheduled
+  // dynamically: the plastic elements (Newton returns) and the eroded ones
+  // (skipped) crowd in the particle and under it, which a static split gives
+  // to one thread. Each element writes only its own forces and works, so the
+  // split changes no result.
 #pragma omp parallel if (parallel)
   {
-#pragma omp for schedule(static) reduction(min : dt_min)
+#pragma omp for schedule(dynamic, 64) reduction(min : dt_min)
     for (std::size_t e = 0; e < n_el; ++e) {
       el_work[e] = {0.0, 0.0};
       if (eroded[e]) {

@@ -24,7 +24,8 @@ pysph_particles=$(echo "$pysph_out" | awk '/Total:/ {print $2}')
 pysph_s=$(echo "$pysph_out" | awk '/Run took:/ {print $3}')
 OMP_NUM_THREADS=$threads "$build/benchmarks/csbench" run "$here/taylor_bar.toml" --method sph \
   --threads "$threads" --set "simulation.end_time=${steps} ns" --out "$work/cs" --json \
-  > "$work/cs.json" 2> "$work/cs.log" || { cat "$work/cs.log" >&2; exit 1; }
+  > "$work/cs.json" 2> "$work/cs.log" || true  # 8000 steps end mid-impact ("unresolved"): the step rate is what counts
+[[ -s "$work/cs.json" ]] || { tail -3 "$work/cs.log" >&2; exit 1; }
 # The step-loop time: point-steps over point-steps per second (setup and output excluded).
 ours_s=$(/usr/bin/python3 - "$work/cs.json" <<'PY'
 import json, sys
