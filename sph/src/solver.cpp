@@ -20,16 +20,9 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
       skin_(options.neighbor_skin * sys_.spacing()) {
   const std::size_t n = sys_.size();
   rho_next_.assign(n, 0.0);
-  axx_.assign(n, 0.0);
-  axy_.assign(n, 0.0);
-  ayx_.assign(n, 0.0);
-  ayy_.assign(n, 0.0);
   corr00_.assign(n, 1.0);
   corr01_.assign(n, 0.0);
   corr11_.assign(n, 1.0);
-  rxx_.assign(n, 0.0);
-  rxy_.assign(n, 0.0);
-  ryy_.assign(n, 0.0);
   eta_.assign(n, 0.0);  // axisymmetric only, set by store_stress
   hoop_.assign(n, 0.0);
   mu_max_.assign(n, 0.0);
@@ -101,7 +94,7 @@ void Solver::rebuild_neighbors() {
 // (2001) Eq. 4.4: in the principal frame R^a = −ε σ^a/ρ² where σ^a > 0.
 // Axisymmetric (ring radius r): S/η² = σ/(2π r ρ²) in place of σ/ρ², the pair
 // density η = 2π r ρ, and the hoop acceleration σ_θθ/(ρ r) (solver.hpp).
-// Then what the momentum pass reads of the particle as a neighbour, packed.
+// Both go straight into what the momentum pass reads of the particle (packed_).
 void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r) {
   ParticleData& p = sys_.particles;
   p.sxx[i] = sigma(0, 0);
@@ -114,10 +107,14 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
     hoop_[i] = p.szz[i] / (rho * r);
   }
   const double b00 = corr00_[i], b01 = corr01_[i], b11 = corr11_[i];
-  axx_[i] = (p.sxx[i] * b00 + p.sxy[i] * b01) * inv_rho2;
-  axy_[i] = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
-  ayx_[i] = (p.sxy[i] * b00 + p.syy[i] * b01) * inv_rho2;
-  ayy_[i] = (p.sxy[i] * b01 + p.syy[i] * b11) * inv_rho2;
+  NeighborState& q = packed_[i];
+  q = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.mass[i], axisymmetric_ ? eta_[i] : rho,
+       p.sound_speed[i], balsara_[i], 0.0, 0.0, 0.0, 0.0,
+       0.0, 0.0, 0.0, 0.0};  // R = 0 unless the artificial stress is on
+  q.axx = (p.sxx[i] * b00 + p.sxy[i] * b01) * inv_rho2;
+  q.axy = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
+  q.ayx = (p.sxy[i] * b00 + p.syy[i] * b01) * inv_rho2;
+  q.ayy = (p.sxy[i] * b01 + p.syy[i] * b11) * inv_rho2;
   if (opt_.artificial_stress) {
     // Principal stresses s1 ≥ s2 of the in-plane block; R = r1 n1n1 + r2 n2n2
     // written with cos 2θ = (σxx − σyy)/(2ρ_M) and sin 2θ = σxy/ρ_M (ρ_M the
@@ -132,13 +129,10 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
     const double cos2 = radius > 0.0 ? half_diff / radius : 1.0;
     const double sin2 = radius > 0.0 ? p.sxy[i] / radius : 0.0;
     const double r_mean = 0.5 * (r1 + r2), r_half = 0.5 * (r1 - r2);
-    rxx_[i] = r_mean + r_half * cos2;
-    ryy_[i] = r_mean - r_half * cos2;
-    rxy_[i] = r_half * sin2;
+    q.rxx = r_mean + r_half * cos2;
+    q.ryy = r_mean - r_half * cos2;
+    q.rxy = r_half * sin2;
   }
-  packed_[i] = {p.x[i],    p.y[i],    p.vx[i],   p.vy[i],   p.mass[i], axisymmetric_ ? eta_[i] : rho,
-                p.sound_speed[i], balsara_[i], axx_[i], axy_[i], ayx_[i], ayy_[i],
-                rxx_[i],   rxy_[i],   ryy_[i],   0.0};
 }
 
 // XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij

@@ -41,7 +41,7 @@ bool Solver::update_stress_in(double dt) {
   const NeighborMotion* __restrict nbm = motion_.data();  // packed by the drift
   long long bad = n, listed = 0, inside_total = 0;  // integer sums: exact in any order
 
-#pragma omp parallel for schedule(dynamic, 256) if (worth_parallel(n)) reduction(min : bad) \
+#pragma omp parallel for schedule(dynamic, kPairPassChunk) if (worth_parallel(n)) reduction(min : bad) \
     reduction(+ : listed, inside_total)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);

@@ -145,8 +145,7 @@ public:
     for (const auto& [name, v] : std::initializer_list<std::pair<const char*, std::vector<double>*>>{
              {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
              {"corr00", &corr00_}, {"corr01", &corr01_}, {"corr11", &corr11_},
-             {"axx", &axx_}, {"axy", &axy_}, {"ayx", &ayx_}, {"ayy", &ayy_},
-             {"rxx", &rxx_}, {"rxy", &rxy_}, {"ryy", &ryy_}, {"eta", &eta_},
+             {"eta", &eta_},
              {"hoop", &hoop_}, {"mu_max", &mu_max_},
              {"balsara", &balsara_}, {"xsph_vx", &xsph_vx_}, {"xsph_vy", &xsph_vy_},
              {"damping_rate", &damping_rate_}, {"absorbed", &absorbed_}, {"beta", &beta_}})
@@ -209,6 +208,8 @@ private:
   std::vector<double> pair_f_, pair_w_;
   // What the momentum pass reads of a neighbour j, packed per particle (two
   // cache lines) by update_stress: one gather base instead of fifteen arrays.
+  // rho is η in axisymmetry; a.. = σ B/ρ², r.. = the artificial stress R.
+  // Written and read within one step, so not checkpointed.
   struct alignas(64) NeighborState {
     double x, y, vx, vy, mass, rho, c, balsara;
     double axx, axy, ayx, ayy, rxx, rxy, ryy, unused;
@@ -221,8 +222,6 @@ private:
   };
   std::vector<NeighborMotion> motion_;
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
-  std::vector<double> axx_, axy_, ayx_, ayy_;     // σ B/ρ²
-  std::vector<double> rxx_, rxy_, ryy_;  // artificial stress R
   // Axisymmetric only: the pair density η = 2π r ρ (plane strain reads ρ)
   // and the hoop acceleration σ_θθ/(ρ r).
   std::vector<double> eta_, hoop_;
