@@ -33,6 +33,14 @@ def cell(rec, fmt):
     return fmt(rec)
 
 
+def cor_cell(rec):
+    """The COR, and the verdict where the particle stays: "bonded" by cohesion,
+    "held" where nothing but contact keeps it (cohesion off)."""
+    if not rec["bonded"]:
+        return f"{rec['cor']:.3f}"
+    return f"{rec['cor']:.3f} " + ("bonded" if rec["cohesion"] else "held")
+
+
 def write_table(table, out):
     methods = sorted({k[1] for k in table})
     velocities = sorted({k[3] for k in table})
@@ -44,7 +52,8 @@ def write_table(table, out):
         f"r = {', '.join(map(str, resolution))}, swept over {velocities[0]}–{velocities[-1]} m/s "
         "by both methods in plane strain and with `--set case.geometry=axisymmetric`, with and "
         "without the seed's cohesion (6.1 MPa, 0.2 µm). COR: rebound over impact speed of the "
-        "particle's centre of mass; \"bonded\": the outcome layer's verdict; flattening: splat "
+        "particle's centre of mass; \"bonded\": the outcome layer's verdict (\"held\" where it "
+        "says bonded without cohesion: contact alone keeps the particle); flattening: splat "
         "width over D (axisymmetric: twice the radius). No times are compared here, so the "
         "sweeps may share the machine: the results do not depend on its load.",
         "",
@@ -56,12 +65,16 @@ def write_table(table, out):
                       f"{m} {g} flattening" for m in methods for g in GEOMETRIES) + " |",
                   "|---" * (1 + 4 * len(methods)) + "|"]
         for v in velocities:
-            cors = [cell(table.get((g, m, cohesion, v)),
-                         lambda r: f"{r['cor']:.3f}" + (" bonded" if r["bonded"] else ""))
-                    for m in methods for g in GEOMETRIES]
+            cors = [cell(table.get((g, m, cohesion, v)), cor_cell) for m in methods for g in GEOMETRIES]
             flats = [cell(table.get((g, m, cohesion, v)), lambda r: f"{r['flattening_ratio']:.2f}")
                      for m in methods for g in GEOMETRIES]
             lines.append(f"| {v} | " + " | ".join(cors) + " | " + " | ".join(flats) + " |")
+        lines.append("")
+    failed = sorted((k, r) for k, r in table.items() if r["status"] != "ok")
+    if failed:
+        lines += ["## Failed runs", ""]
+        lines += [f"- {m} {g}, {v} m/s, cohesion {'on' if c else 'off'}: {r['status']}"
+                  for (g, m, c, v), r in failed]
         lines.append("")
     with open(os.path.join(out, "geometry_cor.md"), "w") as f:
         f.write("\n".join(lines))
