@@ -41,8 +41,9 @@ bool Solver::accelerate(double dt) {
   const NeighborState* __restrict nbs = packed_.data();
   const int n_real = static_cast<int>(n);
   long long bad = n;
+  const int chunk = pair_pass_chunk(n);
 
-#pragma omp parallel for schedule(dynamic, kPairPassChunk) if (worth_parallel(n)) reduction(min : bad)
+#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n)) reduction(min : bad)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const NeighborState& me = nbs[i];

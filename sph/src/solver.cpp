@@ -155,7 +155,8 @@ void Solver::compute_xsph_in() {
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
   const int n_real = static_cast<int>(n);
   const double* rho = kRZ ? eta_.data() : p.rho.data();
-#pragma omp parallel for schedule(static) if (worth_parallel(n))
+  const int chunk = pair_pass_chunk(n);
+#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n))
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     double sx = 0.0, sy = 0.0;

@@ -9,10 +9,18 @@ namespace cs::sph {
 
 inline bool worth_parallel(long long items) { return items >= 1024; }
 
-// The two pair passes are split dynamically in chunks of this many particles:
-// the particle and the impact zone (plastic points, compressed neighbourhoods,
-// Newton returns) lie in one part of the index range, which a static split
-// gave to one thread (r = 40, 2 threads: 1.44× faster than static).
-inline constexpr int kPairPassChunk = 256;
+// The pair passes (velocity gradient, momentum, XSPH) are split dynamically,
+// in chunks of pair_pass_chunk(n) particles: the particle and the impact zone
+// (plastic points, compressed neighbourhoods, Newton returns) lie in one part
+// of the index range, which a static split gave to one thread (r = 40, 2
+// threads: 1.44× faster than static). 256 particles a chunk from about 16 000
+// particles up; smaller problems get 64 chunks or more (at least 32 particles
+// each), so that a thread that wakes late still finds work: the 1 647-particle
+// peer deck had only 7 chunks of 256.
+inline int pair_pass_chunk(long long items) {
+  constexpr long long kLargest = 256, kSmallest = 32, kChunksAtLeast = 64;
+  const long long chunk = items / kChunksAtLeast;
+  return static_cast<int>(chunk < kSmallest ? kSmallest : chunk > kLargest ? kLargest : chunk);
+}
 
 }  // namespace cs::sph
