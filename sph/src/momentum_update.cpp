@@ -10,13 +10,16 @@
 
 namespace cs::sph {
 
-bool Solver::update_acceleration(double dt) {
+bool Solver::update_acceleration(double dt, double* next_rate) {
   // The default n = 4 as f² · f², which the pair loop runs in SIMD lanes; any
   // other n through std::pow (scalar). Without artificial stress R = 0 and f
   // does not matter.
   const bool simd_exponent = !opt_.artificial_stress || opt_.as_exponent == 4.0;
-  if (axisymmetric_) return simd_exponent ? accelerate<true, true>(dt) : accelerate<false, true>(dt);
-  return simd_exponent ? accelerate<true, false>(dt) : accelerate<false, false>(dt);
+  if (axisymmetric_)
+    return simd_exponent ? accelerate<true, true>(dt, next_rate)
+                         : accelerate<false, true>(dt, next_rate);
+  return simd_exponent ? accelerate<true, false>(dt, next_rate)
+                       : accelerate<false, false>(dt, next_rate);
 }
 
 // kRZ: the axisymmetric form (solver.hpp): list entries ≥ N are reflections
@@ -24,7 +27,7 @@ bool Solver::update_acceleration(double dt) {
 // Π_ij uses the pair density η = 2π r ρ, and the hoop force −σ_θθ/(ρ r) e_r
 // is added.
 template <bool kExponentIs4, bool kRZ>
-bool Solver::accelerate(double dt) {
+bool Solver::accelerate(double dt, double* next_rate) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
@@ -42,8 +45,11 @@ bool Solver::accelerate(double dt) {
   const int n_real = static_cast<int>(n);
   long long bad = n;
   const int chunk = pair_pass_chunk(n);
+  const bool close_step = next_rate != nullptr;
+  double max_rate = 0.0;
 
-#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n)) reduction(min : bad)
+#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n)) reduction(min : bad) \
+    reduction(max : max_rate)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     const NeighborState& me = nbs[i];
@@ -108,7 +114,10 @@ bool Solver::accelerate(double dt) {
     sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(p.state[i], heat * dt);
     p.viscous_work[i] += p.mass[i] * heat * dt;
     if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(heat)) bad = std::min(bad, ii);
+    // The closing kick needs only this particle's acceleration (integration.cpp).
+    if (close_step) max_rate = std::max(max_rate, close_particle_step(i, dt));
   }
+  if (close_step) *next_rate = max_rate;
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);
     std::ostringstream m;

@@ -135,69 +135,24 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
   }
 }
 
-// XSPH (Monaghan 1989): particles drift with v_i + ε Σ_j m_j/ρ̄_ij (v_j − v_i) W_ij
-// (η̄_ij in axisymmetry, with the reflections across the axis).
-void Solver::compute_xsph() {
-  if (axisymmetric_)
-    compute_xsph_in<true>();
-  else
-    compute_xsph_in<false>();
-}
-
-template <bool kRZ>
-void Solver::compute_xsph_in() {
-  // The kernel values cached by the last update_stress() are those of the
-  // current positions x^n (no drift or rebuild since), so XSPH reuses them
-  // instead of evaluating the kernel again.
-  const ParticleData& p = sys_.particles;
-  const long long n = static_cast<long long>(p.size());
-  const double eps = opt_.xsph_epsilon;
-  const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
-  const int n_real = static_cast<int>(n);
-  const double* rho = kRZ ? eta_.data() : p.rho.data();
-  const int chunk = pair_pass_chunk(n);
-#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n))
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    double sx = 0.0, sy = 0.0;
-    const double* slot_w = &pair_w_[i * stride];
-    const int* nb = &near_[i * stride];
-    const int count = near_count_[i];
-    const double rho_i = rho[i], vx_i = p.vx[i], vy_i = p.vy[i];
-#pragma omp simd reduction(+ : sx, sy)
-    for (int k = 0; k < count; ++k) {
-      const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);
-      const double w = p.mass[j] * slot_w[k] / (0.5 * (rho_i + rho[j]));
-      sx += w * (s * p.vx[j] - vx_i);
-      sy += w * (p.vy[j] - vy_i);
-    }
-    const bool moves_x = p.constraint[i] == Constraint::free;
-    const bool moves_y = p.constraint[i] != Constraint::fixed;
-    xsph_vx_[i] = moves_x ? eps * sx : 0.0;
-    xsph_vy_[i] = moves_y ? eps * sy : 0.0;
-  }
-}
-
-// One kick–drift–kick step. The per-particle parts of each half run fused in
-// one loop (integration.cpp), so that a step wakes the OpenMP team for four
-// loops, not eight (below: the phases, with the files that hold them).
+// One kick–drift–kick step. The per-particle parts run fused into the loops
+// that must exist anyway (integration.cpp): a step wakes the OpenMP team for
+// the drift, the two pair passes and the contact, and once more with XSPH
+// (below: the phases, with the files that hold them).
 bool Solver::step() {
   if (!failure_.empty()) return false;
   const double dt = dt_;
-  const bool xsph = opt_.xsph_epsilon > 0.0;
-  if (xsph) {  // XSPH needs every particle's half-step velocity before any drifts
-    kick(0.5 * dt);
-    compute_xsph();
-  }
-  if (!kick_and_drift(dt, !xsph)) return false;  // integration.cpp
-  if (!update_stress(dt)) return false;          // stress_update.cpp
+  // XSPH needs every particle's half-step velocity before any drifts.
+  if (opt_.xsph_epsilon > 0.0) kick(0.5 * dt);
+  if (!kick_and_drift(dt)) return false;  // integration.cpp
+  if (!update_stress(dt)) return false;   // stress_update.cpp
   if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, dt);
   if (has_wall_) wall_.compute_forces(sys_);
-  if (!update_acceleration(dt)) return false;    // momentum_update.cpp
-  const double inv_dt = kick_absorb_and_rate(dt);  // integration.cpp
+  double max_rate = 0.0;  // momentum, then each particle's closing kick
+  if (!update_acceleration(dt, &max_rate)) return false;  // momentum_update.cpp
   t_ += dt;
   ++steps_;
-  dt_ = time_step_from(inv_dt);
+  dt_ = time_step_from(max_rate);
   if (!(dt_ >= opt_.min_dt_ratio * dt_first_)) {
     std::ostringstream m;
     m << "time step collapsed to " << dt_ << " s (first step " << dt_first_ << " s)";

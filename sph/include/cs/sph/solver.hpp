@@ -160,13 +160,12 @@ private:
   void store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r);
   /// The radius r = |x| of a ring, floored at h/4 for the 1/r terms.
   double ring_radius(double x) const { return std::max(std::abs(x), 0.25 * h_); }
-  void compute_xsph();
-  template <bool kRZ>
-  void compute_xsph_in();
   // integration.cpp
   void kick(double half_dt);
-  bool kick_and_drift(double dt, bool kick_first);
-  double kick_absorb_and_rate(double dt);
+  template <bool kRZ>
+  void xsph_particle(std::size_t i);
+  bool kick_and_drift(double dt);
+  double close_particle_step(std::size_t i, double dt);
   double particle_rate(std::size_t i) const;
   double time_step_from(double max_rate) const;
   void pack_motion();
@@ -177,9 +176,11 @@ private:
   bool update_stress(double dt);     // stress_update.cpp
   template <bool kRZ>
   bool update_stress_in(double dt);
-  bool update_acceleration(double dt);  // momentum_update.cpp
+  // momentum_update.cpp; with next_rate, each particle's step is closed
+  // (close_particle_step) and the largest signal rate returned there.
+  bool update_acceleration(double dt, double* next_rate = nullptr);
   template <bool kExponentIs4, bool kRZ>
-  bool accelerate(double dt);           // momentum_update.cpp
+  bool accelerate(double dt, double* next_rate);
   double stable_time_step() const;
   std::string where(std::size_t i) const;
   bool fail(const std::string& what);
