@@ -62,6 +62,12 @@ def spread(values):
 GC_PER_SIGMA_DELTA = {"dugdale": 1.0, "bilinear": 0.5, "exponential": 2.718281828459045}
 
 
+def law_of(directory):
+    """The cohesive law a threshold directory's runs used (the deck's: dugdale)."""
+    sets = csbench_runs.read_threshold(directory)["sets"]
+    return next((x.split("=", 1)[1] for x in sets if x.startswith("cohesion.law=")), "dugdale")
+
+
 def end_of_loading(series):
     """Index of the first sample at which the particle stops moving down."""
     vy = series["particle_com_vy"]
@@ -76,7 +82,6 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
     when the particle stops moving down, in the bonded run at the bracket's
     top) against the rebound energy COR² E0 of the same impact without
     cohesion."""
-    law = next((x.split("=", 1)[1] for x in sets if x.startswith("cohesion.law=")), "dugdale")
     rebound = {}
     for item in no_cohesion:
         label, d = item.split("=", 1) if "=" in item else ("deck", item)
@@ -87,12 +92,15 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
                 e0 = csbench_runs.read_series(run)["particle_kinetic"][0]
                 rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = rec["cor"] ** 2 * e0
     out = ["", "## At the threshold: work of separation against the rebound energy", "",
-           f"Gc = {GC_PER_SIGMA_DELTA[law]:.4g} σc* δc ({law}, δc = {delta_c * 1e6:g} µm) at the "
-           "bracket's top; A the bonded area when the particle stops moving down (series "
-           "`bonded_area`, the bonded run at the top); rebound energy COR² E0 without cohesion.", "",
-           "| method | r | v [m/s] | A [µm²] | Gc A [J] | COR² E0 [J] | Gc A / COR² E0 |",
+           f"Gc = k σc* δc (k = 1 dugdale, 1/2 bilinear, e exponential; δc = {delta_c * 1e6:g} µm) "
+           "at the bracket's top; A the bonded area when the particle stops moving down (series "
+           "`bonded_area`, the bonded run at the top; per unit depth in plane strain); rebound "
+           "energy COR² E0 without cohesion.", "",
+           "| ladder | r | v [m/s] | A [µm²] | Gc A [J] | COR² E0 [J] | Gc A / COR² E0 |",
            "|---|---|---|---|---|---|---|"]
-    for method, (_, rows) in ladders.items():
+    for label, (d, rows) in ladders.items():
+        method = label.split()[0]
+        law = law_of(d)
         for (r, v), row in sorted(rows.items()):
             if row["hi_MPa"] is None:
                 continue
@@ -107,7 +115,7 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
             work = GC_PER_SIGMA_DELTA[law] * row["hi_MPa"] * 1e6 * delta_c * area
             reb = rebound.get((method, r, v))
             ratio = f"{work / reb:.2f}" if reb else ("held without cohesion" if reb == 0.0 else "")
-            out.append(f"| {method} | {r} | {v:g} | {area * 1e12:.0f} | {work:.3g} | "
+            out.append(f"| {label} | {r} | {v:g} | {area * 1e12:.0f} | {work:.3g} | "
                        f"{'' if reb is None else f'{reb:.3g}'} | {ratio} |")
     return out
 
@@ -125,7 +133,9 @@ def threshold_table(ladders):
     three = [m for m in ladders if len(res[m]) >= 3]
     head += [f"{m} order p, Richardson [MPa]" for m in three]
     common = sorted(set.intersection(*(set(r) for r in res.values()))) if res else []
-    if len(ladders) == 2 and common:
+    # Two ladders of different methods: their difference (two laws of one method are not compared).
+    compare = len(ladders) == 2 and common and len({m.split()[0] for m in ladders}) == 2
+    if compare:
         m0, m1 = list(ladders)
         head.append(f"{m0} vs {m1} at r = {common[-1]}")
     lines += ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -145,7 +155,7 @@ def threshold_table(ladders):
                 continue
             order, value = richardson(*zip(*pts))
             cells.append(value if order is None else f"{order:.1f}, {value:.0f}")
-        if len(ladders) == 2 and common:
+        if compare:
             cells.append(pct(est[(m0, common[-1])], est[(m1, common[-1])]))
         lines.append("| " + " | ".join(cells) + " |")
 
@@ -154,7 +164,8 @@ def threshold_table(ladders):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ladder", action="append", default=[], metavar="METHOD=DIR")
+    ap.add_argument("--ladder", action="append", default=[], metavar="LABEL=DIR",
+                    help="a threshold ladder; LABEL starts with its method (sph, fem)")
     ap.add_argument("--ensemble", action="append", default=[], metavar="METHOD:LABEL=DIR")
     ap.add_argument("--contrast", action="append", default=[], metavar="METHOD=DIR",
                     help="ladders of the seed's law, for contrast")
@@ -164,6 +175,7 @@ def main():
                     help="the ladder velocity the ensemble perturbs [m/s]")
     ap.add_argument("--delta-c", type=float, default=0.2e-6, help="the deck's critical opening [m]")
     ap.add_argument("--out", default="results")
+    ap.add_argument("--name", default="mixed_mode", help="the table's file name, without .md")
     a = ap.parse_args()
 
     ladders = {}
@@ -175,7 +187,8 @@ def main():
     lines += ["Threshold cohesive traction σc*(v) [MPa] by bisection in the traction "
               "(`scripts/traction_threshold.py`; estimate = the bracket's midpoint; the particle "
               "rebounds at the bracket's low end and stays at its high end). Deck: the seed case "
-              "with " + ", ".join(f"`{s}`" for s in sets) + ".", ""]
+              "(plane strain unless `case.geometry` says otherwise) with "
+              + ", ".join(f"`{s}`" for s in sets) + ".", ""]
 
     lines += threshold_table(ladders)
     if a.contrast:
@@ -252,7 +265,7 @@ def main():
         n, wall, failed = cost(d)
         lines.append(f"| {label} (`{d}`) | {n} | {failed} | {wall / 60:.1f} |")
     os.makedirs(a.out, exist_ok=True)
-    path = os.path.join(a.out, "mixed_mode.md")
+    path = os.path.join(a.out, a.name + ".md")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"wrote {path}")
