@@ -65,7 +65,7 @@ SphOptions parse_sph_options(const deck::Case& c) {
   o.one_to_one_bonds =
       r.choice_or("bond_matching", {"particle", "one_to_one"}, "particle") == "one_to_one";
   o.tributary_bond_area =
-      r.choice_or("bond_area", {"lattice", "tributary"}, "lattice") == "tributary";
+      r.choice_or("bond_area", {"lattice", "tributary"}, "tributary") == "tributary";
 
   o.fixed_layers = r.integer_or("fixed_layers", o.fixed_layers);
   r.require("fixed_layers", o.fixed_layers >= 1 && o.fixed_layers <= 10, "must lie in [1, 10]");

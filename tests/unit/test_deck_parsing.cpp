@@ -288,12 +288,13 @@ TEST(DeckParsing, CaseNameCannotBeAPath) {
 TEST(DeckParsing, SolverSectionsKeepTheirLinesThroughCopies) {
   // toml++ drops source positions when it copies a node: the sections are
   // views into the one parsed deck, so a copied Case still names the line.
-  const Case parsed = parse_case(seed_text() + "\n[sph]\ncfl = 0.25\n", "s.toml");
+  const Case parsed =
+      parse_case(replace_line("bond_area", "bond_area = \"lattice\"\ncfl = 0.25"), "s.toml");
   const Case copy = parsed;  // NOLINT(performance-unnecessary-copy-initialization): the point
   ASSERT_NE(copy.sph, nullptr);
   const toml::node* cfl = copy.sph->get("cfl");
   ASSERT_NE(cfl, nullptr);
-  EXPECT_EQ(cfl->source().begin.line, static_cast<unsigned>(seed_line_of("[output]") + 4));
+  EXPECT_EQ(cfl->source().begin.line, static_cast<unsigned>(seed_line_of("bond_area") + 1));
   EXPECT_EQ(error_at(copy, "case.geometry", "x").line(), seed_line_of("geometry"));
 }
 

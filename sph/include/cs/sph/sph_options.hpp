@@ -77,10 +77,11 @@ struct SphOptions {
   /// (one per powder-particle particle, the session-1 law behind results/) or
   /// `one_to_one` (also one per substrate particle).
   bool one_to_one_bonds = false;
-  /// A bond's interface length (contact.hpp): `lattice` (dx per bond, the
-  /// seed's count, behind results/) or `tributary` (measured from the
-  /// interface particles' positions, so that crowding cannot inflate it).
-  bool tributary_bond_area = false;
+  /// A bond's interface length (contact.hpp): `tributary` (the default,
+  /// measured from the interface particles' positions, so that crowding
+  /// cannot inflate it) or `lattice` (dx per bond, the seed's count; the seed
+  /// deck names it).
+  bool tributary_bond_area = true;
 
   // --- Boundaries --------------------------------------------------------------
   /// Fixed particle layers added below the substrate base (and beside it when
