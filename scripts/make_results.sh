@@ -230,6 +230,32 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
      "gap+1%=runs/mixed_mode_rz_off.gap+" --out results
 }
 
+run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two softening laws
+  # The exponential (Xu & Needleman) and the bilinear law, shear weight 1,
+  # measured (tributary) bond areas, at 500, 700, 900 m/s; brackets <= 1 MPa
+  # (exponential; its threshold is lowest, Gc = e sigma delta) and <= 2 MPa
+  # (bilinear, Gc = sigma delta / 2), first run at 20 MPa, x1.5 steps within
+  # 2-200 MPa until bracketed; max_end_time 450 ns as in RZ. The exponential
+  # ladder goes to r = 30 (CS_PLANE_FINEST, default 30). Then the same impacts
+  # without cohesion (COR, energy error over rebound energy). Each run 1
+  # thread, CS_JOBS at once.
+  local T=scripts/traction_threshold.py finest=${CS_PLANE_FINEST:-30}
+  local base=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method sph
+              --range 2:200 --start 20 --set cohesion.shear_weight=1 --set sph.bond_area=tributary
+              --set "simulation.max_end_time=450 ns" --velocities 500,700,900)
+  /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
+     --resolutions 12,20 --out runs/mixed_mode_plane_exp
+  /usr/bin/python3 $T "${base[@]}" --tolerance 2 --set cohesion.law=bilinear \
+     --resolutions 12,20 --out runs/mixed_mode_plane_bilinear
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 500,700,900 --resolutions "12,20,$finest" \
+     --out runs/mixed_mode_plane_off
+  /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
+     --resolutions "$finest" --out runs/mixed_mode_plane_exp
+  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph exponential=runs/mixed_mode_plane_exp" \
+     --ladder "sph bilinear=runs/mixed_mode_plane_bilinear" \
+     --no-cohesion deck=runs/mixed_mode_plane_off --name mixed_mode_plane --out results
+}
+
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)
   local v=600,780,950 args=()
   while read -r name sets; do
@@ -329,7 +355,8 @@ case "$step" in
   threshold) run_threshold ;;
   numerics) run_numerics ;;
   mixed_mode) run_mixed_mode ;;
+  mixed_mode_plane) run_mixed_mode_plane ;;
   agreement) run_agreement ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|agreement|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|geometry|taylor|all]" >&2; exit 2 ;;
 esac

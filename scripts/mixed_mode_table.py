@@ -96,11 +96,15 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
            "at the bracket's top; A the bonded area when the particle stops moving down (series "
            "`bonded_area`, the bonded run at the top; per unit depth in plane strain); rebound "
            "energy COR² E0 without cohesion.", "",
-           "| ladder | r | v [m/s] | A [µm²] | Gc A [J] | COR² E0 [J] | Gc A / COR² E0 |",
+           "| ladder | r | v [m/s] | A [µm² in RZ; µm of length per unit depth in plane strain] | "
+           "Gc A [J; J/m in plane strain] | COR² E0 [J; J/m] | Gc A / COR² E0 |",
            "|---|---|---|---|---|---|---|"]
     for label, (d, rows) in ladders.items():
         method = label.split()[0]
         law = law_of(d)
+        # Plane strain: the area per unit depth (1 m) is the bonded length.
+        rz = "case.geometry=axisymmetric" in csbench_runs.read_threshold(d)["sets"]
+        area_scale = 1e12 if rz else 1e6
         for (r, v), row in sorted(rows.items()):
             if row["hi_MPa"] is None:
                 continue
@@ -115,7 +119,7 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
             work = GC_PER_SIGMA_DELTA[law] * row["hi_MPa"] * 1e6 * delta_c * area
             reb = rebound.get((method, r, v))
             ratio = f"{work / reb:.2f}" if reb else ("held without cohesion" if reb == 0.0 else "")
-            out.append(f"| {label} | {r} | {v:g} | {area * 1e12:.0f} | {work:.3g} | "
+            out.append(f"| {label} | {r} | {v:g} | {area * area_scale:.0f} | {work:.3g} | "
                        f"{'' if reb is None else f'{reb:.3g}'} | {ratio} |")
     return out
 
