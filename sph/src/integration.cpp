@@ -14,6 +14,7 @@
 #include "cs/sph/parallel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -45,9 +46,10 @@ void Solver::kick(double half_dt) {
 
 // XSPH (Monaghan 1989): v̂_i = ε Σ_j (m_j/ρ̄_ij)(v_j − v_i) W_ij over the
 // neighbours inside the support, at the half-step velocities; a reflected
-// neighbour's v_x changes sign. Fixed components stay fixed.
+// neighbour's v_x changes sign. Fixed components stay fixed. Used by the
+// drift of the same particle only, so it is not kept.
 template <bool kRZ>
-void Solver::xsph_particle(std::size_t i) {
+std::array<double, 2> Solver::xsph_velocity(std::size_t i) const {
   const ParticleData& p = sys_.particles;
   const int n_real = static_cast<int>(p.size());
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
@@ -66,8 +68,7 @@ void Solver::xsph_particle(std::size_t i) {
   }
   const bool moves_x = p.constraint[i] == Constraint::free;
   const bool moves_y = p.constraint[i] != Constraint::fixed;
-  xsph_vx_[i] = moves_x ? opt_.xsph_epsilon * sx : 0.0;
-  xsph_vy_[i] = moves_y ? opt_.xsph_epsilon * sy : 0.0;
+  return {moves_x ? opt_.xsph_epsilon * sx : 0.0, moves_y ? opt_.xsph_epsilon * sy : 0.0};
 }
 
 void Solver::pack_motion() {
@@ -93,14 +94,13 @@ bool Solver::kick_and_drift(double dt) {
     reduction(max : max_disp_sq)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
+    std::array<double, 2> v_xsph{0.0, 0.0};
     if (!xsph)
       kick_particle(p, i, 0.5 * dt);
-    else if (axisymmetric_)
-      xsph_particle<true>(i);
     else
-      xsph_particle<false>(i);
-    p.x[i] += dt * (p.vx[i] + xsph_vx_[i]);
-    p.y[i] += dt * (p.vy[i] + xsph_vy_[i]);
+      v_xsph = axisymmetric_ ? xsph_velocity<true>(i) : xsph_velocity<false>(i);
+    p.x[i] += dt * (p.vx[i] + v_xsph[0]);
+    p.y[i] += dt * (p.vy[i] + v_xsph[1]);
     const double x = p.x[i], y = p.y[i];
     if (!(x >= box.x_min && x <= box.x_max && y >= box.y_min && y <= box.y_max)) bad = std::min(bad, ii);
     max_disp_sq = std::max(max_disp_sq, nbr_.displacement_sq(p, i));

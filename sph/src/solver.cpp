@@ -28,8 +28,6 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   mu_max_.assign(n, 0.0);
   balsara_.assign(n, 1.0);
   spin_.assign(n, 0.0);
-  xsph_vx_.assign(n, 0.0);
-  xsph_vy_.assign(n, 0.0);
   damping_rate_.assign(n, 0.0);
   absorbed_.assign(n, 0.0);
   beta_.resize(n);

@@ -145,9 +145,7 @@ public:
     for (const auto& [name, v] : std::initializer_list<std::pair<const char*, std::vector<double>*>>{
              {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
              {"corr00", &corr00_}, {"corr01", &corr01_}, {"corr11", &corr11_},
-             {"eta", &eta_},
-             {"hoop", &hoop_}, {"mu_max", &mu_max_},
-             {"balsara", &balsara_}, {"xsph_vx", &xsph_vx_}, {"xsph_vy", &xsph_vy_},
+             {"eta", &eta_}, {"hoop", &hoop_}, {"mu_max", &mu_max_}, {"balsara", &balsara_},
              {"damping_rate", &damping_rate_}, {"absorbed", &absorbed_}, {"beta", &beta_}})
       ar(at + std::string(name), *v);
     ar("sph.solver.near", near_), ar("sph.solver.near_count", near_count_);
@@ -163,7 +161,7 @@ private:
   // integration.cpp
   void kick(double half_dt);
   template <bool kRZ>
-  void xsph_particle(std::size_t i);
+  std::array<double, 2> xsph_velocity(std::size_t i) const;
   bool kick_and_drift(double dt);
   double close_particle_step(std::size_t i, double dt);
   double particle_rate(std::size_t i) const;
@@ -229,7 +227,6 @@ private:
   std::vector<double> mu_max_;           // largest approach μ_ij of the step
   std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
   std::vector<double> spin_;             // ω = ½(∂v_y/∂x − ∂v_x/∂y), turns the bond frames
-  std::vector<double> xsph_vx_, xsph_vy_;
   std::vector<double> damping_rate_;     // absorbing layer [1/s]
   std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]
   std::vector<double> beta_;             // Taylor–Quinney per particle
