@@ -297,7 +297,7 @@ def cost_lines(ladders, extra):
     return lines
 
 
-def plot(ladders, velocities, path):
+def plot(ladders, velocities, path, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -319,7 +319,7 @@ def plot(ladders, velocities, path):
         ax.set_xlabel("impact velocity [m/s]")
         ax.grid(alpha=0.3)
     axes.flat[0].legend(fontsize=7, ncol=2)
-    fig.suptitle("Seed case in RZ without cohesion: SPH (blue, solid) and FEM (orange, dashed) by resolution")
+    fig.suptitle(f"SPH (blue, solid) and FEM (orange, dashed) by resolution: {title}")
     fig.tight_layout()
     fig.savefig(path, dpi=130)
 
@@ -388,7 +388,7 @@ def main():
             w.writerow([row["key"], row["velocity"], row["sph_r"], row["sph"], row["fem_r"], row["fem"],
                         row["diff"]] + [row["trend"][r] for r in common] +
                        [row["spread"], row["target"], row["verdict"]])
-    plot(ladders, velocities, os.path.join(a.out, a.name + ".png"))
+    plot(ladders, velocities, os.path.join(a.out, a.name + ".png"), a.title)
     print(f"wrote {md}, {a.name}.csv, {a.name}.png")
 
 

@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|agreement|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -250,10 +250,31 @@ run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two soft
   $B sweep "$DECK" --methods sph --cohesion off --velocities 500,700,900 --resolutions "12,20,$finest" \
      --out runs/mixed_mode_plane_off
   /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
-     --resolutions "$finest" --out runs/mixed_mode_plane_exp
-  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph exponential=runs/mixed_mode_plane_exp" \
+     --resolutions "$finest" --velocities "${CS_PLANE_FINEST_VELOCITIES:-500,700,900}" \
+     --out runs/mixed_mode_plane_exp
+  # The noise floor of the exponential threshold at r = 20, 700 m/s (where r = 12 -> 20
+  # moves it by -30 %): the velocity +-0.5 % and the gap (0.25 um) +-1 %, with and
+  # without cohesion; two members at a time, one run each.
+  local e=runs/mixed_mode_plane_exp exp=(--tolerance 1 --set cohesion.law=exponential --resolutions 20 --jobs 1)
+  ( /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 696.5 --out $e.v-
+    /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 703.5 --out $e.v+ ) &
+  local chain=$!
+  /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2475 um" --out $e.gap-
+  /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2525 um" --out $e.gap+
+  wait $chain
+  local o=runs/mixed_mode_plane_off
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 696.5,703.5 --resolutions 20 --out $o.v
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 700 --resolutions 20 \
+     --set "impact.gap=0.2475 um" --out $o.gap-
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 700 --resolutions 20 \
+     --set "impact.gap=0.2525 um" --out $o.gap+
+  local L="sph exponential"
+  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "$L=$e" \
      --ladder "sph bilinear=runs/mixed_mode_plane_bilinear" \
-     --no-cohesion deck=runs/mixed_mode_plane_off --name mixed_mode_plane --out results
+     --ensemble "$L:v-0.5%=$e.v-" --ensemble "$L:v+0.5%=$e.v+" \
+     --ensemble "$L:gap-1%=$e.gap-" --ensemble "$L:gap+1%=$e.gap+" --ensemble-velocity 700 \
+     --no-cohesion deck=$o "v±0.5%=$o.v" "gap-1%=$o.gap-" "gap+1%=$o.gap+" \
+     --name mixed_mode_plane --out results
 }
 
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)
@@ -340,6 +361,21 @@ run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resoluti
          --variant "fem bulk viscosity ½=$o/var_fem_q_half" --variant "fem erosion later=$o/var_fem_erode_later")
   /usr/bin/python3 scripts/agreement_table.py "${args[@]}" --out results --name agreement
 }
+run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 700, 900 m/s
+  # The seed deck as it is (plane strain), no cohesion: SPH at r = 12, 20, 30, 40,
+  # FEM at r = 12, 20, 40. Two chains side by side, 1 thread a run: SPH and FEM's
+  # coarse runs, and FEM at r = 40 (about 50 min each on the 2-core machine).
+  local o=runs/agreement_plane v3=500,700,900
+  local ps=(--cohesion off --threads 1 --velocities $v3)
+  ( $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 12,20,30,40 --out $o/sph
+    $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
+  $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 40 --out $o/fem_r40 & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder fem=$o/fem \
+     --ladder fem=$o/fem_r40 --title "the seed case in plane strain, no cohesion" \
+     --out results --name agreement_plane
+}
 
 case "$step" in
   checkpoints) run_checkpoints ;;
@@ -357,6 +393,7 @@ case "$step" in
   mixed_mode) run_mixed_mode ;;
   mixed_mode_plane) run_mixed_mode_plane ;;
   agreement) run_agreement ;;
+  agreement_plane) run_agreement_plane ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|geometry|taylor|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|geometry|taylor|all]" >&2; exit 2 ;;
 esac
