@@ -343,16 +343,19 @@ def main():
     spreads = ensemble_spreads(ladders, a.ensemble)
     rows, common = agreement_rows(ladders, velocities, spreads, a.spread_resolution)
 
+    ladder_root = os.path.dirname(os.path.normpath(a.ladder[0].split("=", 1)[1]))
+    spread_text = (f"Spread: the perturbation ensemble at r = {a.spread_resolution} (gap ±1 %, velocity "
+                   "±0.5 %; half the range over the mean, the larger of the two methods)." if a.ensemble
+                   else "Spread: none measured here (no perturbation ensemble), so the COR target is 20 %.")
     lines = [f"# SPH against FEM: {a.title}", "",
-             "`scripts/make_results.sh agreement` (ladders in `runs/agreement/`, restartable). Both "
+             f"`scripts/make_results.sh {a.name}` (ladders in `{ladder_root}/`, restartable). Both "
              "methods measure every metric with the one outcome layer (docs/design.md) and use the "
              "same substrate boundary: fixed base and a 2 D absorbing layer along base and sides "
              "(`[substrate] absorbing_width`, cs/impact/absorbing_layer.hpp). Both are frictionless.", "",
              "## Agreement at the finest resolution of each method", "",
              "Difference = SPH / FEM − 1 at the finest resolution of each; trend = the same difference "
-             f"at each resolution both ran ({', '.join(f'r = {r}' for r in common)}). Spread: the "
-             f"perturbation ensemble at r = {a.spread_resolution} (gap ±1 %, velocity ±0.5 %; half the "
-             "range over the mean, the larger of the two methods). Target (issue 17): flattening and "
+             f"at each resolution both ran ({', '.join(f'r = {r}' for r in common)}). {spread_text} "
+             "Target (issue 17): flattening and "
              "crater depth 5 %, contact time 15 %, COR max(20 %, 2 × spread).", "",
              "| metric | v [m/s] | SPH (r) | FEM (r) | difference | trend | spread | target | |",
              "|---|---|---|---|---|---|---|---|---|"]

@@ -367,13 +367,14 @@ run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 70
   # coarse runs, and FEM at r = 40 (about 50 min each on the 2-core machine).
   local o=runs/agreement_plane v3=500,700,900
   local ps=(--cohesion off --threads 1 --velocities $v3)
-  ( $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 12,20,30,40 --out $o/sph
-    $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
-  $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 40 --out $o/fem_r40 & local b_pid=$!
+  ( $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 40 --out $o/sph_r40
+    $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 12,20,30 --out $o/sph ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 40 --out $o/fem_r40
+    $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 12,20 --out $o/fem ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder fem=$o/fem \
-     --ladder fem=$o/fem_r40 --title "the seed case in plane strain, no cohesion" \
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --title "the seed case in plane strain, no cohesion" \
      --out results --name agreement_plane
 }
 
