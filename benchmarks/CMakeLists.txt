@@ -31,6 +31,11 @@ target_link_libraries(csbench PRIVATE cs_harness cs_warnings)
 add_executable(bench_material_update micro/bench_material_update.cpp)
 target_link_libraries(bench_material_update PRIVATE cs_common benchmark::benchmark cs_warnings)
 
+# What a thread pays to read what another core wrote (sph/include/cs/sph/parallel.hpp).
+find_package(Threads REQUIRED)
+add_executable(bench_core_to_core_latency micro/core_to_core_latency.cpp)
+target_link_libraries(bench_core_to_core_latency PRIVATE Threads::Threads cs_warnings)
+
 # Each solver keeps its own benchmarks in benchmarks/micro/<solver>.cmake.
 foreach(solver sph fem)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/micro/${solver}.cmake AND TARGET cs_${solver})

@@ -89,8 +89,8 @@ bool Solver::kick_and_drift(double dt) {
   double max_disp_sq = 0.0;
   const DomainBox box = domain_;
   motion_.resize(p.size());
-  const int chunk = pair_pass_chunk(n);
-#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n)) reduction(min : bad) \
+  set_pair_pass_schedule(n);
+#pragma omp parallel for schedule(runtime) if (worth_parallel(n)) reduction(min : bad) \
     reduction(max : max_disp_sq)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);

@@ -44,11 +44,11 @@ bool Solver::accelerate(double dt, double* next_rate) {
   const NeighborState* __restrict nbs = packed_.data();
   const int n_real = static_cast<int>(n);
   long long bad = n;
-  const int chunk = pair_pass_chunk(n);
+  set_pair_pass_schedule(n);
   const bool close_step = next_rate != nullptr;
   double max_rate = 0.0;
 
-#pragma omp parallel for schedule(dynamic, chunk) if (worth_parallel(n)) reduction(min : bad) \
+#pragma omp parallel for schedule(runtime) if (worth_parallel(n)) reduction(min : bad) \
     reduction(max : max_rate)
   for (long long ii = 0; ii < n; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);

@@ -41,7 +41,7 @@ bool Solver::update_stress_in(double dt) {
   packed_.resize(p.size());
   const NeighborMotion* __restrict nbm = motion_.data();  // packed by the drift
   long long bad = n, listed = 0, inside_total = 0;  // integer sums: exact in any order
-  const int chunk = pair_pass_chunk(n);
+  set_pair_pass_schedule(n);
 
 #pragma omp parallel if (worth_parallel(n))
   {
@@ -49,7 +49,7 @@ bool Solver::update_stress_in(double dt) {
     // are kept: a buffer apart from the kept slots, so that the compaction's
     // stores never alias its loads (store-to-load forwarding stalls otherwise).
     std::vector<double> all_f(stride), all_w(stride);
-#pragma omp for schedule(dynamic, chunk) reduction(min : bad) \
+#pragma omp for schedule(runtime) reduction(min : bad) \
     reduction(+ : listed, inside_total)
     for (long long ii = 0; ii < n; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
