@@ -13,7 +13,7 @@ inline bool worth_parallel(long long items) { return items >= 1024; }
 
 // The pair passes (velocity gradient, momentum, XSPH) take their split from
 // set_pair_pass_schedule(n) (their loops say schedule(runtime)):
-//  - from kDynamicFrom particles up, dynamically in chunks of pair_pass_chunk(n):
+//  - from kDynamicFrom particles up, dynamically in chunks of kDynamicChunk:
 //    the particle and the impact zone (plastic points, compressed
 //    neighbourhoods, Newton returns) lie in one part of the index range, which
 //    a static split gives to one thread (seed case, 780 m/s, 2 threads: r = 30
@@ -30,20 +30,13 @@ inline bool worth_parallel(long long items) { return items >= 1024; }
 //    2–7 %.
 // Results are the same bits for either split (every pass gathers per particle).
 constexpr long long kDynamicFrom = 16000;
-
-inline int pair_pass_chunk(long long items) {
-  // 256 particles a chunk from about 16 000 particles up; smaller problems get
-  // 64 chunks or more (at least 32 particles each).
-  constexpr long long kLargest = 256, kSmallest = 32, kChunksAtLeast = 64;
-  const long long chunk = items / kChunksAtLeast;
-  return static_cast<int>(chunk < kSmallest ? kSmallest : chunk > kLargest ? kLargest : chunk);
-}
+constexpr int kDynamicChunk = 256;  // particles; from kDynamicFrom up at least 62 chunks
 
 inline void set_pair_pass_schedule(long long items) {
   if (items < kDynamicFrom)
     omp_set_schedule(omp_sched_static, 0);
   else
-    omp_set_schedule(omp_sched_dynamic, pair_pass_chunk(items));
+    omp_set_schedule(omp_sched_dynamic, kDynamicChunk);
 }
 
 }  // namespace cs::sph
