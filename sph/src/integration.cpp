@@ -89,23 +89,24 @@ bool Solver::kick_and_drift(double dt) {
   double max_disp_sq = 0.0;
   const DomainBox box = domain_;
   motion_.resize(p.size());
-  set_pair_pass_schedule(n);
-#pragma omp parallel for schedule(runtime) if (worth_parallel(n)) reduction(min : bad) \
-    reduction(max : max_disp_sq)
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    std::array<double, 2> v_xsph{0.0, 0.0};
-    if (!xsph)
-      kick_particle(p, i, 0.5 * dt);
-    else
-      v_xsph = axisymmetric_ ? xsph_velocity<true>(i) : xsph_velocity<false>(i);
-    p.x[i] += dt * (p.vx[i] + v_xsph[0]);
-    p.y[i] += dt * (p.vy[i] + v_xsph[1]);
-    const double x = p.x[i], y = p.y[i];
-    if (!(x >= box.x_min && x <= box.x_max && y >= box.y_min && y <= box.y_max)) bad = std::min(bad, ii);
-    max_disp_sq = std::max(max_disp_sq, nbr_.displacement_sq(p, i));
-    pack_motion(i);
-  }
+#pragma omp parallel if (worth_parallel(n)) reduction(min : bad) reduction(max : max_disp_sq)
+  {
+    const auto [begin, end] = stress_split_.mine(n);
+    for (long long ii = begin; ii < end; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      std::array<double, 2> v_xsph{0.0, 0.0};
+      if (!xsph)
+        kick_particle(p, i, 0.5 * dt);
+      else
+        v_xsph = axisymmetric_ ? xsph_velocity<true>(i) : xsph_velocity<false>(i);
+      p.x[i] += dt * (p.vx[i] + v_xsph[0]);
+      p.y[i] += dt * (p.vy[i] + v_xsph[1]);
+      const double x = p.x[i], y = p.y[i];
+      if (!(x >= box.x_min && x <= box.x_max && y >= box.y_min && y <= box.y_max)) bad = std::min(bad, ii);
+      max_disp_sq = std::max(max_disp_sq, nbr_.displacement_sq(p, i));
+      pack_motion(i);
+    }
+  }  // omp parallel
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]);

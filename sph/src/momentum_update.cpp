@@ -44,79 +44,82 @@ bool Solver::accelerate(double dt, double* next_rate) {
   const NeighborState* __restrict nbs = packed_.data();
   const int n_real = static_cast<int>(n);
   long long bad = n;
-  set_pair_pass_schedule(n);
   const bool close_step = next_rate != nullptr;
   double max_rate = 0.0;
 
-#pragma omp parallel for schedule(runtime) if (worth_parallel(n)) reduction(min : bad) \
-    reduction(max : max_rate)
-  for (long long ii = 0; ii < n; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const NeighborState& me = nbs[i];
-    const double xi = me.x, yi = me.y, vxi = me.vx, vyi = me.vy;
-    const double axx_i = me.axx, axy_i = me.axy, ayx_i = me.ayx, ayy_i = me.ayy;
-    const double rxx_i = me.rxx, rxy_i = me.rxy, ryy_i = me.ryy;
-    const double ci = me.c, rhoi = me.rho, bal_i = me.balsara;
-    double ax = 0.0, ay = 0.0, heat = 0.0, mu_max = 0.0;
-    const double* __restrict slot_f = &pair_f_[i * stride];
-    const double* __restrict slot_w = &pair_w_[i * stride];
-    const int* __restrict nb = &near_[i * stride];
-    const int count = near_count_[i];
-    // Over the neighbours inside the support, branch-free (SIMD lanes);
-    // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
+#pragma omp parallel if (worth_parallel(n)) reduction(min : bad) reduction(max : max_rate)
+  {
+    const auto [begin, end] = momentum_split_.mine(n);
+    const double start = omp_get_wtime();
+    for (long long ii = begin; ii < end; ++ii) {
+      const std::size_t i = static_cast<std::size_t>(ii);
+      const NeighborState& me = nbs[i];
+      const double xi = me.x, yi = me.y, vxi = me.vx, vyi = me.vy;
+      const double axx_i = me.axx, axy_i = me.axy, ayx_i = me.ayx, ayy_i = me.ayy;
+      const double rxx_i = me.rxx, rxy_i = me.rxy, ryy_i = me.ryy;
+      const double ci = me.c, rhoi = me.rho, bal_i = me.balsara;
+      double ax = 0.0, ay = 0.0, heat = 0.0, mu_max = 0.0;
+      const double* __restrict slot_f = &pair_f_[i * stride];
+      const double* __restrict slot_w = &pair_w_[i * stride];
+      const int* __restrict nb = &near_[i * stride];
+      const int count = near_count_[i];
+      // Over the neighbours inside the support, branch-free (SIMD lanes);
+      // Π_ij = 0 for receding pairs through min(v_ij·r_ij, 0).
 #pragma omp simd reduction(+ : ax, ay, heat) reduction(max : mu_max)
-    for (int k = 0; k < count; ++k) {
-      const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x, rz terms flip
-      const NeighborState& o = nbs[j];
-      const double dx = xi - s * o.x, dy = yi - o.y;
-      const double r2 = dx * dx + dy * dy;
-      const double F = slot_f[k];
-      const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
-      const double vxij = vxi - s * o.vx, vyij = vyi - o.vy;
-      // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
-      const double vr = std::min(vxij * dx + vyij * dy, 0.0);
-      const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
-      const double pi = 0.5 * (bal_i + o.balsara) *
-                        (-alpha * 0.5 * (ci + o.c) * mu + beta * mu * mu) /
-                        (0.5 * (rhoi + o.rho));
-      mu_max = std::max(mu_max, r2 < r2_max ? -mu : 0.0);
-      const double f1 = slot_w[k] * inv_w_dp;
-      const double f2 = f1 * f1;
-      const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);
-      const double sxx = -pi + (rxx_i + o.rxx) * f;
-      const double sxy = (rxy_i + s * o.rxy) * f;
-      const double syy = -pi + (ryy_i + o.ryy) * f;
-      const double mj = o.mass;
-      const double txx = axx_i + o.axx + sxx, txy = axy_i + s * o.axy + sxy;
-      const double tyx = ayx_i + s * o.ayx + sxy, tyy = ayy_i + o.ayy + syy;
-      ax += mj * (txx * gx + txy * gy);
-      ay += mj * (tyx * gx + tyy * gy);
-      // de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij
-      heat -= 0.5 * mj * (vxij * (sxx * gx + sxy * gy) + vyij * (sxy * gx + syy * gy));
+      for (int k = 0; k < count; ++k) {
+        const auto [j, s] = decode_entry<kRZ>(nb[k], n_real);  // s = −1: x, v_x, rz terms flip
+        const NeighborState& o = nbs[j];
+        const double dx = xi - s * o.x, dy = yi - o.y;
+        const double r2 = dx * dx + dy * dy;
+        const double F = slot_f[k];
+        const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
+        const double vxij = vxi - s * o.vx, vyij = vyi - o.vy;
+        // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
+        const double vr = std::min(vxij * dx + vyij * dy, 0.0);
+        const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
+        const double pi = 0.5 * (bal_i + o.balsara) *
+                          (-alpha * 0.5 * (ci + o.c) * mu + beta * mu * mu) /
+                          (0.5 * (rhoi + o.rho));
+        mu_max = std::max(mu_max, r2 < r2_max ? -mu : 0.0);
+        const double f1 = slot_w[k] * inv_w_dp;
+        const double f2 = f1 * f1;
+        const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);
+        const double sxx = -pi + (rxx_i + o.rxx) * f;
+        const double sxy = (rxy_i + s * o.rxy) * f;
+        const double syy = -pi + (ryy_i + o.ryy) * f;
+        const double mj = o.mass;
+        const double txx = axx_i + o.axx + sxx, txy = axy_i + s * o.axy + sxy;
+        const double tyx = ayx_i + s * o.ayx + sxy, tyy = ayy_i + o.ayy + syy;
+        ax += mj * (txx * gx + txy * gy);
+        ay += mj * (tyx * gx + tyy * gy);
+        // de_i/dt = −½ Σ_j m_j v_ij · S_ij ∇_i W_ij
+        heat -= 0.5 * mj * (vxij * (sxx * gx + sxy * gy) + vyij * (sxy * gx + syy * gy));
+      }
+      if constexpr (kRZ) ax -= hoop_[i];  // −σ_θθ/(ρ r) e_r
+      if (has_contact_) {
+        double fx = 0.0, fy = 0.0;
+        contact_.gather(i, p.body[i], fx, fy);
+        ax += fx / p.mass[i];
+        ay += fy / p.mass[i];
+      }
+      if (has_wall_) {
+        double fy = 0.0;
+        wall_.gather(i, p.body[i], fy);
+        ay += fy / p.mass[i];
+      }
+      p.ax[i] = ax;
+      p.ay[i] = ay;
+      mu_max_[i] = mu_max;
+      // The heat of AV and artificial stress raises e_int and T alike (one
+      // convention with the FEM bulk viscosity: MaterialModel::deposit_heat).
+      sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(p.state[i], heat * dt);
+      p.viscous_work[i] += p.mass[i] * heat * dt;
+      if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(heat)) bad = std::min(bad, ii);
+      // The closing kick needs only this particle's acceleration (integration.cpp).
+      if (close_step) max_rate = std::max(max_rate, close_particle_step(i, dt));
     }
-    if constexpr (kRZ) ax -= hoop_[i];  // −σ_θθ/(ρ r) e_r
-    if (has_contact_) {
-      double fx = 0.0, fy = 0.0;
-      contact_.gather(i, p.body[i], fx, fy);
-      ax += fx / p.mass[i];
-      ay += fy / p.mass[i];
-    }
-    if (has_wall_) {
-      double fy = 0.0;
-      wall_.gather(i, p.body[i], fy);
-      ay += fy / p.mass[i];
-    }
-    p.ax[i] = ax;
-    p.ay[i] = ay;
-    mu_max_[i] = mu_max;
-    // The heat of AV and artificial stress raises e_int and T alike (one
-    // convention with the FEM bulk viscosity: MaterialModel::deposit_heat).
-    sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(p.state[i], heat * dt);
-    p.viscous_work[i] += p.mass[i] * heat * dt;
-    if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(heat)) bad = std::min(bad, ii);
-    // The closing kick needs only this particle's acceleration (integration.cpp).
-    if (close_step) max_rate = std::max(max_rate, close_particle_step(i, dt));
-  }
+    momentum_split_.record(begin, end, omp_get_wtime() - start);
+  }  // omp parallel
   if (close_step) *next_rate = max_rate;
   if (bad < n) {
     const std::size_t i = static_cast<std::size_t>(bad);

@@ -87,6 +87,33 @@ void Solver::rebuild_neighbors() {
   if (has_contact_) contact_.rebuild(nbr_, sys_);
 }
 
+// The estimated cost of a particle in each pair pass, in units of one pair
+// term (the perf profile of sph/README.md, seed case r = 20, 1 thread: a
+// Verlet-list entry of the velocity-gradient pass and a neighbour of the
+// momentum pass each cost about 1.5 % of a particle-step, some 12 ns), plus
+// the per-particle work of the pass: in the velocity-gradient pass the elastic
+// material update and the stress packing (about 110 ns) and the Newton return
+// of a yielding point (about 300 ns more: bench_material_update, 80 ns elastic
+// against 376 ns plastic); in the momentum pass the closing kick (about 20 ns).
+// The threads' measured rates correct the rest (BalancedSplit).
+void Solver::rebalance() {
+  constexpr long long kStressParticleCost = 9, kYieldCost = 25, kMomentumParticleCost = 2;
+  const long long n = static_cast<long long>(sys_.size());
+  const int threads = omp_get_max_threads();
+  if (!worth_parallel(n) || threads < 2) return;
+  const bool have_pass = near_count_.size() == sys_.size() && yielded_.size() == sys_.size();
+  stress_split_.prepare(threads);
+  momentum_split_.prepare(threads);
+  stress_split_.rebuild(n, [&](long long ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    return kStressParticleCost + nbr_.count(i) + (have_pass && yielded_[i] ? kYieldCost : 0);
+  });
+  momentum_split_.rebuild(n, [&](long long ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    return kMomentumParticleCost + (have_pass ? near_count_[i] : nbr_.count(i));
+  });
+}
+
 // σ B/ρ² for the momentum equation (B: the particle's kernel-gradient
 // correction, I when off) and the artificial stress of Gray, Monaghan & Swift
 // (2001) Eq. 4.4: in the principal frame R^a = −ε σ^a/ρ² where σ^a > 0.
@@ -140,6 +167,7 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
 bool Solver::step() {
   if (!failure_.empty()) return false;
   const double dt = dt_;
+  rebalance();
   // XSPH needs every particle's half-step velocity before any drifts.
   if (opt_.xsph_epsilon > 0.0) kick(0.5 * dt);
   if (!kick_and_drift(dt)) return false;  // integration.cpp

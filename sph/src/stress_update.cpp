@@ -38,20 +38,20 @@ bool Solver::update_stress_in(double dt) {
     near_.resize(p.size() * stride);
   }
   near_count_.resize(p.size());
+  yielded_.resize(p.size());
   packed_.resize(p.size());
   const NeighborMotion* __restrict nbm = motion_.data();  // packed by the drift
   long long bad = n, listed = 0, inside_total = 0;  // integer sums: exact in any order
-  set_pair_pass_schedule(n);
 
-#pragma omp parallel if (worth_parallel(n))
+#pragma omp parallel if (worth_parallel(n)) reduction(min : bad) reduction(+ : listed, inside_total)
   {
     // Kernel values of the whole list, before the entries inside the support
     // are kept: a buffer apart from the kept slots, so that the compaction's
     // stores never alias its loads (store-to-load forwarding stalls otherwise).
     std::vector<double> all_f(stride), all_w(stride);
-#pragma omp for schedule(runtime) reduction(min : bad) \
-    reduction(+ : listed, inside_total)
-    for (long long ii = 0; ii < n; ++ii) {
+    const auto [begin, end] = stress_split_.mine(n);
+    const double start = omp_get_wtime();
+    for (long long ii = begin; ii < end; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
       // G = Σ_j (m_j/ρ_i)(v_j − v_i) ⊗ ∇W,  M = −Σ_j (m_j/ρ_i) r_ij ⊗ ∇W
@@ -163,6 +163,7 @@ bool Solver::update_stress_in(double dt) {
       const mat::PointResponse res = b.model.update(inc, p.state[i]);
       p.sound_speed[i] = res.sound_speed;
       p.plastic_work[i] += p.mass[i] * res.plastic_work;
+      yielded_[i] = res.plastic_work > 0.0;  // the next step's split (rebalance)
       const double sig_check =
           res.sigma(0, 0) + res.sigma(0, 1) + res.sigma(1, 1) + res.sigma(2, 2);
       if (!std::isfinite(sig_check) || !std::isfinite(res.sound_speed) || !(rho_new > 0.0) ||
@@ -170,6 +171,7 @@ bool Solver::update_stress_in(double dt) {
         bad = std::min(bad, ii);
       store_stress(i, res.sigma, rho_new, r_i);
     }
+    stress_split_.record(begin, end, omp_get_wtime() - start);
   }  // omp parallel
   list_entries_ += listed;
   inside_entries_ += inside_total;

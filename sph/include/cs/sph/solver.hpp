@@ -49,6 +49,7 @@
 #include "cs/sph/contact.hpp"
 #include "cs/sph/kernel.hpp"
 #include "cs/sph/neighbor_search.hpp"
+#include "cs/sph/parallel.hpp"
 #include "cs/sph/particle_system.hpp"
 #include "cs/sph/rigid_wall.hpp"
 #include "cs/sph/sph_options.hpp"
@@ -155,6 +156,7 @@ public:
 
 private:
   void rebuild_neighbors();
+  void rebalance();
   void store_stress(std::size_t i, const mat::Mat3& sigma, double rho, double r);
   /// The radius r = |x| of a ring, floored at h/4 for the 1/r terms.
   double ring_radius(double x) const { return std::max(std::abs(x), 0.25 * h_); }
@@ -230,6 +232,12 @@ private:
   std::vector<double> damping_rate_;     // absorbing layer [1/s]
   std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]
   std::vector<double> beta_;             // Taylor–Quinney per particle
+  // The splits of the two pair passes between threads (parallel.hpp; the
+  // drift takes the velocity-gradient pass's), cut by a cost estimate that
+  // reads whether each particle yielded in the last step. None changes a
+  // result, so none is checkpointed.
+  BalancedSplit stress_split_, momentum_split_;
+  std::vector<unsigned char> yielded_;
 
   double per_particle_step(long long entries) const {
     return pair_passes_ > 0 ? static_cast<double>(entries) / static_cast<double>(pair_passes_) : 0.0;
