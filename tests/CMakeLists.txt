@@ -33,6 +33,7 @@ cs_add_gtest(test_decks
 
 cs_add_gtest(test_impact_outcome
   SOURCES unit/test_impact_outcome.cpp unit/test_absorbing_layer.cpp unit/test_energy_guard.cpp
+          unit/test_balanced_split.cpp
   LIBS cs_common LABELS unit)
 
 cs_add_gtest(test_harness

@@ -25,6 +25,8 @@
 
 #include "q1_element.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -93,17 +95,30 @@ void bbar_forces(const ElementGeometry& g, const double (&s_loc)[4][4], double p
 double ExplicitSolver::Impl::internal_forces() {
   const double step_dt = clock.dt;
   double dt_min = std::numeric_limits<double>::max();
-  // One parallel region for the element loop and the nodal gather (their
-  // barrier is the implicit one of the first loop): each region's fork and
-  // join costs, most on a loaded machine. The element loop is scheduled
-  // dynamically: the plastic elements (Newton returns) and the eroded ones
-  // (skipped) crowd in the particle and under it, which a static split gives
-  // to one thread. Each element writes only its own forces and works, so the
-  // split changes no result.
-#pragma omp parallel if (parallel)
+  // One parallel region for the element loop and the nodal gather: each
+  // region's fork and join costs, most on a loaded machine. The element loop
+  // is split into one contiguous part per thread, the same from step to step
+  // and cut by cost (cs/parallel/balanced_split.hpp): the plastic elements
+  // (Newton returns) and the eroded ones (skipped) crowd in the particle and
+  // under it, which an equal split gives to one thread, and a dynamic split
+  // moves half the elements' point state to the other core every step. Each
+  // element writes only its own forces and works, so the split changes no
+  // result.
+  if (parallel) {
+    // Estimated cost: an element whose points stayed elastic in the last step
+    // 4, one with plastic work 16 (the Newton returns and their pow calls took
+    // about 55 % of a step at r = 20, 780 m/s, 1 thread), an eroded one 1.
+    element_split.prepare(omp_get_max_threads());
+    element_split.rebuild(static_cast<long long>(n_el), [&](long long ee) {
+      const auto e = static_cast<std::size_t>(ee);
+      return eroded[e] ? 1 : el_work[e][0] > 0.0 ? 16 : 4;
+    });
+  }
+#pragma omp parallel if (parallel) reduction(min : dt_min)
   {
-#pragma omp for schedule(dynamic, 64) reduction(min : dt_min)
-    for (std::size_t e = 0; e < n_el; ++e) {
+    const auto [begin, end] = element_split.mine(static_cast<long long>(n_el));
+    const double start = omp_get_wtime();
+    for (auto e = static_cast<std::size_t>(begin); e < static_cast<std::size_t>(end); ++e) {
       el_work[e] = {0.0, 0.0};
       if (eroded[e]) {
         f_el[e].fill(0.0);
@@ -111,6 +126,8 @@ double ExplicitSolver::Impl::internal_forces() {
       }
       dt_min = std::min(dt_min, element_forces(e, step_dt, el_work[e][0], el_work[e][1]));
     }
+    element_split.record(begin, end, omp_get_wtime() - start);
+#pragma omp barrier  // the gather reads every element's forces
     // Gather element forces to the nodes.
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n_nodes; ++i) {

@@ -24,6 +24,7 @@
 #include "mesh_io.hpp"
 
 #include "cs/mat/cohesive_law.hpp"
+#include "cs/parallel/balanced_split.hpp"
 
 #include <array>
 #include <cstddef>
@@ -135,6 +136,9 @@ struct ExplicitSolver::Impl {
   std::vector<double> node_work_ext;                // the support's work on a node this step
   std::vector<double> el_jratio;                    // J_min/J_max of its Gauss points at x^{n+1}
   std::vector<char> eroded;
+  // The element loop's split between threads (element_kernel.cpp); it changes
+  // no result, so it is not checkpointed.
+  cs::parallel::BalancedSplit element_split;
   std::vector<std::array<double, 8>> f_el;  // element nodal forces
   std::vector<mat::PointState> state;       // 4 per element
   std::vector<std::array<double, 4>> sigma; // xx, yy, xy, zz per point

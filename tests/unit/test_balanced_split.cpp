@@ -1,9 +1,10 @@
-// The split of the SPH pair passes between threads (cs/sph/parallel.hpp): the
-// parts tile the index range, are cut by the running cost, and the shares move
-// towards the threads' measured rates. Results do not depend on the split (the
-// bitwise 1-vs-2-thread tests in sph_seed_impact_test.cpp); these tests check
-// that the parts are what the split promises.
-#include "cs/sph/parallel.hpp"
+// The split of the per-step loops between threads (cs/parallel/balanced_split.hpp:
+// the SPH pair passes, the FEM element loop): the parts tile the index range,
+// are cut by the running cost, and the shares move towards the threads'
+// measured rates. Results do not depend on the split (the bitwise 1-vs-2-thread
+// tests of both solvers); these tests check that the parts are what the split
+// promises.
+#include "cs/parallel/balanced_split.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -13,7 +14,7 @@
 
 namespace {
 
-using cs::sph::BalancedSplit;
+using cs::parallel::BalancedSplit;
 
 // The parts of a team of `threads`, as its members see them.
 std::vector<std::pair<long long, long long>> parts(const BalancedSplit& s, long long n, int threads) {
