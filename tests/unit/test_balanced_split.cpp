@@ -24,7 +24,7 @@ std::vector<std::pair<long long, long long>> parts(const BalancedSplit& s, long 
   return out;
 }
 
-TEST(SphBalancedSplit, PartsTileTheRangeInOrder) {
+TEST(BalancedSplit, PartsTileTheRangeInOrder) {
   BalancedSplit s;
   const long long n = 1001;
   for (int threads : {2, 3}) {
@@ -41,7 +41,7 @@ TEST(SphBalancedSplit, PartsTileTheRangeInOrder) {
 
 // Cost 10 for the first 50 items and 1 for the next 50: total 550, half 275,
 // crossed at item 28 (running sum 280; 270 before it).
-TEST(SphBalancedSplit, CutWhereTheRunningCostCrossesTheShare) {
+TEST(BalancedSplit, CutWhereTheRunningCostCrossesTheShare) {
   BalancedSplit s;
   s.prepare(2);
   s.rebuild(100, [](long long i) { return i < 50 ? 10 : 1; });
@@ -53,7 +53,7 @@ TEST(SphBalancedSplit, CutWhereTheRunningCostCrossesTheShare) {
 // Thread 0 does its cost twice as fast as thread 1: each rebuild moves its
 // share a quarter of the way towards 2/3, 0.5 → 0.541 7 after one pass, and
 // within 1e-3 of 2/3 after 30 (0.75^30 · 1/6 = 3e-5).
-TEST(SphBalancedSplit, SharesFollowTheMeasuredRates) {
+TEST(BalancedSplit, SharesFollowTheMeasuredRates) {
   BalancedSplit s;
   const long long n = 12000;
   s.prepare(2);
@@ -82,7 +82,7 @@ TEST(SphBalancedSplit, SharesFollowTheMeasuredRates) {
 }
 
 // A team of another size than the shares were made for gets equal parts.
-TEST(SphBalancedSplit, OtherTeamSizeGetsEqualParts) {
+TEST(BalancedSplit, OtherTeamSizeGetsEqualParts) {
   BalancedSplit s;
   s.prepare(3);
   s.rebuild(90, [](long long i) { return i < 10 ? 100 : 1; });
