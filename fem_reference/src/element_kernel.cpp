@@ -108,8 +108,7 @@ double ExplicitSolver::Impl::internal_forces() {
     // Estimated cost: an element whose points stayed elastic in the last step
     // 4, one with plastic work 16 (the Newton returns and their pow calls took
     // about 55 % of a step at r = 20, 780 m/s, 1 thread), an eroded one 1.
-    element_split.prepare(omp_get_max_threads());
-    element_split.rebuild(static_cast<long long>(n_el), [&](long long ee) {
+    element_split.rebuild(static_cast<long long>(n_el), omp_get_max_threads(), [&](long long ee) {
       const auto e = static_cast<std::size_t>(ee);
       return eroded[e] ? 1 : el_work[e][0] > 0.0 ? 16 : 4;
     });

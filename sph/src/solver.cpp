@@ -101,16 +101,13 @@ void Solver::rebalance() {
   const long long n = static_cast<long long>(sys_.size());
   const int threads = omp_get_max_threads();
   if (!worth_parallel(n) || threads < 2) return;
-  const bool have_pass = near_count_.size() == sys_.size() && yielded_.size() == sys_.size();
-  stress_split_.prepare(threads);
-  momentum_split_.prepare(threads);
-  stress_split_.rebuild(n, [&](long long ii) {
+  // near_count_ and yielded_ are sized by the constructor's zero-length step.
+  stress_split_.rebuild(n, threads, [&](long long ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
-    return kStressParticleCost + nbr_.count(i) + (have_pass && yielded_[i] ? kYieldCost : 0);
+    return kStressParticleCost + nbr_.count(i) + (yielded_[i] ? kYieldCost : 0);
   });
-  momentum_split_.rebuild(n, [&](long long ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    return kMomentumParticleCost + (have_pass ? near_count_[i] : nbr_.count(i));
+  momentum_split_.rebuild(n, threads, [&](long long ii) {
+    return kMomentumParticleCost + near_count_[static_cast<std::size_t>(ii)];
   });
 }
 

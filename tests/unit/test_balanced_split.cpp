@@ -24,12 +24,18 @@ std::vector<std::pair<long long, long long>> parts(const BalancedSplit& s, long 
   return out;
 }
 
+// The split of n items in a team of two, as its members see it: [0, cut) and [cut, n).
+void expect_two_parts(const BalancedSplit& s, long long n, long long cut) {
+  const auto p = parts(s, n, 2);
+  EXPECT_EQ(p[0], std::make_pair(0LL, cut));
+  EXPECT_EQ(p[1], std::make_pair(cut, n));
+}
+
 TEST(BalancedSplit, PartsTileTheRangeInOrder) {
   BalancedSplit s;
   const long long n = 1001;
   for (int threads : {2, 3}) {
-    s.prepare(threads);
-    s.rebuild(n, [](long long i) { return 1 + i % 7; });
+    s.rebuild(n, threads, [](long long i) { return 1 + i % 7; });
     const auto p = parts(s, n, threads);
     ASSERT_EQ(static_cast<int>(p.size()), threads);
     EXPECT_EQ(p.front().first, 0);
@@ -43,11 +49,8 @@ TEST(BalancedSplit, PartsTileTheRangeInOrder) {
 // crossed at item 28 (running sum 280; 270 before it).
 TEST(BalancedSplit, CutWhereTheRunningCostCrossesTheShare) {
   BalancedSplit s;
-  s.prepare(2);
-  s.rebuild(100, [](long long i) { return i < 50 ? 10 : 1; });
-  const auto p = parts(s, 100, 2);
-  EXPECT_EQ(p[0], std::make_pair(0LL, 28LL));
-  EXPECT_EQ(p[1], std::make_pair(28LL, 100LL));
+  s.rebuild(100, 2, [](long long i) { return i < 50 ? 10 : 1; });
+  expect_two_parts(s, 100, 28);
 }
 
 // Thread 0 does its cost twice as fast as thread 1: each rebuild moves its
@@ -56,8 +59,7 @@ TEST(BalancedSplit, CutWhereTheRunningCostCrossesTheShare) {
 TEST(BalancedSplit, SharesFollowTheMeasuredRates) {
   BalancedSplit s;
   const long long n = 12000;
-  s.prepare(2);
-  s.rebuild(n, [](long long) { return 1; });
+  s.rebuild(n, 2, [](long long) { return 1; });
   auto measure = [&] {
 #pragma omp parallel num_threads(2)
     {
@@ -67,28 +69,25 @@ TEST(BalancedSplit, SharesFollowTheMeasuredRates) {
     }
   };
   measure();
-  s.rebuild(n, [](long long) { return 1; });
+  s.rebuild(n, 2, [](long long) { return 1; });
   EXPECT_NEAR(static_cast<double>(parts(s, n, 2)[0].second) / n, 0.75 * 0.5 + 0.25 * 2.0 / 3.0,
               1.0 / n);
   for (int k = 0; k < 30; ++k) {
     measure();
-    s.rebuild(n, [](long long) { return 1; });
+    s.rebuild(n, 2, [](long long) { return 1; });
   }
   EXPECT_NEAR(static_cast<double>(parts(s, n, 2)[0].second) / n, 2.0 / 3.0, 1e-3);
   // A pass without measurements leaves the shares as they are.
   const auto before = parts(s, n, 2);
-  s.rebuild(n, [](long long) { return 1; });
+  s.rebuild(n, 2, [](long long) { return 1; });
   EXPECT_EQ(parts(s, n, 2), before);
 }
 
 // A team of another size than the shares were made for gets equal parts.
 TEST(BalancedSplit, OtherTeamSizeGetsEqualParts) {
   BalancedSplit s;
-  s.prepare(3);
-  s.rebuild(90, [](long long i) { return i < 10 ? 100 : 1; });
-  const auto p = parts(s, 90, 2);
-  EXPECT_EQ(p[0], std::make_pair(0LL, 45LL));
-  EXPECT_EQ(p[1], std::make_pair(45LL, 90LL));
+  s.rebuild(90, 3, [](long long i) { return i < 10 ? 100 : 1; });
+  expect_two_parts(s, 90, 45);
 }
 
 }  // namespace

@@ -34,10 +34,15 @@ namespace cs::parallel {
 // reduce only with min/max or integer sums.
 class BalancedSplit {
  public:
-  /// Running sums of the estimated cost(i) ≥ 1 for i < n, and the shares
-  /// adapted to the rates the threads measured in the last pass.
+  /// Running sums of the estimated cost(i) ≥ 1 for i < n, and the shares for
+  /// a team of `threads`: equal for a new team size, else adapted to the rates
+  /// the threads measured in the last pass.
   template <class CostOf>
-  void rebuild(long long n, CostOf cost) {
+  void rebuild(long long n, int threads, CostOf cost) {
+    if (share_.size() != static_cast<std::size_t>(threads)) {
+      share_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
+      rate_.assign(static_cast<std::size_t>(threads), 0.0);
+    }
     prefix_.resize(static_cast<std::size_t>(n) + 1);
     long long sum = 0;
     prefix_[0] = 0;
@@ -61,13 +66,6 @@ class BalancedSplit {
       rate_[static_cast<std::size_t>(t)] =
           static_cast<double>(prefix_[static_cast<std::size_t>(end)] -
                               prefix_[static_cast<std::size_t>(begin)]) / seconds;
-  }
-
-  /// Sizes the shares for a team of `threads` (call outside the parallel region).
-  void prepare(int threads) {
-    if (share_.size() == static_cast<std::size_t>(threads)) return;
-    share_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
-    rate_.assign(static_cast<std::size_t>(threads), 0.0);
   }
 
  private:
