@@ -16,6 +16,7 @@ add_library(cs_fem STATIC
   src/time_step.cpp
   src/energies.cpp
   src/absorbing_layer.cpp
+  src/heat_conduction.cpp
   src/solver_queries.cpp
   src/solver_output.cpp
   src/checkpoint.cpp

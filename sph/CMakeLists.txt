@@ -11,6 +11,7 @@ add_library(cs_sph
   src/integration.cpp
   src/stress_update.cpp
   src/momentum_update.cpp
+  src/heat_conduction.cpp
   src/impact_setup.cpp
   src/material_points.cpp
   src/frame_writer.cpp

@@ -272,6 +272,7 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     r.require("taylor_quinney",
               c.simulation.taylor_quinney >= 0.0 && c.simulation.taylor_quinney <= 1.0,
               "Taylor-Quinney coefficient must lie in [0, 1]");
+    c.simulation.heat_conduction = r.boolean_or("heat_conduction", false);
     r.finish();
   }
   if (auto r = root.table("output")) {
@@ -300,6 +301,8 @@ namespace {
 mat::MaterialParams with_deck_options(mat::MaterialParams m, const Case& c) {
   // A material that declares no heating (Taylor-bar copper) keeps β = 0.
   if (m.taylor_quinney > 0.0) m.taylor_quinney = c.simulation.taylor_quinney;
+  // An adiabatic run records the conductivity it used: none.
+  if (!c.simulation.heat_conduction) m.thermal_conductivity = 0.0;
   return m;
 }
 }  // namespace

@@ -57,6 +57,10 @@ mat::MaterialParams read_one(const DeckReader& r, const std::string& name) {
   m.taylor_quinney = r.quantity_or("taylor_quinney", Dimension::dimensionless, 0.9);
   r.require("taylor_quinney", m.taylor_quinney >= 0.0 && m.taylor_quinney <= 1.0,
             "taylor_quinney must lie in [0, 1]");
+  m.thermal_conductivity =
+      r.quantity_or("thermal_conductivity", Dimension::thermal_conductivity, 0.0);
+  r.require("thermal_conductivity", m.thermal_conductivity >= 0.0,
+            "thermal_conductivity must be >= 0");
 
   m.jc.A = r.quantity("jc_A", Dimension::stress);
   r.require("jc_A", m.jc.A > 0.0, "jc_A (the yield stress) must be > 0");

@@ -38,6 +38,7 @@ const std::vector<Unit>& units_of(Dimension dim) {
                                          {"1/us", 1e6}};
   static const std::vector<Unit> energy_per_area = {{"J/m^2", 1.0}, {"J/m2", 1.0},
                                                     {"mJ/m^2", 1e-3}, {"kJ/m^2", 1e3}};
+  static const std::vector<Unit> thermal_conductivity = {{"W/(m K)", 1.0}, {"W/m/K", 1.0}};
   switch (dim) {
     case Dimension::length: return length;
     case Dimension::velocity: return velocity;
@@ -49,6 +50,7 @@ const std::vector<Unit>& units_of(Dimension dim) {
     case Dimension::specific_heat: return specific_heat;
     case Dimension::rate: return rate;
     case Dimension::energy_per_area: return energy_per_area;
+    case Dimension::thermal_conductivity: return thermal_conductivity;
     case Dimension::dimensionless: return none;
   }
   return none;
@@ -66,6 +68,7 @@ const char* dimension_name(Dimension dim) {
     case Dimension::specific_heat: return "a specific heat";
     case Dimension::rate: return "a rate";
     case Dimension::energy_per_area: return "an energy per area";
+    case Dimension::thermal_conductivity: return "a thermal conductivity";
     case Dimension::dimensionless: return "a number";
   }
   return "a value";

@@ -17,6 +17,7 @@ MaterialParams aluminium_seed() {
   m.rho0 = 2710.0;
   m.shear_modulus = 27.0e9;
   m.specific_heat = 904.0;
+  m.thermal_conductivity = 237.0;  // pure Al at 300 K (Incropera et al. 2007, Table A.1); not in the seed
   m.T_ref = 300.0;
   m.T_melt = 916.0;
   m.jc = {148.4e6, 345.5e6, 0.183, 0.001, 0.895, 1.0};
@@ -37,6 +38,7 @@ MaterialParams copper_ofhc() {
   m.rho0 = 8960.0;
   m.shear_modulus = 46.0e9;
   m.specific_heat = 383.0;
+  m.thermal_conductivity = 401.0;  // pure Cu at 300 K (Incropera et al. 2007, Table A.1)
   m.T_ref = 300.0;
   m.T_melt = 1356.0;
   m.jc = {90.0e6, 292.0e6, 0.31, 0.025, 1.09, 1.0};
@@ -58,6 +60,7 @@ MaterialParams aluminium_6061_t6() {
   m.rho0 = 2703.0;
   m.shear_modulus = 26.0e9;
   m.specific_heat = 885.0;
+  m.thermal_conductivity = 167.0;  // 6061-T6 at 298 K (ASM Handbook vol. 2, 1990)
   m.T_ref = 294.0;
   m.T_melt = 925.0;
   m.jc = {324.0e6, 114.0e6, 0.42, 0.002, 1.34, 1.0};
@@ -76,6 +79,7 @@ MaterialParams steel_4340() {
   m.rho0 = 7830.0;
   m.shear_modulus = 77.5e9;
   m.specific_heat = 477.0;
+  m.thermal_conductivity = 44.5;  // AISI 4340 at 300 K (ASM Handbook vol. 1, 1990)
   m.T_ref = 300.0;
   m.T_melt = 1793.0;
   m.jc = {792.0e6, 510.0e6, 0.26, 0.014, 1.03, 1.0};

@@ -37,6 +37,7 @@ json material_json(const mat::MaterialParams& m) {
               {"reference_temperature", m.T_ref},
               {"melting_temperature", m.T_melt},
               {"taylor_quinney", m.taylor_quinney},
+              {"thermal_conductivity", m.thermal_conductivity},
               {"jc_A", m.jc.A},
               {"jc_B", m.jc.B},
               {"jc_n", m.jc.n},
@@ -62,6 +63,8 @@ mat::MaterialParams material_from_json(const json& j) {
   m.T_ref = j.at("reference_temperature").get<double>();
   m.T_melt = j.at("melting_temperature").get<double>();
   m.taylor_quinney = j.at("taylor_quinney").get<double>();
+  // Records written before heat conduction existed are adiabatic.
+  m.thermal_conductivity = j.value("thermal_conductivity", 0.0);
   m.jc = {j.at("jc_A").get<double>(), j.at("jc_B").get<double>(), j.at("jc_n").get<double>(),
           j.at("jc_C").get<double>(), j.at("jc_m").get<double>(),
           j.at("jc_reference_strain_rate").get<double>()};

@@ -124,6 +124,7 @@ void ExplicitSolver::Impl::setup_system() {
   erosion_criterion.min_dt_ratio = problem.options.erosion_dt_ratio;
   erosion_criterion.max_eqps = problem.options.erosion_eqps;
   erosion_criterion.damage = problem.model.damage_mode == mat::DamageMode::degrade;
+  setup_heat_conduction();
   setup_time_step();  // time_step.cpp
   setup_absorbing_layer();
 }
@@ -142,8 +143,14 @@ void ExplicitSolver::Impl::setup_masses_and_states() {
       const double mq = rho0 * g.dV[q];
       qp_mass[4 * e + q] = mq;
       el_mass[e] += mq;
-      for (int k = 0; k < 4; ++k) el_node_mass[e][k] += mq * q1.N[q][k];
-      state[4 * e + q] = models[b].initial_state(problem.bodies[b].temperature);
+      double xq = 0.0, yq = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        el_node_mass[e][k] += mq * q1.N[q][k];
+        xq += q1.N[q][k] * ex[k];
+        yq += q1.N[q][k] * ey[k];
+      }
+      const double T0 = layout.temperature ? layout.temperature(xq, yq) : problem.bodies[b].temperature;
+      state[4 * e + q] = models[b].initial_state(T0);
     }
     for (int k = 0; k < 4; ++k) {
       mass[conn[e][k]] += el_node_mass[e][k];
@@ -207,12 +214,14 @@ bool ExplicitSolver::Impl::step() {
   if (!clock.failure.empty()) return false;
   if (!take_trial_positions()) return false;  // 1.–2.
   double dt_stable = internal_forces();       // 3.
+  const double dt_heat = conduct_heat();      // 3b.
   contact_forces();                           // 4.
   finish_step();                              // 5.
   absorb();                                   // 5b.
   clock.t += clock.dt;
   ++clock.steps;
   if (problem.options.erosion) erode_elements(dt_stable);  // 6.
+  dt_stable = std::min(dt_stable, dt_heat);
   if (!state_is_finite(dt_stable)) return false;
   return choose_next_step(dt_stable);
 }

@@ -62,6 +62,14 @@ BlockProblem& BlockProblem::elastic() {
   problem_.model.plasticity = false;
   return *this;
 }
+BlockProblem& BlockProblem::axisymmetric() {
+  problem_.geometry = deck::Geometry::axisymmetric;
+  return *this;
+}
+BlockProblem& BlockProblem::temperature_field(std::function<double(double, double)> T) {
+  layout_.temperature = std::move(T);
+  return *this;
+}
 BlockProblem& BlockProblem::threads(int n) {
   problem_.threads = n;
   return *this;

@@ -100,6 +100,11 @@ double ExplicitSolver::element_pressure(std::size_t e) const {
   for (int q = 0; q < 4; ++q) p += 0.25 * impl_->state.at(4 * e + q).p;
   return p;
 }
+double ExplicitSolver::element_temperature(std::size_t e) const {
+  double T = 0.0;
+  for (int q = 0; q < 4; ++q) T += 0.25 * impl_->state.at(4 * e + q).T;
+  return T;
+}
 double ExplicitSolver::element_stress(std::size_t e, int i, int j) const {
   const int k = (i == j) ? (i == 2 ? 3 : i) : 2;
   if (i != j && (i == 2 || j == 2)) return 0.0;

@@ -12,6 +12,7 @@
 //   time_step.cpp        the stable step, the Δt halvings of a step, the
 //                        failure diagnoses
 //   absorbing_layer.cpp  the substrate's absorbing layer (its damping, its sink)
+//   heat_conduction.cpp  Fourier conduction inside each body (deck option)
 //   energies.cpp         the energy ledger (Energies)
 //   solver_queries.cpp   the public accessors
 //   solver_output.cpp    frames and material points
@@ -146,6 +147,14 @@ struct ExplicitSolver::Impl {
   // Node → (element, local node) adjacency for the force gather.
   std::vector<unsigned> adj_start, adj_item;
 
+  // Heat conduction (heat_conduction.cpp): on when a body has k > 0. The
+  // nodal field and the flows are rebuilt from the point temperatures every
+  // step, so none is checkpointed.
+  bool conducting = false;
+  std::vector<double> node_T, node_capacity, node_T_rate;  // T_a, M_a, Ṫ_a
+  std::vector<std::array<double, 8>> el_projection;       // Σ m N_a T, Σ m N_a per element
+  std::vector<std::array<double, 4>> el_heat_flow;        // Q_a per element
+
   internal::ContactState contact;
   internal::StepControl clock;
   internal::Work work;
@@ -162,6 +171,7 @@ struct ExplicitSolver::Impl {
   void setup_contact();
   void setup_time_step();
   void setup_absorbing_layer();                     // (absorbing_layer.cpp)
+  void setup_heat_conduction();                     // (heat_conduction.cpp)
 
   // ---- one step (explicit_solver.cpp) and its parts
   bool step();
@@ -170,6 +180,8 @@ struct ExplicitSolver::Impl {
   long check_geometry(double& worst_det) const;     // 2. (time_step.cpp)
   double internal_forces();                         // 3. (element_kernel.cpp)
   double element_forces(std::size_t e, double step_dt, double& w_plastic, double& w_visc);
+  /// 3b. Conduction of the step (heat_conduction.cpp); returns its stable step.
+  double conduct_heat();
   void contact_forces();                            // 4. (contact.cpp)
   internal::SegmentHit nearest_segment(int master, double px, double py) const;
   void finish_step();                               // 5. a^{n+1}, v^{n+1}

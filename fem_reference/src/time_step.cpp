@@ -33,7 +33,14 @@ void ExplicitSolver::Impl::setup_time_step() {
   double dt0 = std::numeric_limits<double>::max();
   for (std::size_t e = 0; e < n_el; ++e)
     dt0 = std::min(dt0, el_length[e] / problem.bodies[el_body[e]].material.longitudinal_wave_speed());
-  clock.dt_stable0 = dt0;
+  clock.dt_stable0 = dt0;  // mechanical: the erosion's reference
+  // Conduction's limit l²/(2α) (heat_conduction.cpp) on the first step too.
+  if (conducting)
+    for (std::size_t e = 0; e < n_el; ++e) {
+      const mat::MaterialParams& m = models[el_body[e]].params();
+      if (m.thermal_conductivity > 0.0)
+        dt0 = std::min(dt0, 0.5 * el_length[e] * el_length[e] / m.thermal_diffusivity());
+    }
   clock.dt = clock.dt_initial = problem.options.cfl * dt0;
 }
 

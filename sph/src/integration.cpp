@@ -151,6 +151,7 @@ double Solver::time_step_from(double max_rate) const {
   if (opt_.fixed_time_step > 0.0) return opt_.fixed_time_step;
   double dt = opt_.cfl * h_ / max_rate;
   if (has_contact_ || has_wall_) dt = std::min(dt, contact_dt_limit_);
+  if (conducting_) dt = std::min(dt, conduction_dt_limit_);
   return dt;
 }
 

@@ -111,8 +111,11 @@ bool Solver::accelerate(double dt, double* next_rate) {
       p.ay[i] = ay;
       mu_max_[i] = mu_max;
       // The heat of AV and artificial stress raises e_int and T alike (one
-      // convention with the FEM bulk viscosity: MaterialModel::deposit_heat).
-      sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(p.state[i], heat * dt);
+      // convention with the FEM bulk viscosity: MaterialModel::deposit_heat);
+      // conduction moves heat, it does no work (heat_conduction.cpp).
+      const double conducted = conducting_ ? conduction_rate<kRZ>(i) : 0.0;
+      sys_.bodies[static_cast<std::size_t>(p.body[i])].model.deposit_heat(
+          p.state[i], (heat + conducted) * dt);
       p.viscous_work[i] += p.mass[i] * heat * dt;
       if (!std::isfinite(ax) || !std::isfinite(ay) || !std::isfinite(heat)) bad = std::min(bad, ii);
       // The closing kick needs only this particle's acceleration (integration.cpp).

@@ -61,6 +61,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
     contact_dt_limit_ = opt_.cfl * 2.0 / std::sqrt(4.0 * ring_factor * k / m_min);
   }
 
+  setup_heat_conduction();
   rebuild_neighbors();
   // A zero-length step: stresses of the initial states, the interacting pairs
   // and the initial accelerations.
@@ -132,7 +133,7 @@ void Solver::store_stress(std::size_t i, const mat::Mat3& sigma, double rho, dou
   NeighborState& q = packed_[i];
   q = {p.x[i], p.y[i], p.vx[i], p.vy[i], p.mass[i], axisymmetric_ ? eta_[i] : rho,
        p.sound_speed[i], balsara_[i], 0.0, 0.0, 0.0, 0.0,
-       0.0, 0.0, 0.0, 0.0};  // R = 0 unless the artificial stress is on
+       0.0, 0.0, 0.0, p.state[i].T};  // R = 0 unless the artificial stress is on
   q.axx = (p.sxx[i] * b00 + p.sxy[i] * b01) * inv_rho2;
   q.axy = (p.sxx[i] * b01 + p.sxy[i] * b11) * inv_rho2;
   q.ayx = (p.sxy[i] * b00 + p.syy[i] * b01) * inv_rho2;

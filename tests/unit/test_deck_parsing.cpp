@@ -447,3 +447,24 @@ poisson_ratio = 0.6
             std::string::npos)
       << shadow;
 }
+
+// Heat conduction is off in the seed deck: the materials then conduct
+// nothing, and the run's record says so (k = 0). Switched on, the library's
+// aluminium conducts with k = 237 W/(m K) (Incropera et al. 2007, Table A.1),
+// and a deck material with its own thermal_conductivity.
+TEST(DeckParsing, HeatConductionUsesTheMaterialsConductivityOnlyWhenSwitchedOn) {
+  const Case seed = parse_case(seed_text(), "seed.toml");
+  EXPECT_FALSE(seed.simulation.heat_conduction);
+  EXPECT_EQ(particle_material(seed).thermal_conductivity, 0.0);
+  EXPECT_EQ(cs::mat::find_material("aluminium-seed").thermal_conductivity, 237.0);
+  const Case on = parse_case(replace_line("resolution", "resolution = 20\nheat_conduction = true"),
+                             "on.toml");
+  EXPECT_TRUE(on.simulation.heat_conduction);
+  EXPECT_EQ(particle_material(on).thermal_conductivity, 237.0);
+  EXPECT_EQ(substrate_material(on).thermal_conductivity, 237.0);
+  EXPECT_NEAR(particle_material(on).thermal_diffusivity(), 237.0 / (2710.0 * 904.0), 1e-18);
+  const Case user = parse_case(
+      with_deck_material(kAluminiumCopy + std::string("thermal_conductivity = \"120 W/(m K)\"\n")),
+      "user.toml");
+  EXPECT_EQ(case_material(user, user.particle.material).thermal_conductivity, 120.0);
+}

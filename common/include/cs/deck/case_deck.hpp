@@ -88,6 +88,9 @@ struct SimulationSpec {
   bool plasticity = true;         ///< false: elastic deviatoric response (verification)
   bool damage_degradation = false;///< JC damage degrades stress (default: indicator only)
   double taylor_quinney = 0.9;    ///< fraction of plastic work to heat
+  /// Fourier heat conduction inside each body with the materials'
+  /// thermal_conductivity; false (the seed's): adiabatic.
+  bool heat_conduction = false;
 };
 
 struct OutputSpec {

@@ -45,6 +45,7 @@ enum class Dimension {
   specific_heat,    ///< J/(kg K)
   rate,             ///< 1/s
   energy_per_area,  ///< J/m² (fracture energies)
+  thermal_conductivity,  ///< W/(m K)
 };
 
 /// Parses "25 um" (or a bare number) into SI; throws std::invalid_argument

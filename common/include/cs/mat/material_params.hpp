@@ -39,6 +39,9 @@ struct MaterialParams {
   double T_ref = 300.0;        ///< JC reference (room) temperature T0 in T* [K]
   double T_melt = 0.0;         ///< melting temperature Tm [K]
   double taylor_quinney = 0.9; ///< fraction β of plastic work turned into heat [-]
+  /// k [W/(m K)] of Fourier conduction inside a body (the solvers' heat
+  /// conduction, docs/design.md); 0: adiabatic, as in the seed.
+  double thermal_conductivity = 0.0;
   JohnsonCookParams jc;
   JohnsonCookDamageParams damage;
   MieGruneisenParams eos;
@@ -55,6 +58,8 @@ struct MaterialParams {
     const double K = bulk_modulus(), G = shear_modulus;
     return (3.0 * K - 2.0 * G) / (2.0 * (3.0 * K + G));
   }
+  /// Thermal diffusivity at the reference density, k/(ρ0 c_p) [m²/s].
+  double thermal_diffusivity() const { return thermal_conductivity / (rho0 * specific_heat); }
   /// Longitudinal (P-wave) speed at the reference state, sqrt((K + 4G/3)/ρ0) [m/s].
   double longitudinal_wave_speed() const;
 };

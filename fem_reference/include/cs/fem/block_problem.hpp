@@ -16,6 +16,7 @@
 
 #include "cs/fem/explicit_solver.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace cs::fem {
@@ -35,6 +36,8 @@ struct BlockLayout {
   bool uniaxial_x = false;       ///< v_y = 0 on every node (uniaxial strain along x)
   bool drive_left = false;       ///< nodes at the smallest x move with v_x = drive_velocity
   double drive_velocity = 0.0;   ///< [m/s]
+  /// Initial temperature T(x, y) [K] at each Gauss point; empty: the body's.
+  std::function<double(double, double)> temperature;
 };
 
 /// Builds a verification problem: both bodies of one material, plane strain,
@@ -48,6 +51,9 @@ public:
   BlockProblem& uniaxial_strain();             ///< v_y = 0 on every node
   BlockProblem& drive_left_end(double v_x);    ///< the nodes at the smallest x move with v_x [m/s]
   BlockProblem& elastic();                     ///< plasticity off
+  BlockProblem& axisymmetric();                ///< x = r, y = z (rings about x = 0)
+  /// The initial temperature field T(x, y) [K] (heat conduction checks).
+  BlockProblem& temperature_field(std::function<double(double, double)> T);
   BlockProblem& threads(int n);                ///< OpenMP threads, 0 = default
 
   const Problem& problem() const { return problem_; }

@@ -164,6 +164,7 @@ public:
   std::array<double, 2> element_centroid(std::size_t element) const;
   int element_body(std::size_t element) const;
   double element_pressure(std::size_t element) const;     ///< mean EOS pressure of its points [Pa]
+  double element_temperature(std::size_t element) const;  ///< mean temperature of its points [K]
   double element_stress(std::size_t element, int i, int j) const;  ///< mean Cauchy σ_ij [Pa]
 
   /// Writes one field frame (HDF5 + the XDMF index that ParaView opens) into dir.

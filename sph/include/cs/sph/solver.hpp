@@ -182,6 +182,10 @@ private:
   template <bool kExponentIs4, bool kRZ>
   bool accelerate(double dt, double* next_rate);
   double stable_time_step() const;
+  // heat_conduction.cpp
+  void setup_heat_conduction();
+  template <bool kRZ>
+  double conduction_rate(std::size_t i) const;  ///< de_i/dt of conduction [W/kg]
   std::string where(std::size_t i) const;
   bool fail(const std::string& what);
 
@@ -198,6 +202,8 @@ private:
   RigidWall wall_;
   bool has_wall_ = false;
   double contact_dt_limit_ = 0.0;
+  bool conducting_ = false;           // a body has k > 0 (heat_conduction.cpp)
+  double conduction_dt_limit_ = 0.0;  // ζ ρ c h²/k
 
   // Work arrays (per particle).
   std::vector<double> rho_next_;
@@ -213,7 +219,7 @@ private:
   // Written and read within one step, so not checkpointed.
   struct alignas(64) NeighborState {
     double x, y, vx, vy, mass, rho, c, balsara;
-    double axx, axy, ayx, ayy, rxx, rxy, ryy, unused;
+    double axx, axy, ayx, ayy, rxx, rxy, ryy, T;
   };
   std::vector<NeighborState> packed_;
   // What the velocity-gradient pass reads of a neighbour, packed the same way

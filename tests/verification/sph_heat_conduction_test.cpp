@@ -1,0 +1,137 @@
+// Heat conduction (sph/src/heat_conduction.cpp) against the analytic decay of
+// the slowest mode of an insulated body, ρ c ∂T/∂t = k ∇²T with ∂T/∂n = 0:
+//   plane strain, a slab 0 < x < L:   T = T0 + ΔT cos(πx/L) e^{−α(π/L)² t};
+//   axisymmetric, a cylinder r < R:   T = T0 + ΔT J0(λr) e^{−αλ² t},
+//                                     λR = j'_{0,1} = 3.8317 (J1(λR) = 0).
+// The body is at rest and stress-free, elastic, with Γ0 = 0 so that heat
+// makes no pressure: only conduction moves T. k is 100 × aluminium's, so
+// that the conduction limit ζ ρ c h²/k sets the step (stability at the
+// limit) and a mode decays in a few hundred steps. The amplitude is the mass-
+// weighted projection of T − T0 on the mode (the weight r of the Bessel
+// orthogonality comes with the ring masses); its decay rate is compared at
+// t = 1/rate (amplitude e⁻¹).
+#include "cs/mat/material_library.hpp"
+#include "cs/sph/lattice.hpp"
+#include "cs/sph/solver.hpp"
+#include "verification_record.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+namespace {
+
+using namespace cs;
+using namespace cs::sph;
+
+constexpr double kBesselZero = 3.8317059702075123;  // first zero of J1
+constexpr double kT0 = 300.0, kDeltaT = 20.0;
+
+mat::MaterialParams conducting_aluminium() {
+  mat::MaterialParams m = mat::find_material("aluminium-seed");
+  m.eos.gamma0 = 0.0;               // no thermal pressure: the body stays at rest
+  m.thermal_conductivity *= 100.0;  // the conduction limit sets the step
+  return m;
+}
+
+struct Decay {
+  double rate = 0.0;            ///< measured −d ln(amplitude)/dt [1/s]
+  double heat_drift = 0.0;      ///< |Σ m (T − T(0))| / Σ m |T(0) − T0|
+  double max_speed = 0.0;       ///< [m/s], must stay 0
+  long long steps = 0;
+};
+
+Decay measure(deck::Geometry geometry, double expected_rate,
+              const std::function<double(double, double)>& mode, int nx = 24, int ny = 32) {
+  const double dx = 24.0e-6 / nx;
+  mat::ModelOptions mo;
+  mo.plasticity = false;
+  ParticleSystem sys(dx, geometry);
+  sys.add_body("block", mat::MaterialModel(conducting_aluminium(), mo), kT0);
+  add_rectangle(sys, 0.0, 0.0, nx, ny, 0.0, 0.0);
+  auto& p0 = sys.particles;
+  for (std::size_t i = 0; i < p0.size(); ++i) p0.state[i].T = kT0 + kDeltaT * mode(p0.x[i], p0.y[i]);
+  Solver s(std::move(sys), SphOptions{}, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
+  const auto& p = s.system().particles;
+
+  auto amplitude = [&] {
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double phi = mode(p.x0[i], p.y0[i]);
+      num += p.mass[i] * (p.state[i].T - kT0) * phi;
+      den += p.mass[i] * phi * phi;
+    }
+    return num / den;
+  };
+  auto heat = [&] {
+    double h = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) h += p.mass[i] * (p.state[i].T - kT0);
+    return h;
+  };
+  double scale = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) scale += p.mass[i] * std::abs(p.state[i].T - kT0);
+  const double a0 = amplitude(), h0 = heat();
+  const double t_end = 1.0 / expected_rate;
+  Decay d;
+  while (s.time() < t_end) {
+    if (!s.step()) {
+      ADD_FAILURE() << s.failure();
+      return d;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+      d.max_speed = std::max(d.max_speed, std::hypot(p.vx[i], p.vy[i]));
+    d.heat_drift = std::max(d.heat_drift, std::abs(heat() - h0) / scale);
+  }
+  d.rate = -std::log(amplitude() / a0) / s.time();
+  d.steps = s.steps();
+  return d;
+}
+
+// Brookshaw's Laplacian conducts too slowly along a free surface: the kernel
+// is cut there and the missing half of the sum is not made up. On 24 spacings
+// along the mode the slab's rate errs by about −50 % / (rows across it):
+// −12.5, −6.3, −3.2, −1.7 % with 4, 8, 16, 32 rows, and −3.1 % with 16 rows
+// at half the spacing (first order in dx at a fixed thickness); the interior
+// lattice sum is exact to 0.02 % (η² = 0.01 h²). Here 32 rows: −1.7 % in the
+// slab and the cylinder; 2.5 % allows 1.5 × that (the error is systematic,
+// and the slab and the cylinder agree to 0.1 %).
+TEST(SphHeatConduction, CosineModeOfAnInsulatedSlabDecaysAtTheAnalyticRate) {
+  const double L = 24.0e-6;
+  const double alpha = conducting_aluminium().thermal_diffusivity();
+  const double expected = alpha * (M_PI / L) * (M_PI / L);
+  const Decay d = measure(deck::Geometry::plane_strain, expected,
+                          [&](double x, double) { return std::cos(M_PI * x / L); });
+  std::printf("slab: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift %.2g, "
+              "max speed %.2g m/s\n",
+              d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps, d.heat_drift,
+              d.max_speed);
+  EXPECT_GT(d.steps, 100);
+  EXPECT_EQ(d.max_speed, 0.0);
+  cs::test::expect_verified("sph_conduction_slab", "decay rate of cos(pi x/L) [1/s]", d.rate,
+                            expected, 2.5e-2, "alpha (pi/L)^2, insulated slab");
+  // Pairwise antisymmetric heat flows: Σ m e is conserved to round-off.
+  cs::test::expect_bounded("sph_conduction_slab_heat", "heat drift / sum m|T - T0|",
+                           d.heat_drift, 1e-12, "antisymmetric pair flows: exact zero");
+}
+
+TEST(SphHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) {
+  const double R = 24.0e-6, lambda = kBesselZero / R;
+  const double alpha = conducting_aluminium().thermal_diffusivity();
+  const double expected = alpha * lambda * lambda;
+  const Decay d = measure(deck::Geometry::axisymmetric, expected,
+                          [&](double r, double) { return std::cyl_bessel_j(0.0, lambda * r); });
+  std::printf("cylinder: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift "
+              "%.2g, max speed %.2g m/s\n",
+              d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps, d.heat_drift,
+              d.max_speed);
+  EXPECT_GT(d.steps, 100);
+  EXPECT_EQ(d.max_speed, 0.0);
+  cs::test::expect_verified("sph_conduction_cylinder", "decay rate of J0(lambda r) [1/s]", d.rate,
+                            expected, 2.5e-2, "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
+  cs::test::expect_bounded("sph_conduction_cylinder_heat", "heat drift / sum m|T - T0|",
+                           d.heat_drift, 1e-12, "symmetric ring-pair flows: exact zero");
+}
+
+}  // namespace
