@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|agreement_conduction|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -378,6 +378,29 @@ run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 70
      --out results --name agreement_plane
 }
 
+run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
+  # The seed case in axisymmetry, no cohesion, 500, 700, 900 m/s, both methods
+  # conducting heat inside each body ([simulation] heat_conduction; k of the
+  # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, FEM at
+  # r = 12, 20, 40; at r = 20 the adiabatic runs beside them (the variant
+  # "adiabatic", whose change the sensitivity table shows). Two chains side
+  # by side, 1 thread a run: SPH and FEM's coarse runs, and FEM at r = 40.
+  local o=runs/agreement_conduction v3=500,700,900
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
+  local on=(--set simulation.heat_conduction=true)
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 12,20,30 --out $o/sph
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/sph_r40
+    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
+  $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40 & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --variant "adiabatic=$o/adiabatic" \
+     --title "the seed case in RZ, no cohesion, heat conduction on" \
+     --out results --name agreement_conduction
+}
+
 case "$step" in
   checkpoints) run_checkpoints ;;
   scaling) /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md ;;
@@ -395,6 +418,7 @@ case "$step" in
   mixed_mode_plane) run_mixed_mode_plane ;;
   agreement) run_agreement ;;
   agreement_plane) run_agreement_plane ;;
+  agreement_conduction) run_agreement_conduction ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|geometry|taylor|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|agreement_conduction|geometry|taylor|all]" >&2; exit 2 ;;
 esac
