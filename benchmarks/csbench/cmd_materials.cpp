@@ -36,21 +36,22 @@ void add_materials_command(CLI::App& app) {
       if (c.materials.empty()) std::printf("%s defines no materials\n", deck_file->c_str());
       for (const auto& m : c.materials) {
         print_material("deck", m, m.T_ref);
-        std::printf("            specific heat %.1f J/(kg K), T0 %.1f K, Taylor-Quinney %.2f, "
-                    "eps_dot0 %.3g 1/s, EOS c0 %.1f m/s, S %.3f, Gamma %.3f\n",
-                    m.specific_heat, m.T_ref, m.taylor_quinney, m.jc.eps_dot0, m.eos.c0, m.eos.S,
-                    m.eos.gamma0);
+        std::printf("            specific heat %.1f J/(kg K), conductivity %.4g W/(m K), T0 %.1f K, "
+                    "Taylor-Quinney %.2f, eps_dot0 %.3g 1/s, EOS c0 %.1f m/s, S %.3f, Gamma %.3f\n",
+                    m.specific_heat, m.thermal_conductivity, m.T_ref, m.taylor_quinney,
+                    m.jc.eps_dot0, m.eos.c0, m.eos.S, m.eos.gamma0);
       }
       return;
     }
     for (const auto& name : mat::material_names()) {
       const mat::MaterialParams& m = mat::find_material(name);
       std::printf("%-22s rho %6.0f kg/m^3  G %5.1f GPa  A %6.1f MPa  B %6.1f MPa  n %.3f  "
-                  "C %.4f  m %.3f  Tm %5.0f K  c0 %5.0f m/s  S %.3f  Gamma %.2f\n"
+                  "C %.4f  m %.3f  Tm %5.0f K  c0 %5.0f m/s  S %.3f  Gamma %.2f  "
+                  "cp %4.0f J/(kg K)  k %5.1f W/(m K)\n"
                   "%-22s source: %s\n",
                   m.name.c_str(), m.rho0, m.shear_modulus * 1e-9, m.jc.A * 1e-6, m.jc.B * 1e-6,
-                  m.jc.n, m.jc.C, m.jc.m, m.T_melt, m.eos.c0, m.eos.S, m.eos.gamma0, "",
-                  m.source.c_str());
+                  m.jc.n, m.jc.C, m.jc.m, m.T_melt, m.eos.c0, m.eos.S, m.eos.gamma0,
+                  m.specific_heat, m.thermal_conductivity, "", m.source.c_str());
     }
   });
 }

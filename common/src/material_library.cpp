@@ -13,7 +13,7 @@ MaterialParams aluminium_seed() {
   MaterialParams m;
   m.name = "aluminium-seed";
   m.source = "seed paper Table 1 (JC plasticity/damage refs. [6,14], Grüneisen EOS ref. [24]); "
-             "eps_dot0 = 1/s by DESIGN.md";
+             "eps_dot0 = 1/s by DESIGN.md; k of pure Al, Incropera et al. 2007 Table A.1";
   m.rho0 = 2710.0;
   m.shear_modulus = 27.0e9;
   m.specific_heat = 904.0;
@@ -34,7 +34,8 @@ MaterialParams aluminium_seed() {
 MaterialParams copper_ofhc() {
   MaterialParams m;
   m.name = "copper-ofhc";
-  m.source = "Johnson & Cook 1983 (JC flow), Johnson & Cook 1985 (damage), Steinberg 1996 (EOS)";
+  m.source = "Johnson & Cook 1983 (JC flow), Johnson & Cook 1985 (damage), Steinberg 1996 (EOS), "
+             "Incropera et al. 2007 Table A.1 (k)";
   m.rho0 = 8960.0;
   m.shear_modulus = 46.0e9;
   m.specific_heat = 383.0;
@@ -56,7 +57,8 @@ MaterialParams copper_ofhc() {
 MaterialParams aluminium_6061_t6() {
   MaterialParams m;
   m.name = "aluminium-6061-t6";
-  m.source = "Lesuer 2000 UCRL-ID-138327 (JC flow, damage), Steinberg 1996 (EOS)";
+  m.source = "Lesuer 2000 UCRL-ID-138327 (JC flow, damage), Steinberg 1996 (EOS), ASM Handbook "
+             "vol. 2 (k)";
   m.rho0 = 2703.0;
   m.shear_modulus = 26.0e9;
   m.specific_heat = 885.0;
@@ -75,7 +77,8 @@ MaterialParams aluminium_6061_t6() {
 MaterialParams steel_4340() {
   MaterialParams m;
   m.name = "steel-4340";
-  m.source = "Johnson & Cook 1983 (JC flow), Johnson & Cook 1985 (damage), Steinberg 1996 (EOS)";
+  m.source = "Johnson & Cook 1983 (JC flow), Johnson & Cook 1985 (damage), Steinberg 1996 (EOS), "
+             "ASM Handbook vol. 1 (k)";
   m.rho0 = 7830.0;
   m.shear_modulus = 77.5e9;
   m.specific_heat = 477.0;

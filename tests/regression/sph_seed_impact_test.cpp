@@ -77,12 +77,14 @@ namespace {
 
 // Every particle loop gathers in a fixed neighbour order and reduces only with
 // min/max, so the state after N steps is bitwise the same for any thread count.
-void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometry) {
+void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometry,
+                                                      bool heat_conduction = false) {
   auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
                                "benchmarks/cases/al_on_al_seed.toml");
   c.geometry = geometry;
+  c.simulation.heat_conduction = heat_conduction;
   const auto o = cs::sph::parse_sph_options(c);
-  std::vector<double> x[2], vy[2], p[2];
+  std::vector<double> x[2], vy[2], p[2], T[2];
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     auto setup = cs::sph::build_impact(c, o, 780.0, 10, false);
@@ -92,12 +94,13 @@ void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometr
     const auto& d = s.system().particles;
     x[threads - 1] = d.x;
     vy[threads - 1] = d.vy;
-    for (const auto& st : d.state) p[threads - 1].push_back(st.p);
+    for (const auto& st : d.state) p[threads - 1].push_back(st.p), T[threads - 1].push_back(st.T);
   }
   omp_set_num_threads(2);
   EXPECT_TRUE(x[0] == x[1]);
   EXPECT_TRUE(vy[0] == vy[1]);
   EXPECT_TRUE(p[0] == p[1]);
+  EXPECT_TRUE(T[0] == T[1]);
 }
 
 TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
@@ -108,6 +111,11 @@ TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
 // so the axisymmetric lists and sums are as thread-count independent.
 TEST(SphSeedImpact, AxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric);
+}
+
+// Conduction sums each particle's pairs in list order, as the momentum pass.
+TEST(SphSeedImpact, ConductingAxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, true);
 }
 
 }  // namespace

@@ -18,6 +18,8 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -65,9 +67,9 @@ TEST(FemSeedCase, ParticleFlattensAndCratersTheSubstrate) {
 // support's work, per element and node and then in index order (not by an
 // OpenMP reduction), so 1 and 2 threads give the same bits. 20 elements
 // across gives 2258 elements, above the 1000 at which the loops go parallel.
-TEST(FemSeedCase, BitwiseIdenticalForOneAndTwoThreads) {
-  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml",
-                                       {"simulation.end_time=15 ns"});
+namespace {
+void expect_bitwise_identical_for_one_and_two_threads(const std::vector<std::string>& sets) {
+  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml", sets);
   io::ResultRecord r[2];
   for (int threads : {1, 2}) {
     io::RunRequest req;
@@ -86,4 +88,15 @@ TEST(FemSeedCase, BitwiseIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(r[0].max_temperature_K, r[1].max_temperature_K);
   EXPECT_EQ(r[0].crater_depth_m, r[1].crater_depth_m);
   EXPECT_EQ(r[0].status, r[1].status);
+}
+}  // namespace
+
+TEST(FemSeedCase, BitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads({"simulation.end_time=15 ns"});
+}
+
+// Conduction projects, flows and deposits per node and element, in index order.
+TEST(FemSeedCase, ConductingBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(
+      {"simulation.end_time=15 ns", "simulation.heat_conduction=true"});
 }
