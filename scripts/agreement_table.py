@@ -108,8 +108,16 @@ def value(rec, key):
     return rec.get(key)
 
 
-def convergence(points, key):
-    """(order, estimate or reason) of the three finest (resolution, value)."""
+def conducts(rec):
+    """Whether the run conducted heat (a material with k > 0 in its provenance)."""
+    mats = (rec or {}).get("provenance", {}).get("materials", [])
+    return any(m.get("thermal_conductivity", 0.0) > 0.0 for m in mats)
+
+
+def convergence(points, key, adiabatic=True):
+    """(order, estimate or reason) of the three finest (resolution, value).
+    A localising metric of an adiabatic ladder that does not converge is
+    said to have no length scale; with heat conduction it has one."""
     pts = [(r, v) for r, v in sorted(points) if v is not None]
     if len(pts) < 3:
         return None, "fewer than three resolutions"
@@ -117,7 +125,7 @@ def convergence(points, key):
     p, f = richardson([1.0 / r for r, _ in top], [v for _, v in top])
     if p is None:
         reason = {"not converging": "the changes shrink slower than order 0.05"}.get(f, f)
-        if key in LOCALISING:
+        if key in LOCALISING and adiabatic:
             reason += "; adiabatic localisation (no length scale)"
         return None, reason
     return p, f
@@ -181,13 +189,14 @@ def ladder_tables(ladders, velocities):
             row = [f"{v:g}"]
             for m in sorted(ladders):
                 rs = sorted({r for _, r in ladders[m]})
-                pts = []
+                pts, adiabatic = [], True
                 for r in rs:
                     rec = ladders[m].get((v, r), (None, None))[1]
                     x = value(rec, key)
                     pts.append((r, x))
+                    adiabatic = adiabatic and not conducts(rec)
                     row.append(f"{scale * x:.4g}" if x is not None else why_missing(rec))
-                p, f = convergence(pts, key)
+                p, f = convergence(pts, key, adiabatic)
                 row.append((f"{p:.2f}, {scale * f:.4g}" if p is not None else f"not converging: {f}")
                            + last_change(pts))
             lines.append("| " + " | ".join(row) + " |")
@@ -288,10 +297,12 @@ def cost_lines(ladders, extra):
                          f"{sum(walls) / len(walls):.0f} | {sum(walls) / 60:.1f} |")
     for item in extra:
         label, d = item.split("=", 1)
-        recs = [rec for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None)]
-        if recs:
+        found = [rec for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None)]
+        # A directory may hold runs of both methods and several resolutions: a row each.
+        for m, r in sorted({(x.get("method"), x.get("resolution")) for x in found}):
+            recs = [x for x in found if x.get("method") == m and x.get("resolution") == r]
             walls = [x.get("wall_s", 0.0) for x in recs]
-            lines.append(f"| {label} | {recs[0].get('method')} | {recs[0].get('resolution')} | {len(recs)} | "
+            lines.append(f"| {label} | {m} | {r} | {len(recs)} | "
                          f"{sum(x.get('n_steps', 0) for x in recs) / len(recs):.0f} | "
                          f"{sum(walls) / len(walls):.0f} | {sum(walls) / 60:.1f} |")
     return lines

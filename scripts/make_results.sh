@@ -399,6 +399,9 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
      --ladder fem=$o/fem --ladder fem=$o/fem_r40 --variant "adiabatic=$o/adiabatic" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
+  # Where each run's hottest points are (max T is one point's).
+  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/fem $o/fem_r40 $o/adiabatic \
+     --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
 }
 
 case "$step" in

@@ -37,6 +37,12 @@ class Convergence(unittest.TestCase):
         p, why = at.convergence([(20, 1.0), (30, 2.0), (40, 3.0)], "max_eqps")  # growing changes
         self.assertIsNone(p)
         self.assertIn("adiabatic localisation", why)
+        # With heat conduction the metric has a length scale: no such reason.
+        p, why = at.convergence([(20, 1.0), (30, 2.0), (40, 3.0)], "max_eqps", adiabatic=False)
+        self.assertEqual(why, "the changes shrink slower than order 0.05")
+        self.assertTrue(at.conducts({"provenance": {"materials": [{"thermal_conductivity": 237.0}]}}))
+        self.assertFalse(at.conducts({"provenance": {"materials": [{"thermal_conductivity": 0.0}]}}))
+        self.assertFalse(at.conducts(None))
         self.assertEqual(at.convergence([(12, 1.0), (20, 1.1)], "cor")[1], "fewer than three resolutions")
 
     def test_crater_lost_to_erosion_is_not_a_value(self):
