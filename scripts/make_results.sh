@@ -381,7 +381,7 @@ run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 70
 run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # The seed case in axisymmetry, no cohesion, 500, 700, 900 m/s, both methods
   # conducting heat inside each body ([simulation] heat_conduction; k of the
-  # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, FEM at
+  # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
   # r = 12, 20, 40; at r = 20 the adiabatic runs beside them (the variant
   # "adiabatic", whose change the sensitivity table shows). Two chains side
   # by side, 1 thread a run: SPH and FEM's coarse runs, and FEM at r = 40.
@@ -392,15 +392,16 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
     $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
     $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/sph_r40
     $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
-  $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40 & local b_pid=$!
+  ( $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 60 --out $o/sph_r60 ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
      --ladder fem=$o/fem --ladder fem=$o/fem_r40 --variant "adiabatic=$o/adiabatic" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
   # Where each run's hottest points are (max T is one point's).
-  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/fem $o/fem_r40 $o/adiabatic \
+  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/adiabatic \
      --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
 }
 
