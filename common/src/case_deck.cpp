@@ -307,6 +307,15 @@ mat::MaterialParams with_deck_options(mat::MaterialParams m, const Case& c) {
 }
 }  // namespace
 
+mat::ModelOptions model_options(const Case& c) {
+  mat::ModelOptions m;
+  m.plasticity = c.simulation.plasticity;
+  m.damage_mode =
+      c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
+  m.heat_conduction = c.simulation.heat_conduction;
+  return m;
+}
+
 mat::MaterialParams particle_material(const Case& c) {
   return with_deck_options(case_material(c, c.particle.material), c);
 }

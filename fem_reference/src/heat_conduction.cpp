@@ -3,126 +3,172 @@
 // every step (an operator split: the step's plastic and viscous heat first,
 // then its conduction).
 //
-// The temperature lives at the Gauss points, in the material state; the
-// Galerkin conduction term needs a continuous field. So each step:
-//   1. nodal temperatures by the lumped projection
-//        T_a = Σ_q m_q N_a(ξ_q) T_q / M_a,   M_a = Σ_q m_q N_a(ξ_q)
-//      over the node's live elements (M_a is the row-sum lumped mass);
-//   2. nodal heat flows Q_a = −Σ_e Σ_q k ∇N_a · ∇T_h dV_q at x^{n+1}
-//      (dV carries 2πr in axisymmetry, so the ring's conduction is exact for
-//      the bilinear field), gathered through the node → element adjacency;
-//   3. the nodal rate Ṫ_a = Q_a / (c_p M_a), interpolated back to the points:
-//        Δe_q = c_p Δt Σ_a N_a(ξ_q) Ṫ_a   (MaterialModel::deposit_heat).
-// Then Σ_q m_q Δe_q = Δt Σ_a Q_a = 0 because Σ_a ∇N_a = 0: the heat is
-// conserved to round-off; and a uniform rate reaches every point unchanged.
+// The temperature lives at the Gauss points, in the material state, and it is
+// conducted there: each element is cut along ξ = 0 and η = 0 into four
+// subcells, one per Gauss point (the quarter at node q holds point q), and
+// heat flows between neighbouring subcells by a two-point flux,
+//   Q_ij = k A_ij (T_j − T_i) / |x_j − x_i|,
+// A_ij the length of the segment the two subcells share (× 2π r at its middle
+// in axisymmetry), x the Gauss points at x^{n+1}. Inside an element four
+// segments join the centre to the edge midpoints; across an edge shared with
+// another element of the body, each half of it joins two subcells. Then
+//   m_q c_p ΔT_q = Δt Σ_j Q_qj   (MaterialModel::deposit_heat).
+// Why subcells and not the Galerkin form on a nodal field: four point values
+// per element against about one node, so a nodal projection passes most
+// patterns of the point temperatures by (a single hot Gauss point, an element
+// checkerboard); they would never conduct, and the jet's hot points are such
+// patterns. The two-point flux has no such null space (only a uniform field
+// does not flow), every flux enters two points with opposite signs (heat is
+// conserved to round-off), and it is an M-matrix: no new extrema.
+// On a uniform mesh it is exact for quadratic fields in each direction.
 // The bodies exchange no heat: their meshes share no node, so the contact
 // interface is adiabatic, as in the SPH (sph/src/heat_conduction.cpp).
 //
-// Forward Euler on the lumped Q1 system is stable for Δt ≤ 3h²/(4α) on a
-// square of side h (the checkerboard mode: λ_max = 8α/(3h²)), that is 1.5 l²/α
-// with the element length l = h/√2 of the stable step (q1_element.hpp); each
-// element asks for l²/(2α), a third of that, against distortion.
+// Forward Euler is stable (Gershgorin) for Δt ≤ min_q m_q c_p / Σ_j k A_qj/d_qj;
+// a step takes at most 0.95 of it.
 #include "solver_state.hpp"
 
 #include "q1_element.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
 
 namespace cs::fem {
 
-using internal::ElementGeometry;
 using internal::q1;
+
+namespace {
+
+using Point = std::array<double, 2>;
+
+Point gauss_point(const double (&ex)[4], const double (&ey)[4], int q) {
+  Point p{0.0, 0.0};
+  for (int k = 0; k < 4; ++k) p[0] += q1.N[q][k] * ex[k], p[1] += q1.N[q][k] * ey[k];
+  return p;
+}
+
+Point midpoint(const Point& a, const Point& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
+
+/// k A / d of the segment (s0, s1) between points at p and p' (× 2π r in axisymmetry).
+double transmissibility(double k, const Point& s0, const Point& s1, const Point& p, const Point& pp,
+                        bool axi) {
+  const double length = std::hypot(s1[0] - s0[0], s1[1] - s0[1]);
+  const double area = axi ? length * internal::two_pi * 0.5 * (s0[0] + s1[0]) : length;
+  const double d = std::hypot(pp[0] - p[0], pp[1] - p[1]);
+  return d > 0.0 ? k * area / d : 0.0;
+}
+
+// The subcells' inner faces: the Gauss points (= the nodes they sit at) and
+// the edge whose midpoint the face reaches from the centre.
+constexpr int inner_faces[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+
+}  // namespace
 
 void ExplicitSolver::Impl::setup_heat_conduction() {
   conducting = false;
-  for (const auto& m : models) conducting = conducting || m.params().thermal_conductivity > 0.0;
+  for (const auto& m : models) conducting = conducting || m.conductivity() > 0.0;
   if (!conducting) return;
-  node_T.assign(n_nodes, 0.0);
-  node_capacity.assign(n_nodes, 0.0);
-  node_T_rate.assign(n_nodes, 0.0);
-  el_heat_flow.assign(n_el, {0.0, 0.0, 0.0, 0.0});
+  // Each element's neighbour across each of its edges (same body), −1 on the boundary.
+  el_edge_neighbor.assign(n_el, {-1, -1, -1, -1});
+  std::map<std::pair<unsigned, unsigned>, std::pair<long, int>> first;  // edge → (element, edge)
+  for (std::size_t e = 0; e < n_el; ++e)
+    for (int ed = 0; ed < 4; ++ed) {
+      const auto key = internal::edge_key(conn[e][internal::q1_edges[ed][0]],
+                                          conn[e][internal::q1_edges[ed][1]]);
+      const auto it = first.find(key);
+      if (it == first.end()) {
+        first[key] = {static_cast<long>(e), ed};
+      } else if (el_body[static_cast<std::size_t>(it->second.first)] == el_body[e]) {
+        el_edge_neighbor[e][ed] = it->second.first;
+        el_edge_neighbor[static_cast<std::size_t>(it->second.first)][it->second.second] =
+            static_cast<long>(e);
+      }
+    }
+  qp_heat_rate.assign(4 * n_el, 0.0);
+}
+
+double ExplicitSolver::Impl::heat_rates() {
+  double dt_min = std::numeric_limits<double>::max();
+  auto local_of = [&](std::size_t e, unsigned node) {
+    for (int k = 0; k < 4; ++k)
+      if (conn[e][k] == node) return k;
+    return -1;
+  };
+#pragma omp parallel for schedule(static) if (parallel) reduction(min : dt_min)
+  for (std::size_t e = 0; e < n_el; ++e) {
+    double* rate = &qp_heat_rate[4 * e];
+    rate[0] = rate[1] = rate[2] = rate[3] = 0.0;
+    const mat::MaterialModel& model = models[el_body[e]];
+    const double k = model.conductivity();
+    if (eroded[e] || k <= 0.0) continue;
+    double ex[4], ey[4];
+    gather(e, x, ex, ey);
+    Point node[4], gp[4];
+    for (int kk = 0; kk < 4; ++kk) node[kk] = {ex[kk], ey[kk]}, gp[kk] = gauss_point(ex, ey, kk);
+    const Point centre = {0.25 * (ex[0] + ex[1] + ex[2] + ex[3]), 0.25 * (ey[0] + ey[1] + ey[2] + ey[3])};
+    double conductance[4] = {0.0, 0.0, 0.0, 0.0};
+    // A flux is computed in one canonical order (the lower point index first), so
+    // that the two points it joins receive exactly opposite amounts.
+    auto flow = [&](int q, std::size_t j_global, const Point& pj, const Point& s0, const Point& s1) {
+      const std::size_t i_global = 4 * e + static_cast<std::size_t>(q);
+      const bool lower = i_global < j_global;
+      const Point& p_lo = lower ? gp[q] : pj;
+      const Point& p_hi = lower ? pj : gp[q];
+      const double t = transmissibility(k, s0, s1, p_lo, p_hi, axi);
+      const double T_lo = state[lower ? i_global : j_global].T, T_hi = state[lower ? j_global : i_global].T;
+      const double q_lo = t * (T_hi - T_lo);  // into the lower point
+      rate[q] += lower ? q_lo : -q_lo;
+      conductance[q] += t;
+    };
+    for (const auto& f : inner_faces) {
+      // The face from the centre to the midpoint of edge (f0, f1) separates points f0 and f1.
+      const Point mid = midpoint(node[f[0]], node[f[1]]);
+      flow(f[0], 4 * e + static_cast<std::size_t>(f[1]), gp[f[1]], centre, mid);
+      flow(f[1], 4 * e + static_cast<std::size_t>(f[0]), gp[f[0]], centre, mid);
+    }
+    for (int ed = 0; ed < 4; ++ed) {
+      const long nb = el_edge_neighbor[e][ed];
+      if (nb < 0 || eroded[static_cast<std::size_t>(nb)]) continue;
+      const auto n = static_cast<std::size_t>(nb);
+      double nx[4], ny[4];
+      gather(n, x, nx, ny);
+      const int ka = internal::q1_edges[ed][0], kb = internal::q1_edges[ed][1];
+      const Point mid = midpoint(node[ka], node[kb]);
+      for (const int q : {ka, kb}) {  // the half-edge at node q joins the subcells there
+        const int qn = local_of(n, conn[e][q]);
+        flow(q, 4 * n + static_cast<std::size_t>(qn), gauss_point(nx, ny, qn), node[q], mid);
+      }
+    }
+    const double c = model.params().specific_heat;
+    for (int q = 0; q < 4; ++q)
+      if (conductance[q] > 0.0)
+        dt_min = std::min(dt_min, qp_mass[4 * e + static_cast<std::size_t>(q)] * c / conductance[q]);
+  }
+  return dt_min;
 }
 
 double ExplicitSolver::Impl::conduct_heat() {
   if (!conducting) return std::numeric_limits<double>::max();
   const double dt = clock.dt;
-  // 1. Each element's share of its nodes' T-weighted and plain lumped masses.
-  std::vector<std::array<double, 8>>& share = el_projection;
-  share.resize(n_el);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t e = 0; e < n_el; ++e) {
-    share[e].fill(0.0);
-    if (eroded[e]) continue;
-    for (int q = 0; q < 4; ++q) {
-      const double mq = qp_mass[4 * e + q], T = state[4 * e + q].T;
-      for (int kk = 0; kk < 4; ++kk) {
-        share[e][kk] += mq * q1.N[q][kk] * T;
-        share[e][4 + kk] += mq * q1.N[q][kk];
-      }
-    }
-  }
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t n = 0; n < n_nodes; ++n) {
-    double mT = 0.0, m = 0.0;
-    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
-      const unsigned item = adj_item[k];
-      mT += share[item / 4][item % 4];
-      m += share[item / 4][4 + item % 4];
-    }
-    node_capacity[n] = m;
-    node_T[n] = m > 0.0 ? mT / m : 0.0;
-  }
-  // 2. Element heat flows into its nodes, and the element's stable step.
-  double dt_min = std::numeric_limits<double>::max();
-#pragma omp parallel for schedule(static) if (parallel) reduction(min : dt_min)
-  for (std::size_t e = 0; e < n_el; ++e) {
-    el_heat_flow[e].fill(0.0);
-    const double k = models[el_body[e]].params().thermal_conductivity;
-    if (eroded[e] || k <= 0.0) continue;
-    double ex[4], ey[4];
-    gather(e, x, ex, ey);
-    const ElementGeometry g = internal::element_geometry(ex, ey, axi);
-    double vol = 0.0;
-    for (int q = 0; q < 4; ++q) {
-      double gTx = 0.0, gTy = 0.0;
-      for (int kk = 0; kk < 4; ++kk) {
-        const double Ta = node_T[conn[e][kk]];
-        gTx += Ta * g.gx[q][kk];
-        gTy += Ta * g.gy[q][kk];
-      }
-      for (int kk = 0; kk < 4; ++kk)
-        el_heat_flow[e][kk] -= k * (g.gx[q][kk] * gTx + g.gy[q][kk] * gTy) * g.dV[q];
-      vol += g.dV[q];
-    }
-    const double l = internal::characteristic_length(ex, ey, g.min_det);
-    const double alpha = k * vol / (el_mass[e] * models[el_body[e]].params().specific_heat);
-    dt_min = std::min(dt_min, 0.5 * l * l / alpha);
-  }
-  // 3. Nodal rates, interpolated back to the points.
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t n = 0; n < n_nodes; ++n) {
-    double Q = 0.0;
-    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
-      const unsigned item = adj_item[k];
-      Q += el_heat_flow[item / 4][item % 4];
-    }
-    const double c = models[node_body[n]].params().specific_heat;
-    node_T_rate[n] = node_capacity[n] > 0.0 ? Q / (c * node_capacity[n]) : 0.0;
-  }
+  // Its limit is not a wave's: the next step may take 0.95 of it whatever
+  // the Courant number (choose_next_step multiplies by it).
+  const double dt_stable = 0.95 * heat_rates() / problem.options.cfl;
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t e = 0; e < n_el; ++e) {
     if (eroded[e]) continue;
     const mat::MaterialModel& model = models[el_body[e]];
-    if (model.params().thermal_conductivity <= 0.0) continue;
-    const double c = model.params().specific_heat;
-    for (int q = 0; q < 4; ++q) {
-      double rate = 0.0;
-      for (int kk = 0; kk < 4; ++kk) rate += q1.N[q][kk] * node_T_rate[conn[e][kk]];
-      model.deposit_heat(state[4 * e + q], c * dt * rate);
+    if (model.conductivity() <= 0.0) continue;
+    double heat_in = 0.0;
+    for (std::size_t q = 4 * e; q < 4 * e + 4; ++q) {
+      const double dQ = dt * qp_heat_rate[q];
+      model.deposit_heat(state[q], dQ / qp_mass[q]);
+      heat_in += dQ;
     }
+    el_heat[e] += heat_in;  // the heat the element holds, for the erosion ledger
   }
-  return dt_min;
+  return dt_stable;
 }
 
 }  // namespace cs::fem

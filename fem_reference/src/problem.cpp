@@ -17,9 +17,7 @@ Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   p.geometry = c.geometry;
   p.bodies[0] = {deck::particle_material(c), c.particle.temperature};
   p.bodies[1] = {deck::substrate_material(c), c.substrate.temperature};
-  p.model.plasticity = c.simulation.plasticity;
-  p.model.damage_mode =
-      c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
+  p.model = deck::model_options(c);
   p.options = parse_fem_options(c);
   p.particle_diameter = c.particle.diameter;
   p.rod = c.particle.shape == deck::ParticleShape::rectangle;
@@ -64,6 +62,10 @@ BlockProblem& BlockProblem::elastic() {
 }
 BlockProblem& BlockProblem::axisymmetric() {
   problem_.geometry = deck::Geometry::axisymmetric;
+  return *this;
+}
+BlockProblem& BlockProblem::heat_conduction() {
+  problem_.model.heat_conduction = true;
   return *this;
 }
 BlockProblem& BlockProblem::temperature_field(std::function<double(double, double)> T) {

@@ -147,13 +147,12 @@ struct ExplicitSolver::Impl {
   // Node → (element, local node) adjacency for the force gather.
   std::vector<unsigned> adj_start, adj_item;
 
-  // Heat conduction (heat_conduction.cpp): on when a body has k > 0. The
-  // nodal field and the flows are rebuilt from the point temperatures every
-  // step, so none is checkpointed.
+  // Heat conduction between the Gauss points' subcells (heat_conduction.cpp):
+  // on when a body conducts. The flows are rebuilt from the point
+  // temperatures every step, so none is checkpointed.
   bool conducting = false;
-  std::vector<double> node_T, node_capacity, node_T_rate;  // T_a, M_a, Ṫ_a
-  std::vector<std::array<double, 8>> el_projection;       // Σ m N_a T, Σ m N_a per element
-  std::vector<std::array<double, 4>> el_heat_flow;        // Q_a per element
+  std::vector<std::array<long, 4>> el_edge_neighbor;  // across each edge, same body; −1: none
+  std::vector<double> qp_heat_rate;                   // Σ_j Q_qj into each point [W(/m)]
 
   internal::ContactState contact;
   internal::StepControl clock;
@@ -182,6 +181,7 @@ struct ExplicitSolver::Impl {
   double element_forces(std::size_t e, double step_dt, double& w_plastic, double& w_visc);
   /// 3b. Conduction of the step (heat_conduction.cpp); returns its stable step.
   double conduct_heat();
+  double heat_rates();  ///< the points' heat rates now; returns their stable step
   void contact_forces();                            // 4. (contact.cpp)
   internal::SegmentHit nearest_segment(int master, double px, double py) const;
   void finish_step();                               // 5. a^{n+1}, v^{n+1}

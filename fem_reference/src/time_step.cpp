@@ -34,13 +34,8 @@ void ExplicitSolver::Impl::setup_time_step() {
   for (std::size_t e = 0; e < n_el; ++e)
     dt0 = std::min(dt0, el_length[e] / problem.bodies[el_body[e]].material.longitudinal_wave_speed());
   clock.dt_stable0 = dt0;  // mechanical: the erosion's reference
-  // Conduction's limit l²/(2α) (heat_conduction.cpp) on the first step too.
-  if (conducting)
-    for (std::size_t e = 0; e < n_el; ++e) {
-      const mat::MaterialParams& m = models[el_body[e]].params();
-      if (m.thermal_conductivity > 0.0)
-        dt0 = std::min(dt0, 0.5 * el_length[e] * el_length[e] / m.thermal_diffusivity());
-    }
+  // Conduction's limit (heat_conduction.cpp) on the first step too.
+  if (conducting) dt0 = std::min(dt0, 0.95 * heat_rates() / problem.options.cfl);
   clock.dt = clock.dt_initial = problem.options.cfl * dt0;
 }
 

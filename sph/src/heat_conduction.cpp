@@ -28,6 +28,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace cs::sph {
 
@@ -40,18 +42,23 @@ void Solver::setup_heat_conduction() {
   conducting_ = false;
   conduction_dt_limit_ = std::numeric_limits<double>::max();
   for (const Body& b : sys_.bodies) {
-    const mat::MaterialParams& m = b.model.params();
-    if (m.thermal_conductivity <= 0.0 || b.size() == 0) continue;
+    const double k = b.model.conductivity();
+    if (k <= 0.0 || b.size() == 0) continue;
     conducting_ = true;
-    conduction_dt_limit_ = std::min(conduction_dt_limit_,
-                                    kConductionStepFactor * h_ * h_ / m.thermal_diffusivity());
+    const mat::MaterialParams& m = b.model.params();
+    conduction_dt_limit_ =
+        std::min(conduction_dt_limit_, kConductionStepFactor * h_ * h_ * m.rho0 * m.specific_heat / k);
   }
+  if (conducting_ && opt_.fixed_time_step > conduction_dt_limit_)
+    throw std::invalid_argument("sph: fixed_time_step " + std::to_string(opt_.fixed_time_step) +
+                                " s exceeds the heat conduction limit " +
+                                std::to_string(conduction_dt_limit_) + " s (0.1 rho c h^2/k)");
 }
 
 template <bool kRZ>
 double Solver::conduction_rate(std::size_t i) const {
   const ParticleData& p = sys_.particles;
-  const double k = sys_.bodies[p.body[i]].model.params().thermal_conductivity;
+  const double k = sys_.bodies[p.body[i]].model.conductivity();
   if (k <= 0.0) return 0.0;
   const std::size_t stride = static_cast<std::size_t>(nbr_.stride());
   const NeighborState* __restrict nbs = packed_.data();

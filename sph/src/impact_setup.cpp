@@ -9,18 +9,6 @@
 
 namespace cs::sph {
 
-namespace {
-
-mat::ModelOptions model_options(const deck::Case& c) {
-  mat::ModelOptions m;
-  m.plasticity = c.simulation.plasticity;
-  m.damage_mode =
-      c.simulation.damage_degradation ? mat::DamageMode::degrade : mat::DamageMode::indicator;
-  return m;
-}
-
-}  // namespace
-
 void check_cohesion(const deck::Case& c, bool cohesion) {
   if (c.substrate.rigid && cohesion)
     throw deck::error_at(c, "cohesion.enabled",
@@ -38,7 +26,7 @@ ImpactSetup build_impact(const deck::Case& c, const SphOptions& o, double veloci
   s.system = ParticleSystem(dx, c.geometry);
   s.diameter = D;
   s.velocity = velocity;
-  const mat::ModelOptions mo = model_options(c);
+  const mat::ModelOptions mo = deck::model_options(c);
 
   // Particle: lowest row dx/2 above y = gap, so the surfaces are `gap` apart.
   s.particle_body = s.system.add_body(

@@ -114,7 +114,8 @@ TEST(SphSeedImpact, AxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
 }
 
 // Conduction sums each particle's pairs in list order, as the momentum pass.
-TEST(SphSeedImpact, ConductingAxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
+TEST(SphSeedImpact, ConductingBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain, true);
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, true);
 }
 

@@ -455,11 +455,15 @@ poisson_ratio = 0.6
 TEST(DeckParsing, HeatConductionUsesTheMaterialsConductivityOnlyWhenSwitchedOn) {
   const Case seed = parse_case(seed_text(), "seed.toml");
   EXPECT_FALSE(seed.simulation.heat_conduction);
+  EXPECT_FALSE(model_options(seed).heat_conduction);
   EXPECT_EQ(particle_material(seed).thermal_conductivity, 0.0);
   EXPECT_EQ(cs::mat::find_material("aluminium-seed").thermal_conductivity, 237.0);
   const Case on = parse_case(replace_line("resolution", "resolution = 20\nheat_conduction = true"),
                              "on.toml");
   EXPECT_TRUE(on.simulation.heat_conduction);
+  EXPECT_TRUE(model_options(on).heat_conduction);
+  // A model built from the library alone does not conduct (the adiabatic tests).
+  EXPECT_EQ(cs::mat::MaterialModel(cs::mat::find_material("aluminium-seed")).conductivity(), 0.0);
   EXPECT_EQ(particle_material(on).thermal_conductivity, 237.0);
   EXPECT_EQ(substrate_material(on).thermal_conductivity, 237.0);
   EXPECT_NEAR(particle_material(on).thermal_diffusivity(), 237.0 / (2710.0 * 904.0), 1e-18);

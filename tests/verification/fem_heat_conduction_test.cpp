@@ -8,8 +8,9 @@
 // so that the conduction limit sets the step. The amplitude is the projection
 // of the element-mean T − T0 on the mode, weighted by the element volume
 // (× r in axisymmetry); its decay rate is compared at amplitude e⁻¹. On 24
-// elements along the mode the lumped Q1 system decays 0.30 % (slab) and
-// 0.52 % (cylinder) slow; 1.5 % allows 3 × the larger.
+// elements along the mode (48 subcells) the subcell two-point flux decays
+// 0.011 % (slab) and 0.031 % (cylinder) fast, at 0.95 of its step limit;
+// 0.1 % allows 3 × the larger.
 #include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/mat/material_library.hpp"
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <random>
 
 namespace {
 
@@ -44,6 +46,7 @@ Decay measure(bool axisymmetric, double expected_rate, const std::function<doubl
   const double L = 24.0e-6, H = 8.0e-6;
   fem::BlockProblem problem(conducting_aluminium(), kT0);
   problem.elastic()
+      .heat_conduction()
       .block({0.0, 0.0, L, H, 24, 8, 0, 0.0, 0.0})
       .temperature_field([&](double x, double y) { return kT0 + kDeltaT * mode(x, y); })
       .threads(1);
@@ -88,7 +91,7 @@ Decay measure(bool axisymmetric, double expected_rate, const std::function<doubl
 }
 
 void check(const char* name, const Decay& d, double expected, double tolerance, const char* source) {
-  std::printf("%s: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift %.2g, "
+  std::printf("%s: rate %.5g 1/s, analytic %.5g, error %.3f %%, %lld steps, heat drift %.2g, "
               "max speed %.2g m/s\n",
               name, d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps, d.heat_drift,
               d.max_speed);
@@ -105,7 +108,7 @@ TEST(FemHeatConduction, CosineModeOfAnInsulatedSlabDecaysAtTheAnalyticRate) {
   const double L = 24.0e-6;
   const double expected = conducting_aluminium().thermal_diffusivity() * (M_PI / L) * (M_PI / L);
   const Decay d = measure(false, expected, [&](double x, double) { return std::cos(M_PI * x / L); });
-  check("fem_conduction_slab", d, expected, 1.5e-2, "alpha (pi/L)^2, insulated slab");
+  check("fem_conduction_slab", d, expected, 1e-3, "alpha (pi/L)^2, insulated slab");
 }
 
 TEST(FemHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) {
@@ -113,8 +116,78 @@ TEST(FemHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) 
   const double expected = conducting_aluminium().thermal_diffusivity() * lambda * lambda;
   const Decay d = measure(true, expected,
                           [&](double r, double) { return std::cyl_bessel_j(0.0, lambda * r); });
-  check("fem_conduction_cylinder", d, expected, 1.5e-2,
+  check("fem_conduction_cylinder", d, expected, 1e-3,
         "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
+}
+
+// A single hot Gauss point (+100 K) of an 8 × 8 block spreads over the block:
+// after three e-folding times of its slowest mode every point is within
+// 0.05 K of the mean (0.0064 K achieved), and the heat is conserved. A
+// Galerkin flux on the nodal projection of the points, the first version,
+// passed such a point by: it kept 3.4 K of its 100 K (heat_conduction.cpp).
+struct Spread {
+  double initial = 0.0, final = 0.0, heat_drift = 0.0;
+};
+
+Spread spread_of(bool axisymmetric, const std::function<double(double, double)>& T, double t_end) {
+  fem::BlockProblem problem(conducting_aluminium(), kT0);
+  problem.elastic().heat_conduction().block({0.0, 0.0, 8e-6, 8e-6, 8, 8, 0, 0.0, 0.0})
+      .temperature_field(T).threads(1);
+  if (axisymmetric) problem.axisymmetric();
+  fem::ExplicitSolver s(problem);
+  auto deviation = [&] {
+    const auto points = s.material_points();  // T: the maximum over each node's points
+    double mean = 0.0;
+    for (std::size_t e = 0; e < s.n_elements(); ++e) mean += s.element_temperature(e);
+    mean /= static_cast<double>(s.n_elements());
+    double dev = 0.0;
+    for (double Tp : points.temperature) dev = std::max(dev, std::abs(Tp - mean));
+    return dev;
+  };
+  Spread r;
+  r.initial = deviation();
+  const double e0 = s.energies().internal;
+  while (s.time() < t_end) {
+    if (!s.step()) {
+      ADD_FAILURE() << s.failure();
+      return r;
+    }
+  }
+  r.final = deviation();
+  r.heat_drift = std::abs(s.energies().internal - e0);
+  return r;
+}
+
+TEST(FemHeatConduction, HotGaussPointSpreadsOverTheBlock) {
+  const double L = 8e-6, alpha = conducting_aluminium().thermal_diffusivity();
+  const double t_end = 3.0 * L * L / (M_PI * M_PI * alpha);
+  const double xq = 3.5e-6 + 0.5e-6 / std::sqrt(3.0);  // the Gauss point nearest node (4, 4) µm
+  const Spread r = spread_of(false, [&](double x, double y) {
+    return std::hypot(x - xq, y - xq) < 0.1e-6 ? kT0 + 100.0 : kT0;
+  }, t_end);
+  std::printf("hot Gauss point: max deviation %.3g K -> %.3g K\n", r.initial, r.final);
+  EXPECT_GT(r.initial, 99.0);
+  EXPECT_LT(r.final, 0.05);
+  const double point_heat = conducting_aluminium().specific_heat * 100.0 *
+                            conducting_aluminium().rho0 * L * L / 256.0;
+  EXPECT_LT(r.heat_drift, 1e-12 * point_heat);
+}
+
+// Stability at 0.95 of the step limit: point noise of ±10 K, in plane strain
+// and next to the axis, decays (to 3 % of it over one e-folding time of the
+// block's slowest mode) instead of growing.
+TEST(FemHeatConduction, PointNoiseDecaysAtTheStepLimit) {
+  const double L = 8e-6, alpha = conducting_aluminium().thermal_diffusivity();
+  for (bool axi : {false, true}) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> noise(-10.0, 10.0);
+    const Spread r = spread_of(axi, [&](double, double) { return kT0 + noise(random); },
+                               L * L / (M_PI * M_PI * alpha));
+    std::printf("noise (%s): max deviation %.3g K -> %.3g K\n", axi ? "RZ" : "plane", r.initial,
+                r.final);
+    EXPECT_GT(r.initial, 5.0);
+    EXPECT_LT(r.final, 0.1 * r.initial);
+  }
 }
 
 }  // namespace

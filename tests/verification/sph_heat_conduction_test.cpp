@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <random>
 
 namespace {
 
@@ -48,6 +49,7 @@ Decay measure(deck::Geometry geometry, double expected_rate,
   const double dx = 24.0e-6 / nx;
   mat::ModelOptions mo;
   mo.plasticity = false;
+  mo.heat_conduction = true;
   ParticleSystem sys(dx, geometry);
   sys.add_body("block", mat::MaterialModel(conducting_aluminium(), mo), kT0);
   add_rectangle(sys, 0.0, 0.0, nx, ny, 0.0, 0.0);
@@ -132,6 +134,40 @@ TEST(SphHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) 
                             expected, 2.5e-2, "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
   cs::test::expect_bounded("sph_conduction_cylinder_heat", "heat drift / sum m|T - T0|",
                            d.heat_drift, 1e-12, "symmetric ring-pair flows: exact zero");
+}
+
+// Stability at the step limit 0.1 ρ c h²/k: particle noise of ±10 K, in
+// plane strain and in RZ (the axis reflections), decays (to 1 % of it in 300
+// steps) instead of growing.
+TEST(SphHeatConduction, ParticleNoiseDecaysAtTheStepLimit) {
+  for (auto geometry : {deck::Geometry::plane_strain, deck::Geometry::axisymmetric}) {
+    const double dx = 1.0e-6;
+    mat::ModelOptions mo;
+    mo.plasticity = false;
+    mo.heat_conduction = true;
+    ParticleSystem sys(dx, geometry);
+    sys.add_body("block", mat::MaterialModel(conducting_aluminium(), mo), kT0);
+    add_rectangle(sys, 0.0, 0.0, 16, 16, 0.0, 0.0);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> noise(-10.0, 10.0);
+    for (auto& st : sys.particles.state) st.T = kT0 + noise(random);
+    Solver s(std::move(sys), SphOptions{}, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
+    const auto& p = s.system().particles;
+    auto deviation = [&] {
+      double mean = 0.0, dev = 0.0;
+      for (const auto& st : p.state) mean += st.T;
+      mean /= static_cast<double>(p.size());
+      for (const auto& st : p.state) dev = std::max(dev, std::abs(st.T - mean));
+      return dev;
+    };
+    const double initial = deviation();
+    for (int k = 0; k < 300; ++k) ASSERT_TRUE(s.step()) << s.failure();
+    const double final = deviation();
+    std::printf("noise (%s): max deviation %.3g K -> %.3g K\n",
+                geometry == deck::Geometry::axisymmetric ? "RZ" : "plane", initial, final);
+    EXPECT_GT(initial, 5.0);
+    EXPECT_LT(final, 0.05 * initial);
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "cs/deck/geometry.hpp"
 #include "cs/impact/absorbing_layer.hpp"
 #include "cs/mat/cohesive_law.hpp"
+#include "cs/mat/material_model.hpp"
 #include "cs/mat/material_params.hpp"
 
 #include <filesystem>
@@ -152,6 +153,9 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
 /// The material parameters a body of the case uses, with the deck's
 /// Taylor–Quinney coefficient applied.
 mat::MaterialParams particle_material(const Case& c);
+/// The material model's switches from [simulation]: plasticity, damage
+/// degradation, heat conduction (one place for both solvers).
+mat::ModelOptions model_options(const Case& c);
 mat::MaterialParams substrate_material(const Case& c);
 
 }  // namespace cs::deck

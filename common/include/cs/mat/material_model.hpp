@@ -51,6 +51,9 @@ enum class DamageMode {
 struct ModelOptions {
   bool plasticity = true;                        ///< false: linear elastic deviatoric response
   DamageMode damage_mode = DamageMode::indicator;
+  /// The solvers conduct heat inside a body of this material (when k > 0);
+  /// off: adiabatic, the seed's model (deck [simulation] heat_conduction).
+  bool heat_conduction = false;
 };
 
 class MaterialModel {
@@ -78,6 +81,10 @@ public:
                 PointResponse* response) const;
 
   const MaterialParams& params() const { return params_; }
+  /// The conductivity the solvers use: k when conduction is on, else 0.
+  double conductivity() const {
+    return options_.heat_conduction ? params_.thermal_conductivity : 0.0;
+  }
   const ModelOptions& options() const { return options_; }
   const JohnsonCookFlow& flow() const { return flow_; }
   const MieGruneisen& eos() const { return eos_; }

@@ -52,6 +52,7 @@ public:
   BlockProblem& drive_left_end(double v_x);    ///< the nodes at the smallest x move with v_x [m/s]
   BlockProblem& elastic();                     ///< plasticity off
   BlockProblem& axisymmetric();                ///< x = r, y = z (rings about x = 0)
+  BlockProblem& heat_conduction();             ///< conduct heat with the material's k
   /// The initial temperature field T(x, y) [K] (heat conduction checks).
   BlockProblem& temperature_field(std::function<double(double, double)> T);
   BlockProblem& threads(int n);                ///< OpenMP threads, 0 = default
