@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|agreement_conduction|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -277,6 +277,21 @@ run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two soft
      --name mixed_mode_plane --out results
 }
 
+run_mixed_mode_plane_fem() {  # issue 15: the FEM's sigma_c*(v) in plane strain, exponential law
+  # As mixed_mode_plane's exponential ladder (shear weight 1, bracket <= 1 MPa,
+  # first run at 20 MPa, max_end_time 450 ns) with the FEM at r = 12 and 20, then
+  # the same impacts without cohesion; 1 thread, one run at a time.
+  local T=scripts/traction_threshold.py
+  /usr/bin/python3 $T --csbench "$B" --deck "$DECK" --jobs 1 --method fem --range 2:200 --start 20 \
+     --set cohesion.shear_weight=1 --set sph.bond_area=tributary --set "simulation.max_end_time=450 ns" \
+     --velocities 500,700,900 --tolerance 1 --set cohesion.law=exponential --resolutions 12,20 \
+     --out runs/mixed_mode_plane_fem_exp
+  $B sweep "$DECK" --methods fem --cohesion off --velocities 500,700,900 --resolutions 12,20 --threads 1 \
+     --out runs/mixed_mode_plane_fem_off
+  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "fem exponential=runs/mixed_mode_plane_fem_exp" \
+     --no-cohesion deck=runs/mixed_mode_plane_fem_off --name mixed_mode_plane_fem --out results
+}
+
 run_numerics() {    # COR and energy shares vs viscosity, switches and resolution (no cohesion)
   local v=600,780,950 args=()
   while read -r name sets; do
@@ -420,9 +435,10 @@ case "$step" in
   numerics) run_numerics ;;
   mixed_mode) run_mixed_mode ;;
   mixed_mode_plane) run_mixed_mode_plane ;;
+  mixed_mode_plane_fem) run_mixed_mode_plane_fem ;;
   agreement) run_agreement ;;
   agreement_plane) run_agreement_plane ;;
   agreement_conduction) run_agreement_conduction ;;
   all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|agreement|agreement_plane|agreement_conduction|geometry|taylor|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|geometry|taylor|all]" >&2; exit 2 ;;
 esac
