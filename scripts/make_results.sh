@@ -398,13 +398,21 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # conducting heat inside each body ([simulation] heat_conduction; k of the
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
   # r = 12, 20, 40; at r = 20 the adiabatic runs beside them (the variant
-  # "adiabatic", whose change the sensitivity table shows). Two chains side
+  # "adiabatic", whose change the sensitivity table shows) and the perturbation
+  # ensemble (velocity +-0.5 %, gap +-1 %). Two chains side
   # by side, 1 thread a run: SPH and FEM's coarse runs, and FEM at r = 40.
   local o=runs/agreement_conduction v3=500,700,900
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
   local on=(--set simulation.heat_conduction=true)
   ( $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 12,20,30 --out $o/sph
     $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
+    # The noise floor at r = 20: velocity +-0.5 %, gap +-1 %, both methods.
+    $B sweep "$DECK" --methods sph,fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
+       "${on[@]}" --velocities 497.5,502.5,696.5,703.5,895.5,904.5 --resolutions 20 --out $o/ens_v
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" "${on[@]}" --resolutions 20 \
+       --set "impact.gap=0.2475 um" --out $o/ens_gap-
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" "${on[@]}" --resolutions 20 \
+       --set "impact.gap=0.2525 um" --out $o/ens_gap+
     $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/sph_r40
     $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
   ( $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40
@@ -413,6 +421,7 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   wait $b_pid
   /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
      --ladder fem=$o/fem --ladder fem=$o/fem_r40 --variant "adiabatic=$o/adiabatic" \
+     --ensemble "v±0.5%=$o/ens_v" --ensemble "gap-1%=$o/ens_gap-" --ensemble "gap+1%=$o/ens_gap+" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
   # Where each run's hottest points are (max T is one point's).
