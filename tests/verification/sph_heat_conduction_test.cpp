@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <string>
 
 namespace {
 
@@ -99,41 +100,37 @@ Decay measure(deck::Geometry geometry, double expected_rate,
 // lattice sum is exact to 0.02 % (η² = 0.01 h²). Here 32 rows: −1.7 % in the
 // slab and the cylinder; 2.5 % allows 1.5 × that (the error is systematic,
 // and the slab and the cylinder agree to 0.1 %).
-TEST(SphHeatConduction, CosineModeOfAnInsulatedSlabDecaysAtTheAnalyticRate) {
-  const double L = 24.0e-6;
-  const double alpha = conducting_aluminium().thermal_diffusivity();
-  const double expected = alpha * (M_PI / L) * (M_PI / L);
-  const Decay d = measure(deck::Geometry::plane_strain, expected,
-                          [&](double x, double) { return std::cos(M_PI * x / L); });
-  std::printf("slab: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift %.2g, "
+// The decay rate against the analytic one, and Σ m e kept to round-off (every
+// pair's flows are equal and opposite).
+void check(const std::string& name, const Decay& d, double expected, const std::string& quantity,
+           const std::string& source) {
+  std::printf("%s: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift %.2g, "
               "max speed %.2g m/s\n",
-              d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps, d.heat_drift,
-              d.max_speed);
+              name.c_str(), d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps,
+              d.heat_drift, d.max_speed);
   EXPECT_GT(d.steps, 100);
   EXPECT_EQ(d.max_speed, 0.0);
-  cs::test::expect_verified("sph_conduction_slab", "decay rate of cos(pi x/L) [1/s]", d.rate,
-                            expected, 2.5e-2, "alpha (pi/L)^2, insulated slab");
-  // Pairwise antisymmetric heat flows: Σ m e is conserved to round-off.
-  cs::test::expect_bounded("sph_conduction_slab_heat", "heat drift / sum m|T - T0|",
-                           d.heat_drift, 1e-12, "antisymmetric pair flows: exact zero");
+  cs::test::expect_verified(name, quantity, d.rate, expected, 2.5e-2, source);
+  cs::test::expect_bounded(name + "_heat", "heat drift / sum m|T - T0|", d.heat_drift, 1e-12,
+                           "antisymmetric pair flows: exact zero");
+}
+
+TEST(SphHeatConduction, CosineModeOfAnInsulatedSlabDecaysAtTheAnalyticRate) {
+  const double L = 24.0e-6;
+  const double expected = conducting_aluminium().thermal_diffusivity() * (M_PI / L) * (M_PI / L);
+  const Decay d = measure(deck::Geometry::plane_strain, expected,
+                          [&](double x, double) { return std::cos(M_PI * x / L); });
+  check("sph_conduction_slab", d, expected, "decay rate of cos(pi x/L) [1/s]",
+        "alpha (pi/L)^2, insulated slab");
 }
 
 TEST(SphHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) {
   const double R = 24.0e-6, lambda = kBesselZero / R;
-  const double alpha = conducting_aluminium().thermal_diffusivity();
-  const double expected = alpha * lambda * lambda;
+  const double expected = conducting_aluminium().thermal_diffusivity() * lambda * lambda;
   const Decay d = measure(deck::Geometry::axisymmetric, expected,
                           [&](double r, double) { return std::cyl_bessel_j(0.0, lambda * r); });
-  std::printf("cylinder: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift "
-              "%.2g, max speed %.2g m/s\n",
-              d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps, d.heat_drift,
-              d.max_speed);
-  EXPECT_GT(d.steps, 100);
-  EXPECT_EQ(d.max_speed, 0.0);
-  cs::test::expect_verified("sph_conduction_cylinder", "decay rate of J0(lambda r) [1/s]", d.rate,
-                            expected, 2.5e-2, "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
-  cs::test::expect_bounded("sph_conduction_cylinder_heat", "heat drift / sum m|T - T0|",
-                           d.heat_drift, 1e-12, "symmetric ring-pair flows: exact zero");
+  check("sph_conduction_cylinder", d, expected, "decay rate of J0(lambda r) [1/s]",
+        "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
 }
 
 // Stability at the step limit 0.1 ρ c h²/k: particle noise of ±10 K, in
