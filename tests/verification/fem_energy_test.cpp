@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 namespace {
@@ -56,6 +57,40 @@ TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
   EXPECT_LT(E.plastic, E.internal);
   EXPECT_DOUBLE_EQ(s.external_work(), 0.0);
   EXPECT_GT(E.absorbed, 1e-3 * E0);  // the layer did work (0 would be no layer)
+}
+
+// With heat conduction and erosion (700 m/s): conduction does no work, so the
+// budget, with the eroded elements' energy as a sink, closes as without it
+// (0.47 % against 0.45 % adiabatic; 1 % allows 2 ×), and the hottest point
+// is cooler (470 K against 597 K).
+TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
+  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  double worst[2] = {0.0, 0.0}, max_T[2] = {0.0, 0.0};
+  for (int conducting : {0, 1}) {
+    c.simulation.heat_conduction = conducting == 1;
+    io::RunRequest req;
+    req.velocity = 700.0;
+    req.resolution = 12;
+    req.cohesion = false;
+    fem::Problem p = fem::make_problem(c, req);
+    p.substrate_width = p.substrate_depth = 4.0 * p.particle_diameter;
+    p.absorbing.width = 0.5 * p.particle_diameter;
+    p.threads = 1;
+    fem::ExplicitSolver s(p);
+    const double E0 = s.energies().total();
+    while (s.time() < 40.0e-9) {
+      ASSERT_TRUE(s.step()) << s.failure();
+      if (s.n_steps() % 20 == 0)
+        worst[conducting] = std::max(worst[conducting], std::abs(s.energies().total() - E0) / E0);
+    }
+    for (double T : s.material_points().temperature) max_T[conducting] = std::max(max_T[conducting], T);
+    std::printf("700 m/s, conduction %s: worst |dE|/E0 = %.3g %%, max T %.0f K, %zu eroded\n",
+                conducting ? "on" : "off", 100.0 * worst[conducting], max_T[conducting],
+                s.n_eroded());
+  }
+  cs::test::expect_bounded("fem_energy_700_conduction", "max |E(t) - E0| / E0, with erosion",
+                           worst[1], 0.01, "energy conservation: exact zero");
+  EXPECT_LT(max_T[1], max_T[0] - 10.0);
 }
 
 }  // namespace

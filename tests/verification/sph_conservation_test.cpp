@@ -32,6 +32,7 @@ struct Conservation {
   double final_plastic_fraction = 0.0;
   double final_absorbed_fraction = 0.0;
   double final_cohesive_fraction = 0.0;
+  double final_max_temperature = 0.0;  ///< [K]
   long long steps = 0;
 };
 
@@ -58,6 +59,8 @@ Conservation run_impact(const cs::deck::Case& c, const cs::sph::SphOptions& o, d
   r.final_plastic_fraction = s.energy().plastic / e0;
   r.final_absorbed_fraction = s.energy().absorbed / e0;
   r.final_cohesive_fraction = s.energy().cohesive / e0;
+  for (const auto& st : s.system().particles.state)
+    r.final_max_temperature = std::max(r.final_max_temperature, st.T);
   r.steps = s.steps();
   return r;
 }
@@ -110,6 +113,23 @@ TEST(SphConservation, EnergyBudgetClosesWithCohesionAndAbsorbingLayer) {
                            r.max_energy_error, 0.01, "energy conservation: exact zero");
   EXPECT_GT(r.final_absorbed_fraction, 1e-4);  // the layer did work
   EXPECT_GT(r.final_cohesive_fraction, 0.0);   // bonds formed and opened
+}
+
+// Heat conduction moves heat inside each body and does no work: the budget
+// closes as tightly with it as without (0.321 % both; 1 % allows 3 ×), and
+// the hottest particle is cooler (536 K against 630 K).
+TEST(SphConservation, EnergyBudgetClosesWithHeatConduction) {
+  auto c = seed_case(true);
+  const cs::sph::SphOptions o;
+  const auto adiabatic = run_impact(c, o, 780.0, 10, 60e-9);
+  c.simulation.heat_conduction = true;
+  const auto r = run_impact(c, o, 780.0, 10, 60e-9);
+  std::cout << "heat conduction: max energy error " << r.max_energy_error << " (adiabatic "
+            << adiabatic.max_energy_error << "), max T " << r.final_max_temperature
+            << " K (adiabatic " << adiabatic.final_max_temperature << " K)\n";
+  cs::test::expect_bounded("sph_energy_780_conduction", "max |E(t) - E0| / E0", r.max_energy_error,
+                           0.01, "energy conservation: exact zero");
+  EXPECT_LT(r.final_max_temperature, adiabatic.final_max_temperature - 10.0);
 }
 
 }  // namespace
