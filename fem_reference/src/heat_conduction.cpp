@@ -34,6 +34,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 namespace cs::fem {
 
@@ -70,8 +71,20 @@ void ExplicitSolver::Impl::setup_heat_conduction() {
   conducting = false;
   for (const auto& m : models) conducting = conducting || m.conductivity() > 0.0;
   if (!conducting) return;
-  // Each element's neighbour across each of its edges (same body), −1 on the boundary.
+  // Each element's neighbour across each of its edges (same body), −1 on the
+  // boundary, and the neighbour's local indices of the edge's two nodes.
   el_edge_neighbor.assign(n_el, {-1, -1, -1, -1});
+  el_edge_neighbor_local.assign(n_el, {});
+  auto local_of = [&](std::size_t e, unsigned node) {
+    for (int k = 0; k < 4; ++k)
+      if (conn[e][k] == node) return static_cast<unsigned char>(k);
+    throw std::logic_error("fem: an edge's node is not in the element sharing it");
+  };
+  auto link = [&](std::size_t e, int ed, std::size_t n) {
+    el_edge_neighbor[e][ed] = static_cast<long>(n);
+    for (int s = 0; s < 2; ++s)
+      el_edge_neighbor_local[e][ed][s] = local_of(n, conn[e][internal::q1_edges[ed][s]]);
+  };
   std::map<std::pair<unsigned, unsigned>, std::pair<long, int>> first;  // edge → (element, edge)
   for (std::size_t e = 0; e < n_el; ++e)
     for (int ed = 0; ed < 4; ++ed) {
@@ -81,9 +94,9 @@ void ExplicitSolver::Impl::setup_heat_conduction() {
       if (it == first.end()) {
         first[key] = {static_cast<long>(e), ed};
       } else if (el_body[static_cast<std::size_t>(it->second.first)] == el_body[e]) {
-        el_edge_neighbor[e][ed] = it->second.first;
-        el_edge_neighbor[static_cast<std::size_t>(it->second.first)][it->second.second] =
-            static_cast<long>(e);
+        const auto other = static_cast<std::size_t>(it->second.first);
+        link(e, ed, other);
+        link(other, it->second.second, e);
       }
     }
   qp_heat_rate.assign(4 * n_el, 0.0);
@@ -91,11 +104,6 @@ void ExplicitSolver::Impl::setup_heat_conduction() {
 
 double ExplicitSolver::Impl::heat_rates() {
   double dt_min = std::numeric_limits<double>::max();
-  auto local_of = [&](std::size_t e, unsigned node) {
-    for (int k = 0; k < 4; ++k)
-      if (conn[e][k] == node) return k;
-    return -1;
-  };
 #pragma omp parallel for schedule(static) if (parallel) reduction(min : dt_min)
   for (std::size_t e = 0; e < n_el; ++e) {
     double* rate = &qp_heat_rate[4 * e];
@@ -136,8 +144,8 @@ double ExplicitSolver::Impl::heat_rates() {
       gather(n, x, nx, ny);
       const int ka = internal::q1_edges[ed][0], kb = internal::q1_edges[ed][1];
       const Point mid = midpoint(node[ka], node[kb]);
-      for (const int q : {ka, kb}) {  // the half-edge at node q joins the subcells there
-        const int qn = local_of(n, conn[e][q]);
+      for (int s = 0; s < 2; ++s) {  // the half-edge at node q joins the subcells there
+        const int q = s == 0 ? ka : kb, qn = el_edge_neighbor_local[e][ed][s];
         flow(q, 4 * n + static_cast<std::size_t>(qn), gauss_point(nx, ny, qn), node[q], mid);
       }
     }
@@ -146,15 +154,15 @@ double ExplicitSolver::Impl::heat_rates() {
       if (conductance[q] > 0.0)
         dt_min = std::min(dt_min, qp_mass[4 * e + static_cast<std::size_t>(q)] * c / conductance[q]);
   }
-  return dt_min;
+  // The limit is not a wave's: a step may take 0.95 of it whatever the
+  // Courant number, which choose_next_step applies to what this returns.
+  return 0.95 * dt_min / problem.options.cfl;
 }
 
 double ExplicitSolver::Impl::conduct_heat() {
   if (!conducting) return std::numeric_limits<double>::max();
   const double dt = clock.dt;
-  // Its limit is not a wave's: the next step may take 0.95 of it whatever
-  // the Courant number (choose_next_step multiplies by it).
-  const double dt_stable = 0.95 * heat_rates() / problem.options.cfl;
+  const double dt_stable = heat_rates();
 #pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t e = 0; e < n_el; ++e) {
     if (eroded[e]) continue;

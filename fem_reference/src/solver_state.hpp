@@ -152,6 +152,8 @@ struct ExplicitSolver::Impl {
   // temperatures every step, so none is checkpointed.
   bool conducting = false;
   std::vector<std::array<long, 4>> el_edge_neighbor;  // across each edge, same body; −1: none
+  // Per edge, the neighbour's local indices of the edge's two nodes (q1_edges order).
+  std::vector<std::array<std::array<unsigned char, 2>, 4>> el_edge_neighbor_local;
   std::vector<double> qp_heat_rate;                   // Σ_j Q_qj into each point [W(/m)]
 
   internal::ContactState contact;
@@ -181,7 +183,9 @@ struct ExplicitSolver::Impl {
   double element_forces(std::size_t e, double step_dt, double& w_plastic, double& w_visc);
   /// 3b. Conduction of the step (heat_conduction.cpp); returns its stable step.
   double conduct_heat();
-  double heat_rates();  ///< the points' heat rates now; returns their stable step
+  /// The points' heat rates now; returns the stable step, divided by the
+  /// Courant number that choose_next_step applies.
+  double heat_rates();
   void contact_forces();                            // 4. (contact.cpp)
   internal::SegmentHit nearest_segment(int master, double px, double py) const;
   void finish_step();                               // 5. a^{n+1}, v^{n+1}

@@ -35,7 +35,7 @@ void ExplicitSolver::Impl::setup_time_step() {
     dt0 = std::min(dt0, el_length[e] / problem.bodies[el_body[e]].material.longitudinal_wave_speed());
   clock.dt_stable0 = dt0;  // mechanical: the erosion's reference
   // Conduction's limit (heat_conduction.cpp) on the first step too.
-  if (conducting) dt0 = std::min(dt0, 0.95 * heat_rates() / problem.options.cfl);
+  if (conducting) dt0 = std::min(dt0, heat_rates());
   clock.dt = clock.dt_initial = problem.options.cfl * dt0;
 }
 
