@@ -255,9 +255,12 @@ void ExplicitSolver::Impl::contact_forces() {
 /// After erosion the contact surfaces are the edges that belong to exactly
 /// one remaining element of a body (the newly exposed faces join, eroded
 /// ones leave), except the outer edges of the initial mesh that were not
-/// contact surface (base, sides, axis).
+/// contact surface (base, sides, axis). Each face is oriented out of its
+/// element by the element's turning sense (outward_edge, cs/fem/erosion.hpp),
+/// not by its centroid, which a re-entrant jet-root element can put outside.
 void ExplicitSolver::Impl::rebuild_surfaces() {
   internal::ContactState& C = contact;
+  const internal::FlatMesh& mesh = mesh_io.mesh();
   std::vector<char> was_surface(n_nodes, 0);
   for (int b = 0; b < 2; ++b)
     for (unsigned nd : C.surface_nodes[b]) was_surface[nd] = 1;
@@ -265,13 +268,18 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
     std::set<std::pair<unsigned, unsigned>> old_segments;
     for (const auto& sg : C.segments[b]) old_segments.insert(edge_key(sg[0], sg[1]));
     C.fresh_segment[b].clear();
-    std::map<std::pair<unsigned, unsigned>, std::pair<int, std::size_t>> count;
+    // Per edge: how many live elements of the body share it, and its nodes
+    // in the order that points its normal out of (the last) one of them.
+    std::map<std::pair<unsigned, unsigned>, std::pair<int, std::array<unsigned, 2>>> count;
     for (std::size_t e = 0; e < n_el; ++e) {
       if (eroded[e] || el_body[e] != b) continue;
-      for (const auto& ed : q1_edges) {
-        auto& c = count[edge_key(conn[e][ed[0]], conn[e][ed[1]])];
+      std::array<std::array<double, 2>, 4> x0;
+      for (int k = 0; k < 4; ++k) x0[k] = mesh.x[conn[e][k]];
+      for (int k = 0; k < 4; ++k) {
+        const std::array<int, 2> ab = outward_edge(x0, k);
+        auto& c = count[edge_key(conn[e][ab[0]], conn[e][ab[1]])];
         ++c.first;
-        c.second = e;
+        c.second = {conn[e][ab[0]], conn[e][ab[1]]};
       }
     }
     C.segments[b].clear();
@@ -279,10 +287,7 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
     std::vector<char> on(n_nodes, 0);
     for (const auto& [key, c] : count) {
       if (c.first != 1 || C.outer_edges.count(key)) continue;
-      unsigned p = key.first, q = key.second;
-      const auto cc = centroid(c.second);
-      const double nx = x[q][1] - x[p][1], ny = -(x[q][0] - x[p][0]);
-      if ((cc[0] - x[p][0]) * nx + (cc[1] - x[p][1]) * ny > 0.0) std::swap(p, q);
+      const auto [p, q] = c.second;
       C.segments[b].push_back({p, q});
       C.segment_h0[b].push_back(std::hypot(x[q][0] - x[p][0], x[q][1] - x[p][1]));
       C.fresh_segment[b].push_back(old_segments.count(key) ? 0 : 1);

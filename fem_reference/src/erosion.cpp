@@ -33,6 +33,21 @@ ErosionCause erosion_cause(const ErosionCriterion& c, double jacobian_ratio, dou
   return ErosionCause::none;
 }
 
+std::array<int, 2> outward_edge(const std::array<std::array<double, 2>, 4>& x0, int k) {
+  // Twice the signed area over the cycle 0 → 1 → 3 → 2: positive when
+  // counter-clockwise, and then the interior lies left of each edge.
+  constexpr int cycle[4] = {0, 1, 3, 2};
+  double twice_area = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const auto& a = x0[cycle[i]];
+    const auto& b = x0[cycle[(i + 1) % 4]];
+    twice_area += a[0] * b[1] - b[0] * a[1];
+  }
+  constexpr int edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};  // = internal::q1_edges
+  const int a = edges[k][0], b = edges[k][1];
+  return twice_area > 0.0 ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a};
+}
+
 std::string ErosionLedger::summary(const std::array<double, 2>& body_masses, double E0) const {
   std::string causes;
   for (int k = 1; k < n_erosion_causes; ++k)

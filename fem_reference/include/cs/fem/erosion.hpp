@@ -58,6 +58,19 @@ struct ErosionCriterion {
 ErosionCause erosion_cause(const ErosionCriterion& c, double jacobian_ratio, double dt_ratio,
                            double mean_eqps, double mean_damage);
 
+/// The faces an erosion exposes: the local nodes (a, b) of edge k of a Q1
+/// element (deal.II lexicographic order; edges 0–1, 1–3, 3–2, 2–0), ordered
+/// so that (t_y, −t_x), t = x_b − x_a, points out of the element. The order
+/// comes from the element's turning sense in its initial configuration x0,
+/// which no live element changes (a corner that folds erodes it), not from
+/// where its centroid lies now: a sheared jet-root element can be re-entrant
+/// with every Gauss point's det J > 0, and then its centroid can lie outside
+/// one of its own edges. Oriented by the centroid, such a face turned its
+/// normal into its own body, and the frictionless penalty then pulled the
+/// other body onto it (FEM, RZ, r = 40, 500 m/s: the particle, rebounding at
+/// 22 m/s, was pulled back into its crater).
+std::array<int, 2> outward_edge(const std::array<std::array<double, 2>, 4>& x0, int k);
+
 /// What erosion has removed so far.
 struct ErosionLedger {
   std::size_t elements = 0;
