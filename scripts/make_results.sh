@@ -397,13 +397,18 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # The seed case in axisymmetry, no cohesion, 500, 700, 900 m/s, both methods
   # conducting heat inside each body ([simulation] heat_conduction; k of the
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
-  # r = 12, 20, 40; at r = 20 the adiabatic runs beside them (the variant
-  # "adiabatic", whose change the sensitivity table shows) and the perturbation
-  # ensemble (velocity +-0.5 %, gap +-1 %). Two chains side
-  # by side, 1 thread a run: SPH and FEM's coarse runs, and FEM at r = 40.
+  # r = 12, 20, 40 and at r = 60 for CS_FEM_R60_VELOCITIES (default 500,700:
+  # about 20 min a run; at 900 m/s the r = 40 mesh already tangles); at r = 20
+  # the adiabatic runs beside them (the variant "adiabatic", whose change the
+  # sensitivity table shows) and the perturbation ensemble (velocity +-0.5 %,
+  # gap +-1 %). Two chains side by side, 1 thread a run: FEM at r = 60, and
+  # everything else.
   local o=runs/agreement_conduction v3=500,700,900
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
   local on=(--set simulation.heat_conduction=true)
+  local v60=${CS_FEM_R60_VELOCITIES:-500,700}
+  ( $B sweep "$DECK" --methods fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
+       --velocities "$v60" "${on[@]}" --resolutions 60 --out $o/fem_r60 ) & local c_pid=$!
   ( $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 12,20,30 --out $o/sph
     $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
     # The noise floor at r = 20: velocity +-0.5 %, gap +-1 %, both methods.
@@ -414,18 +419,18 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
     $B sweep "$DECK" --methods sph,fem "${rz[@]}" "${on[@]}" --resolutions 20 \
        --set "impact.gap=0.2525 um" --out $o/ens_gap+
     $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/sph_r40
-    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem ) & local a_pid=$!
-  ( $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40
-    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 60 --out $o/sph_r60 ) & local b_pid=$!
+    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem
+    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 60 --out $o/sph_r60 ) & local a_pid=$!
   wait $a_pid
-  wait $b_pid
+  wait $c_pid
   /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
-     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --variant "adiabatic=$o/adiabatic" \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 --variant "adiabatic=$o/adiabatic" \
      --ensemble "v±0.5%=$o/ens_v" --ensemble "gap-1%=$o/ens_gap-" --ensemble "gap+1%=$o/ens_gap+" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
   # Where each run's hottest points are (max T is one point's).
-  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/adiabatic \
+  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
      --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
 }
 
