@@ -137,3 +137,7 @@ set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)
 add_test(NAME AgreementTable.OrderDifferenceAndLostCrater
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_agreement_table.py)
 set_tests_properties(AgreementTable.OrderDifferenceAndLostCrater PROPERTIES LABELS unit)
+# The FEM interpenetration count (scripts/fem_interpenetration.py).
+add_test(NAME FemInterpenetration.DeepNodesAndFolds
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_fem_interpenetration.py)
+set_tests_properties(FemInterpenetration.DeepNodesAndFolds PROPERTIES LABELS unit)

@@ -1,0 +1,155 @@
+#!/usr/bin/env python3
+"""Whether an FEM run's mesh stayed a mesh: particle nodes inside the substrate,
+and inside other particle elements (issue 17: why the FEM holds a particle
+without cohesion at the jet).
+
+Penalty contact lets a node sit a few nanometres behind a face; a node deeper
+than a fraction of an element inside the other body has gone through its
+surface (the node-to-segment contact does not see a node more than half an
+element behind a face), and a particle node inside another particle element
+is a fold of the particle onto itself (there is no self-contact). Either way
+the reference is no longer a solid body. This reads each frame an FEM run
+wrote (frame_NNNN.h5, the live elements) and counts, per frame:
+  deep:   particle nodes inside a live substrate element and farther than
+          --depth × (D/r) from the substrate's boundary (the edges of one live
+          substrate element, which include the faces erosion exposed);
+  folded: particle nodes inside a live particle element they are not a
+          vertex of.
+
+Usage: fem_interpenetration.py --runs DIR [DIR ...] [--depth 0.5] [--diameter 25] --out FILE.md [--title T]
+Each DIR is a sweep directory (its FEM run directories are read) or a run directory.
+"""
+import argparse
+import json
+import os
+import re
+from collections import Counter
+
+import h5py
+import numpy as np
+
+
+def run_dirs(paths):
+    for p in paths:
+        if os.path.exists(os.path.join(p, "summary.json")):
+            yield p
+            continue
+        for name in sorted(os.listdir(p)):
+            d = os.path.join(p, name)
+            if name.startswith("fem_") and os.path.exists(os.path.join(d, "summary.json")):
+                yield d
+
+
+def frame_times(run):
+    """Times of frame_NNNN.h5 from frames.xdmf (the frames' index), in order."""
+    with open(os.path.join(run, "frames.xdmf"), encoding="utf-8") as f:
+        return [float(t) for t in re.findall(r'Time Value="([^"]+)"', f.read())]
+
+
+def inside(quad, pts):
+    """Crossing-number test of points against one quadrilateral."""
+    res = np.zeros(len(pts), bool)
+    for i in range(4):
+        a, b = quad[i], quad[(i + 1) % 4]
+        if a[1] == b[1]:
+            continue
+        crosses = (a[1] > pts[:, 1]) != (b[1] > pts[:, 1])
+        x_at = (b[0] - a[0]) * (pts[:, 1] - a[1]) / (b[1] - a[1]) + a[0]
+        res ^= crosses & (pts[:, 0] < x_at)
+    return res
+
+
+def boundary_distance(quads, pts):
+    """Distance of each point to the edges that belong to one quad only."""
+    count, ends = Counter(), {}
+    for q in quads:
+        for i in range(4):
+            a, b = tuple(q[i]), tuple(q[(i + 1) % 4])
+            key = (min(a, b), max(a, b))
+            count[key] += 1
+            ends[key] = (a, b)
+    edges = np.array([ends[k] for k, n in count.items() if n == 1])
+    a, b = edges[:, 0], edges[:, 1]
+    ab = b - a
+    len2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    out = np.empty(len(pts))
+    for k, p in enumerate(pts):
+        t = np.clip(np.einsum("ij,ij->i", p - a, ab) / len2, 0.0, 1.0)
+        out[k] = np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1))
+    return out
+
+
+def measure_frame(path, threshold):
+    with h5py.File(path, "r") as f:
+        x = np.round(f["nodes"][:] * 1e6, 6)  # µm; DataOut repeats a vertex per cell
+        cells = f["cells"][:]
+        body = f["body"][:, 0]
+        eroded = f["eroded"][:, 0]
+    live = [c for c in cells if eroded[c[0]] < 0.5]
+    sub = [x[c] for c in live if body[c[0]] > 0.5]
+    par = [x[c] for c in live if body[c[0]] < 0.5]
+    pts = np.unique(np.concatenate(par), axis=0)
+    in_sub = np.zeros(len(pts), bool)
+    folded = np.zeros(len(pts), bool)
+    for quads, hit, own_vertex_excluded in ((sub, in_sub, False), (par, folded, True)):
+        for q in quads:
+            lo, hi = q.min(0), q.max(0)
+            near = np.where(np.all((pts > lo) & (pts < hi), axis=1))[0]
+            if own_vertex_excluded:
+                near = np.array([i for i in near if np.min(np.abs(q - pts[i]).sum(1)) > 1e-6], int)
+            if len(near):
+                hit[near] |= inside(q, pts[near])
+    depth = boundary_distance(sub, pts[in_sub]) if in_sub.any() else np.zeros(0)
+    deep = depth > threshold
+    where = pts[in_sub][deep]
+    return {"nodes": len(pts), "deep": int(deep.sum()), "max_depth": float(depth.max()) if len(depth) else 0.0,
+            "folded": int(folded.sum()),
+            "first": tuple(where[np.argmax(depth[deep])]) if deep.any() else None}
+
+
+def measure_run(run, depth_fraction, diameter_um):
+    with open(os.path.join(run, "summary.json"), encoding="utf-8") as f:
+        s = json.load(f)
+    threshold = depth_fraction * diameter_um / s["resolution"]
+    times = frame_times(run)
+    rows = []
+    for k, t in enumerate(times):
+        path = os.path.join(run, f"frame_{k:04d}.h5")
+        if os.path.exists(path):
+            rows.append((t, measure_frame(path, threshold)))
+    return s, threshold, rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", nargs="+", required=True)
+    ap.add_argument("--depth", type=float, default=0.5, help="depth threshold in element sizes D/r")
+    ap.add_argument("--diameter", type=float, default=25.0, help="particle diameter D [µm] (the seed deck's)")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--title", default="")
+    a = ap.parse_args()
+    lines = [f"# FEM interpenetration{': ' + a.title if a.title else ''}", "",
+             f"`scripts/fem_interpenetration.py --depth {a.depth}` over each FEM run's frames. "
+             f"deep: particle nodes inside a live substrate element and more than {a.depth} × D/r "
+             "from the substrate's boundary (the node-to-segment contact no longer sees them); "
+             "folded: particle nodes inside another live particle element (no self-contact). "
+             "A run with either is no longer two solid bodies in contact.", "",
+             "| v [m/s] | r | COR | first deep node: t [ns], (x, y) [µm] | at the end: deep / particle nodes | deepest in the run [µm] | folded at the end | first fold t [ns] |",
+             "|---|---|---|---|---|---|---|---|"]
+    for run in run_dirs(a.runs):
+        s, threshold, rows = measure_run(run, a.depth, a.diameter)
+        if not rows:
+            continue
+        first = next(((t, m) for t, m in rows if m["deep"]), None)
+        fold = next((t for t, m in rows if m["folded"]), None)
+        t_end, end = rows[-1]
+        first_txt = f"{first[0] * 1e9:.0f}, ({first[1]['first'][0]:.1f}, {first[1]['first'][1]:.1f})" if first else "none"
+        lines.append(f"| {s['velocity_m_s']:.0f} | {s['resolution']} | {s['cor']:.4g} | {first_txt} | "
+                     f"{end['deep']} / {end['nodes']} | {max(m['max_depth'] for _, m in rows):.2f} | "
+                     f"{end['folded']} | {'none' if fold is None else f'{fold * 1e9:.0f}'} |")
+    with open(a.out, "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
