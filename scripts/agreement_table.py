@@ -32,6 +32,10 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
 from sweep_figures import richardson  # noqa: E402
+sys.path.insert(0, os.path.dirname(__file__))
+import fem_interpenetration  # noqa: E402
+
+DIAMETER_UM = 25.0  # the seed deck's particle: element size D/r for the tangling depth
 
 # (record key, label, unit scale, unit, target relative difference or None)
 METRICS = [
@@ -48,13 +52,29 @@ METRICS = [
 LOCALISING = {"max_eqps", "max_temperature_K"}
 
 
+def tangled_nodes(run_dir, rec):
+    """Particle nodes more than half an element inside the substrate in the
+    FEM run's last frame (scripts/fem_interpenetration.py); 0 for an SPH run
+    or a run without frames."""
+    if rec.get("method") != "fem" or not os.path.isdir(run_dir):
+        return 0
+    frames = sorted(f for f in os.listdir(run_dir) if f.startswith("frame_") and f.endswith(".h5"))
+    if not frames:
+        return 0
+    m = fem_interpenetration.measure_frame(os.path.join(run_dir, frames[-1]),
+                                           0.5 * DIAMETER_UM / rec["resolution"])
+    return m["deep"]
+
+
 def load_ladders(items):
-    """{method: {(velocity, resolution): (run_dir, record)}} of the ok runs."""
+    """{method: {(velocity, resolution): (run_dir, record)}} of the ok runs;
+    an FEM record carries "_tangled", its deep nodes at the end."""
     out = {}
     for item in items:
         method, d = item.split("=", 1)
         for run_dir, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
             if rec.get("method") == method and not rec.get("cohesion"):
+                rec["_tangled"] = tangled_nodes(run_dir, rec)
                 out.setdefault(method, {})[(rec["velocity_m_s"], rec["resolution"])] = (run_dir, rec)
     return out
 
@@ -97,11 +117,17 @@ def why_missing(rec):
         return ""
     if rec.get("status") != "ok":
         return "failed"
+    if rec.get("_tangled"):
+        return "tangled‡"
     return "lost†"
 
 
 def value(rec, key):
-    if rec is None or rec.get("status") != "ok":
+    """The metric, or None where the run gives no measurement of it: failed;
+    tangled (at its end the FEM mesh had particle nodes inside the substrate,
+    so the bodies were no longer two solids in contact and no metric of the
+    run is one of the impact); the crater lost."""
+    if rec is None or rec.get("status") != "ok" or rec.get("_tangled"):
         return None
     if key == "crater_depth_m" and crater_lost(rec):
         return None
@@ -251,7 +277,8 @@ def driver_lines(ladders, velocities):
             ke0 = 0.5 * v * v
             mass = E0 / ke0 if ke0 > 0 else float("nan")  # the particle's: E0 = ½ m v²
             ep = e.get("eroded_particle_mass", 0.0)
-            lines.append(f"| {v:g} | {m} | {max(rs)} | {100 * e['viscous'] / E0:.1f} | {100 * e['plastic'] / E0:.1f} | "
+            mark = f" (tangled‡: {rec['_tangled']} nodes)" if rec.get("_tangled") else ""
+            lines.append(f"| {v:g} | {m} | {max(rs)}{mark} | {100 * e['viscous'] / E0:.1f} | {100 * e['plastic'] / E0:.1f} | "
                          f"{100 * e['eroded'] / E0:.1f} | {100 * ep / mass:.2f} | {100 * e['absorbed'] / E0:.1f} | "
                          f"{100 * err:.2f} | {100 * cor * cor:.3f} | {ratio} |")
     return lines
@@ -383,7 +410,12 @@ def main():
               "differences shrink; otherwise the reason. failed: the run failed (its record says "
               "why); lost†: the FEM eroded the substrate's surface elements under the particle, and "
               "with them the points that measure the crater (it read below 0.2 × the particle's "
-              "penetration), or its folded jet dragged surface nodes deep (above 3 ×)."]
+              "penetration), or its folded jet dragged surface nodes deep (above 3 ×); tangled‡: at "
+              "its end the FEM run had particle nodes more than half an element (0.5 D/r) inside the "
+              "substrate, where its node-to-segment contact no longer sees them "
+              "(scripts/fem_interpenetration.py): the bodies are no longer two solids in contact, so "
+              "none of the run's metrics is one of the impact, and the finest run that is not tangled "
+              "stands for the method."]
     lines += ladder_tables(ladders, velocities)
     lines += driver_lines(ladders, velocities)
     lines += variant_lines(ladders, a.variant)

@@ -70,6 +70,30 @@ class WholeTable(unittest.TestCase):
             self.assertAlmostEqual(float(flat[6]), 1.4 / 1.5 - 1.0, places=12)
             self.assertEqual(flat[-1], "misses")  # 6.7 % > 5 %
 
+    def test_tangled_fem_run_gives_way_to_the_finest_one_that_is_not(self):
+        # FEM r = 40 ends with a particle node 0.8 µm inside the substrate
+        # (more than 0.5 D/r = 0.31 µm): its flattening 1.9 is no measurement,
+        # and SPH r = 40 is compared with FEM r = 20.
+        from test_fem_interpenetration import substrate, write_frame
+        with tempfile.TemporaryDirectory() as d:
+            for method, rs, flat in (("sph", (12, 20, 40), (1.2, 1.3, 1.4)),
+                                     ("fem", (12, 20, 40), (1.5, 1.5, 1.9))):
+                for r, f in zip(rs, flat):
+                    run = os.path.join(d, method, f"{method}_v700_r{r}")
+                    os.makedirs(run)
+                    with open(os.path.join(run, "summary.json"), "w") as out:
+                        json.dump(record(method, 700.0, r, f), out)
+            write_frame(os.path.join(d, "fem", "fem_v700_r40", "frame_0000.h5"),
+                        substrate() + [[(1, 0.001), (1.9, -0.8), (2, 1), (1, 1)]], [1, 1, 0])
+            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            with open(os.path.join(d, "t.csv")) as f:
+                rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
+            self.assertEqual(rows["flattening_ratio"][4], "20")  # the FEM resolution compared
+            self.assertAlmostEqual(float(rows["flattening_ratio"][6]), 1.4 / 1.5 - 1.0, places=12)
+            with open(os.path.join(d, "t.md")) as f:
+                self.assertIn("| 700 | 1.5 | 1.5 | tangled‡ |", f.read())
+
 
 if __name__ == "__main__":
     unittest.main()
