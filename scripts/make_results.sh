@@ -432,6 +432,9 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # Where each run's hottest points are (max T is one point's).
   /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
      --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
+  # Whether each FEM run stayed two solid bodies in contact (the table's tangled‡).
+  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+     --title "the FEM runs of agreement_conduction.md" --out results/fem_interpenetration_conduction.md
 }
 
 case "$step" in
