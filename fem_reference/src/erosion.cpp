@@ -5,6 +5,8 @@
 
 #include "solver_state.hpp"
 
+#include "q1_element.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <limits>
@@ -34,17 +36,16 @@ ErosionCause erosion_cause(const ErosionCriterion& c, double jacobian_ratio, dou
 }
 
 std::array<int, 2> outward_edge(const std::array<std::array<double, 2>, 4>& x0, int k) {
-  // Twice the signed area over the cycle 0 → 1 → 3 → 2: positive when
-  // counter-clockwise, and then the interior lies left of each edge.
-  constexpr int cycle[4] = {0, 1, 3, 2};
+  // The edges run round the cycle 0 → 1 → 3 → 2. Twice the signed area over
+  // it is positive when that is counter-clockwise, and then the interior lies
+  // left of each edge.
   double twice_area = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const auto& a = x0[cycle[i]];
-    const auto& b = x0[cycle[(i + 1) % 4]];
+  for (const auto& ed : internal::q1_edges) {
+    const auto& a = x0[ed[0]];
+    const auto& b = x0[ed[1]];
     twice_area += a[0] * b[1] - b[0] * a[1];
   }
-  constexpr int edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};  // = internal::q1_edges
-  const int a = edges[k][0], b = edges[k][1];
+  const int a = internal::q1_edges[k][0], b = internal::q1_edges[k][1];
   return twice_area > 0.0 ? std::array<int, 2>{a, b} : std::array<int, 2>{b, a};
 }
 
