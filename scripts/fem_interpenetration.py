@@ -20,24 +20,16 @@ Usage: fem_interpenetration.py --runs DIR [DIR ...] [--depth 0.5] [--diameter 25
 Each DIR is a sweep directory (its FEM run directories are read) or a run directory.
 """
 import argparse
-import json
 import os
 import re
+import sys
 from collections import Counter
 
 import h5py
 import numpy as np
 
-
-def run_dirs(paths):
-    for p in paths:
-        if os.path.exists(os.path.join(p, "summary.json")):
-            yield p
-            continue
-        for name in sorted(os.listdir(p)):
-            d = os.path.join(p, name)
-            if name.startswith("fem_") and os.path.exists(os.path.join(d, "summary.json")):
-                yield d
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
+import csbench_runs  # noqa: E402
 
 
 def frame_times(run):
@@ -107,9 +99,7 @@ def measure_frame(path, threshold):
             "first": tuple(where[np.argmax(depth[deep])]) if deep.any() else None}
 
 
-def measure_run(run, depth_fraction, diameter_um):
-    with open(os.path.join(run, "summary.json"), encoding="utf-8") as f:
-        s = json.load(f)
+def measure_run(run, s, depth_fraction, diameter_um):
     threshold = depth_fraction * diameter_um / s["resolution"]
     times = frame_times(run)
     rows = []
@@ -136,8 +126,10 @@ def main():
              "A run with either is no longer two solid bodies in contact.", "",
              "| v [m/s] | r | COR | first deep node: t [ns], (x, y) [µm] | at the end: deep / particle nodes | deepest in the run [µm] | folded at the end | first fold t [ns] |",
              "|---|---|---|---|---|---|---|---|"]
-    for run in run_dirs(a.runs):
-        s, threshold, rows = measure_run(run, a.depth, a.diameter)
+    for run, rec in csbench_runs.find_runs(a.runs):
+        if rec.get("method") != "fem":
+            continue
+        s, threshold, rows = measure_run(run, rec, a.depth, a.diameter)
         if not rows:
             continue
         first = next(((t, m) for t, m in rows if m["deep"]), None)
