@@ -35,8 +35,6 @@ from sweep_figures import richardson  # noqa: E402
 sys.path.insert(0, os.path.dirname(__file__))
 import fem_interpenetration  # noqa: E402
 
-DIAMETER_UM = 25.0  # the seed deck's particle: element size D/r for the tangling depth
-
 # (record key, label, unit scale, unit, target relative difference or None)
 METRICS = [
     ("flattening_ratio", "flattening", 1.0, "", 0.05),
@@ -52,20 +50,6 @@ METRICS = [
 LOCALISING = {"max_eqps", "max_temperature_K"}
 
 
-def tangled_nodes(run_dir, rec):
-    """Particle nodes more than half an element inside the substrate in the
-    FEM run's last frame (scripts/fem_interpenetration.py); 0 for an SPH run
-    or a run without frames."""
-    if rec.get("method") != "fem" or not os.path.isdir(run_dir):
-        return 0
-    frames = sorted(f for f in os.listdir(run_dir) if f.startswith("frame_") and f.endswith(".h5"))
-    if not frames:
-        return 0
-    m = fem_interpenetration.measure_frame(os.path.join(run_dir, frames[-1]),
-                                           0.5 * DIAMETER_UM / rec["resolution"])
-    return m["deep"]
-
-
 def load_ladders(items):
     """{method: {(velocity, resolution): (run_dir, record)}} of the ok runs;
     an FEM record carries "_tangled", its deep nodes at the end."""
@@ -74,7 +58,8 @@ def load_ladders(items):
         method, d = item.split("=", 1)
         for run_dir, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
             if rec.get("method") == method and not rec.get("cohesion"):
-                rec["_tangled"] = tangled_nodes(run_dir, rec)
+                rec["_tangled"] = (fem_interpenetration.deep_nodes_at_end(run_dir, rec)
+                                   if method == "fem" else 0)
                 out.setdefault(method, {})[(rec["velocity_m_s"], rec["resolution"])] = (run_dir, rec)
     return out
 

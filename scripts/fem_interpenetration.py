@@ -31,6 +31,14 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
 
+DEPTH_FRACTION = 0.5  # of an element, D/r: the node-to-segment search's reach behind a face
+SEED_DIAMETER_UM = 25.0  # the seed deck's particle (runs record no diameter)
+
+
+def threshold_um(resolution, depth_fraction=DEPTH_FRACTION, diameter_um=SEED_DIAMETER_UM):
+    """The depth below which a particle node is "deep" inside the substrate."""
+    return depth_fraction * diameter_um / resolution
+
 
 def frame_times(run):
     """Times of frame_NNNN.h5 from frames.xdmf (the frames' index), in order."""
@@ -96,25 +104,36 @@ def measure_frame(path, threshold):
     where = pts[in_sub][deep]
     return {"nodes": len(pts), "deep": int(deep.sum()), "max_depth": float(depth.max()) if len(depth) else 0.0,
             "folded": int(folded.sum()),
-            "first": tuple(where[np.argmax(depth[deep])]) if deep.any() else None}
+            "deepest_at": tuple(where[np.argmax(depth[deep])]) if deep.any() else None}
 
 
-def measure_run(run, s, depth_fraction, diameter_um):
-    threshold = depth_fraction * diameter_um / s["resolution"]
-    times = frame_times(run)
-    rows = []
-    for k, t in enumerate(times):
-        path = os.path.join(run, f"frame_{k:04d}.h5")
-        if os.path.exists(path):
-            rows.append((t, measure_frame(path, threshold)))
-    return s, threshold, rows
+def frames(run):
+    """[(t, path)] of the frames the run wrote, in order (t None without
+    frames.xdmf)."""
+    names = sorted(n for n in os.listdir(run) if re.fullmatch(r"frame_\d{4}\.h5", n))
+    times = frame_times(run) if os.path.exists(os.path.join(run, "frames.xdmf")) else []
+    return [(times[int(n[6:10])] if int(n[6:10]) < len(times) else None, os.path.join(run, n))
+            for n in names]
+
+
+def measure_run(run, rec, depth_fraction=DEPTH_FRACTION, diameter_um=SEED_DIAMETER_UM):
+    """[(t, measure_frame)] over the run's frames."""
+    threshold = threshold_um(rec["resolution"], depth_fraction, diameter_um)
+    return [(t, measure_frame(p, threshold)) for t, p in frames(run)]
+
+
+def deep_nodes_at_end(run, rec):
+    """Particle nodes deep inside the substrate in the run's last frame (0
+    without frames): the agreement table's "tangled" runs."""
+    fr = frames(run) if os.path.isdir(run) else []
+    return measure_frame(fr[-1][1], threshold_um(rec["resolution"]))["deep"] if fr else 0
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", nargs="+", required=True)
-    ap.add_argument("--depth", type=float, default=0.5, help="depth threshold in element sizes D/r")
-    ap.add_argument("--diameter", type=float, default=25.0, help="particle diameter D [µm] (the seed deck's)")
+    ap.add_argument("--depth", type=float, default=DEPTH_FRACTION, help="depth threshold in element sizes D/r")
+    ap.add_argument("--diameter", type=float, default=SEED_DIAMETER_UM, help="particle diameter D [µm] (the seed deck's)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
     a = ap.parse_args()
@@ -129,14 +148,15 @@ def main():
     for run, rec in csbench_runs.find_runs(a.runs):
         if rec.get("method") != "fem":
             continue
-        s, threshold, rows = measure_run(run, rec, a.depth, a.diameter)
+        rows = measure_run(run, rec, a.depth, a.diameter)
         if not rows:
             continue
         first = next(((t, m) for t, m in rows if m["deep"]), None)
         fold = next((t for t, m in rows if m["folded"]), None)
         t_end, end = rows[-1]
-        first_txt = f"{first[0] * 1e9:.0f}, ({first[1]['first'][0]:.1f}, {first[1]['first'][1]:.1f})" if first else "none"
-        lines.append(f"| {s['velocity_m_s']:.0f} | {s['resolution']} | {s['cor']:.4g} | {first_txt} | "
+        first_txt = (f"{first[0] * 1e9:.0f}, ({first[1]['deepest_at'][0]:.1f}, {first[1]['deepest_at'][1]:.1f})"
+                     if first else "none")
+        lines.append(f"| {rec['velocity_m_s']:.0f} | {rec['resolution']} | {rec['cor']:.4g} | {first_txt} | "
                      f"{end['deep']} / {end['nodes']} | {max(m['max_depth'] for _, m in rows):.2f} | "
                      f"{end['folded']} | {'none' if fold is None else f'{fold * 1e9:.0f}'} |")
     with open(a.out, "w", encoding="utf-8") as f:

@@ -53,7 +53,7 @@ class Interpenetration(unittest.TestCase):
         self.assertEqual(m["nodes"], 4)
         self.assertEqual(m["deep"], 1)
         self.assertAlmostEqual(m["max_depth"], 0.8, places=9)
-        self.assertEqual(m["first"], (1.9, -0.8))
+        self.assertEqual(m["deepest_at"], (1.9, -0.8))
         self.assertEqual(m["folded"], 0)
 
     def test_penalty_overlap_is_not_deep(self):
