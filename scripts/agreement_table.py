@@ -258,7 +258,7 @@ def driver_lines(ladders, velocities):
                 continue
             E0 = e["E0"]
             cor, err = rec["cor"], rec["energy"]["total_error_rel"]
-            ratio = f"{err / cor ** 2:.2f}" if cor > 0 else "∞ (no rebound)"
+            ratio = error_ratio(rec)
             ke0 = 0.5 * v * v
             mass = E0 / ke0 if ke0 > 0 else float("nan")  # the particle's: E0 = ½ m v²
             ep = e.get("eroded_particle_mass", 0.0)
@@ -269,29 +269,49 @@ def driver_lines(ladders, velocities):
     return lines
 
 
+def error_ratio(rec):
+    """The energy error against the rebound energy COR² E0, as a cell."""
+    cor, err = rec.get("cor", 0.0), rec.get("energy", {}).get("total_error_rel")
+    if err is None:
+        return ""
+    return f"{err / cor ** 2:.2f}" if cor > 0 else "∞ (no rebound)"
+
+
 def variant_lines(ladders, items):
-    """Each variant run against the ladder run of its method, velocity and resolution."""
+    """Each variant run against the ladder run of its method, velocity and
+    resolution. An FEM variant is checked for tangling like a ladder run."""
     if not items:
         return []
     keys = [k for k, *_ in METRICS]
     lines = ["", "## Sensitivity: one numerical parameter changed", "",
              "Each row: the variant's value and its change against the ladder run of the same method, "
-             "velocity and resolution.", "",
-             "| variant | method | r | v [m/s] | " + " | ".join(l for _, l, *_ in METRICS) + " |",
-             "|---|---|---|---|" + "---|" * len(keys)]
+             "velocity and resolution (no change where that run gives no value: tangled‡, lost† or "
+             "failed); the variant's energy error against its rebound energy COR² E0.", "",
+             "| variant | method | r | v [m/s] | " + " | ".join(l for _, l, *_ in METRICS) +
+             " | error / COR² E0 |",
+             "|---|---|---|---|" + "---|" * (len(keys) + 1)]
     for item in items:
         label, d = item.split("=", 1)
-        for _, rec in sorted(csbench_runs.find_runs([d], on_error=lambda *_: None),
-                             key=lambda t: (t[1].get("method"), t[1].get("velocity_m_s"))):
+        for run_dir, rec in sorted(csbench_runs.find_runs([d], on_error=lambda *_: None),
+                                   key=lambda t: (t[1].get("method"), t[1].get("resolution"),
+                                                  t[1].get("velocity_m_s"))):
             m, v, r = rec.get("method"), rec.get("velocity_m_s"), rec.get("resolution")
+            if m == "fem" and rec.get("status") == "ok":
+                rec["_tangled"] = fem_interpenetration.deep_nodes_at_end(run_dir, rec)
             base = ladders.get(m, {}).get((v, r))
             cells = []
             for key, _, scale, _, _ in METRICS:
                 x, b = value(rec, key), value(base[1], key) if base else None
-                cells.append("" if x is None else f"{scale * x:.3g} ({fmt_pct(rel(x, b))})")
+                change = rel(x, b)
+                cells.append("" if x is None else f"{scale * x:.3g}" +
+                             ("" if change is None else f" ({fmt_pct(change)})"))
             if rec.get("status") != "ok":
                 cells = [f"failed: {rec.get('status')}"] + [""] * (len(keys) - 1)
-            lines.append(f"| {label} | {m} | {r} | {v:g} | " + " | ".join(cells) + " |")
+            elif rec.get("_tangled"):
+                n_deep = rec['_tangled']
+                cells = [f"tangled‡: {n_deep} node{'' if n_deep == 1 else 's'} deep"] + [""] * (len(keys) - 1)
+            lines.append(f"| {label} | {m} | {r} | {v:g} | " + " | ".join(cells) +
+                         f" | {error_ratio(rec) if rec.get('status') == 'ok' else ''} |")
     return lines
 
 
@@ -347,6 +367,22 @@ def plot(ladders, velocities, path, title):
     fig.savefig(path, dpi=130)
 
 
+def write_variants_only(a, ladders, ladder_root):
+    """OUT/NAME.md: what each numerical parameter does to the metrics, beside
+    the ladders it changes (whose own table is another file)."""
+    lines = [f"# Numerical parameters: {a.title}", "",
+             f"`scripts/make_results.sh {a.name}`: one numerical parameter changed at a time, against "
+             f"the ladders of `{ladder_root}/` (their agreement table is its own file). Both methods "
+             "measure every metric with the one outcome layer (docs/design.md)."]
+    lines += variant_lines(ladders, a.variant)
+    lines += [line for line in cost_lines({}, a.variant)]
+    os.makedirs(a.out, exist_ok=True)
+    md = os.path.join(a.out, a.name + ".md")
+    with open(md, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {md}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ladder", action="append", default=[], metavar="METHOD=DIR")
@@ -357,16 +393,21 @@ def main():
     ap.add_argument("--title", default="the seed case in RZ (axisymmetric), no cohesion")
     ap.add_argument("--out", default="results")
     ap.add_argument("--name", default="agreement")
+    ap.add_argument("--variants-only", action="store_true",
+                    help="write only OUT/NAME.md: the variants against the ladders, and their cost")
     a = ap.parse_args()
 
     ladders = load_ladders(a.ladder)
-    if not {"sph", "fem"} <= set(ladders):
+    if not a.variants_only and not {"sph", "fem"} <= set(ladders):
         sys.exit("agreement_table.py: needs an sph and an fem ladder with ok runs")
+    ladder_root = os.path.dirname(os.path.normpath(a.ladder[0].split("=", 1)[1]))
+    if a.variants_only:
+        write_variants_only(a, ladders, ladder_root)
+        return
     velocities = sorted({v for m in ladders.values() for v, _ in m})
     spreads = ensemble_spreads(ladders, a.ensemble)
     rows, common = agreement_rows(ladders, velocities, spreads, a.spread_resolution)
 
-    ladder_root = os.path.dirname(os.path.normpath(a.ladder[0].split("=", 1)[1]))
     spread_text = (f"Spread: the perturbation ensemble at r = {a.spread_resolution} (gap ±1 %, velocity "
                    "±0.5 %; half the range over the mean, the larger of the two methods)." if a.ensemble
                    else "Spread: none measured here (no perturbation ensemble), so the COR target is 20 %.")

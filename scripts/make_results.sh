@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -437,6 +437,49 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
      --title "the FEM runs of agreement_conduction.md" --out results/fem_interpenetration_conduction.md
 }
 
+run_agreement_numerics() {  # issue 17: the numerical parameters that hold the methods apart
+  # After agreement_conduction (its ladders are the baseline): RZ, no cohesion,
+  # conduction on, 500, 700, 900 m/s, one parameter changed at a time:
+  #  - SPH at r = 20, 30, 40, 60 with the Balsara (1995) switch, and with half
+  #    the artificial viscosity (alpha = 0.5, beta = 1): does the viscosity,
+  #    21 % of E0 at r = 60, hold SPH's crater and COR apart from the FEM's?
+  #  - FEM at r = 20, 40 with the contact penalty factor f_s = 1 and 2 (0.5 in
+  #    the ladders): the 900 m/s r = 40 mesh tangles at 0.5.
+  # Writes agreement_numerics.md (each variant against the baseline run of its
+  # resolution) and, with each SPH variant as SPH's ladder against the same
+  # FEM, agreement_balsara.* and agreement_av_half.*. Two chains side by side,
+  # 1 thread a run (about 40 min on the 2-core machine).
+  local c=runs/agreement_conduction o=runs/agreement_numerics
+  [[ -d $c/fem_r40 ]] || { echo "agreement_numerics: run agreement_conduction first" >&2; exit 2; }
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities 500,700,900
+            --set simulation.heat_conduction=true)
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_balsara=true --resolutions 20,30,40,60 \
+       --out $o/balsara
+    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=2 --resolutions 20,40 \
+       --out $o/fem_penalty2 ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_alpha=0.5 --set sph.av_beta=1 \
+       --resolutions 20,30,40,60 --out $o/av_half
+    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=1 --resolutions 20,40 \
+       --out $o/fem_penalty1 ) & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60
+             --ensemble "v±0.5%=$c/ens_v" --ensemble "gap-1%=$c/ens_gap-" --ensemble "gap+1%=$c/ens_gap+")
+  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
+     --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
+     --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
+     --variant "FEM contact penalty 2=$o/fem_penalty2" \
+     --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
+  # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
+  # difference from the (unchanged) FEM.
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/balsara "${fem[@]}" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the Balsara switch" \
+     --out results --name agreement_balsara
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/av_half "${fem[@]}" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with α = 0.5, β = 1" \
+     --out results --name agreement_av_half
+}
+
 case "$step" in
   checkpoints) run_checkpoints ;;
   scaling) /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md ;;
@@ -456,6 +499,11 @@ case "$step" in
   agreement) run_agreement ;;
   agreement_plane) run_agreement_plane ;;
   agreement_conduction) run_agreement_conduction ;;
-  all) run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold; run_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|geometry|taylor|all]" >&2; exit 2 ;;
+  agreement_numerics) run_agreement_numerics ;;
+  all)  # every step, each after the ones it reads (many hours on two cores)
+    run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold
+    run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
+    run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_plane; run_mixed_mode_plane_fem
+    run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics ;;
+  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|geometry|taylor|all]" >&2; exit 2 ;;
 esac

@@ -95,5 +95,28 @@ class WholeTable(unittest.TestCase):
                 self.assertIn("| 700 | 1.5 | 1.5 | tangled‡ |", f.read())
 
 
+    def test_variants_only_marks_a_tangled_fem_variant_and_gives_the_error_ratio(self):
+        # Ladder FEM r = 40 at 700 m/s, flattening 1.5; variant A 1.65 (+10 %),
+        # COR 0.05 and energy error 0.001: 0.001 / 0.05² = 0.40; variant B ends
+        # with a node 0.8 µm deep (> 0.5 D/r = 0.31 µm): no metric, "tangled‡".
+        from test_fem_interpenetration import substrate, write_frame
+        with tempfile.TemporaryDirectory() as d:
+            for sub, f in (("fem", 1.5), ("a", 1.65), ("b", 1.7)):
+                run = os.path.join(d, sub, "fem_v700_r40")
+                os.makedirs(run)
+                with open(os.path.join(run, "summary.json"), "w") as out:
+                    json.dump(record("fem", 700.0, 40, f), out)
+            write_frame(os.path.join(d, "b", "fem_v700_r40", "frame_0000.h5"),
+                        substrate() + [[(1, 0.001), (1.9, -0.8), (2, 1), (1, 1)]], [1, 1, 0])
+            subprocess.run([sys.executable, SCRIPT, "--variants-only", "--ladder", f"fem={d}/fem",
+                            "--variant", f"A={d}/a", "--variant", f"B={d}/b", "--out", d, "--name", "v"],
+                           check=True, capture_output=True)
+            with open(os.path.join(d, "v.md")) as f:
+                text = f.read()
+            self.assertIn("| A | fem | 40 | 700 | 1.65 (+10 %) |", text)
+            self.assertIn("| 0.40 |", text)
+            self.assertIn("| B | fem | 40 | 700 | tangled‡: 1 node deep |", text)
+            self.assertFalse(os.path.exists(os.path.join(d, "v.csv")))  # the ladders' table is another file
+
 if __name__ == "__main__":
     unittest.main()
