@@ -1,0 +1,170 @@
+# The issue-17 steps of scripts/make_results.sh: SPH against FEM at converged
+# resolution (agreement, agreement_plane, agreement_conduction,
+# agreement_numerics). Sourced by make_results.sh, which sets B (the csbench
+# binary) and DECK (the seed deck) and runs from the repository root.
+run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resolution ladders
+  # The seed case in axisymmetry, 500-1000 m/s: SPH at r = 12, 20, 30 and 40
+  # (60 at 500, 700, 900 m/s), FEM at r = 12, 20 and 40; at r = 20 (500,
+  # 700, 900 m/s) the perturbation ensemble (velocity +-0.5 %, gap +-1 %) and
+  # one-at-a-time variants of the numerical parameters. Two chains side by
+  # side, 1 thread a run: SPH then FEM's coarse runs, and FEM at r = 40
+  # (about 50 min each on the 2-core machine).
+  local o=runs/agreement
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1)
+  local v3=500,700,900 vpm=497.5,502.5,696.5,703.5,895.5,904.5
+  members() {       # $1 = method: the ensemble and the variants at r = 20
+    local m=$1
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $vpm --resolutions 20 --out $o/ens_${m}_v
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "impact.gap=0.2475 um" --out $o/ens_${m}_gap-
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "impact.gap=0.2525 um" --out $o/ens_${m}_gap+
+    $B sweep "$DECK" --methods $m "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set "substrate.absorbing_width=0 um" --out $o/var_${m}_reflecting
+  }
+  sph_chain() {
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500:1000:100 --resolutions 12,20,30 --out $o/rz_sph
+    members sph
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.av_alpha=0.5 --set sph.av_beta=1 --out $o/var_sph_av_half
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.contact_stiffness=2 --out $o/var_sph_contact_x2
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set sph.h_over_dx=1.6 --out $o/var_sph_h1.6
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_sph_r40
+  }
+  sph_finest() {
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities $v3 --resolutions 60 --out $o/rz_sph_r60
+  }
+  fem_chain() {
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 12,20 --out $o/rz_fem
+    members fem
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.contact_penalty=1.0 --out $o/var_fem_penalty_x2
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.q_quadratic=0.75 --set fem.q_linear=0.03 --out $o/var_fem_q_half
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
+       --set fem.erosion_jacobian_ratio=0.02 --set fem.erosion_dt_ratio=0.02 --out $o/var_fem_erode_later
+  }
+  fem_fine() {
+    $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_fem_r40
+  }
+  (sph_chain; fem_chain; sph_finest) & local a_pid=$!
+  fem_fine & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  local args=(--ladder sph=$o/rz_sph --ladder sph=$o/rz_sph_r40 --ladder sph=$o/rz_sph_r60
+              --ladder fem=$o/rz_fem --ladder fem=$o/rz_fem_r40)
+  local m
+  for m in sph fem; do
+    args+=(--ensemble "$m v±0.5%=$o/ens_${m}_v" --ensemble "$m gap-1%=$o/ens_${m}_gap-"
+           --ensemble "$m gap+1%=$o/ens_${m}_gap+" --variant "$m reflecting=$o/var_${m}_reflecting")
+  done
+  args+=(--variant "sph α 0.5 β 1=$o/var_sph_av_half" --variant "sph contact ×2=$o/var_sph_contact_x2"
+         --variant "sph h/dx 1.6=$o/var_sph_h1.6" --variant "fem penalty ×2=$o/var_fem_penalty_x2"
+         --variant "fem bulk viscosity ½=$o/var_fem_q_half" --variant "fem erosion later=$o/var_fem_erode_later")
+  /usr/bin/python3 scripts/agreement_table.py "${args[@]}" --out results --name agreement
+}
+run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 700, 900 m/s
+  # The seed deck as it is (plane strain), no cohesion: SPH at r = 12, 20, 30, 40,
+  # FEM at r = 12, 20, 40. Two chains side by side, 1 thread a run: SPH and FEM's
+  # coarse runs, and FEM at r = 40 (about 50 min each on the 2-core machine).
+  local o=runs/agreement_plane v3=500,700,900
+  local ps=(--cohesion off --threads 1 --velocities $v3)
+  ( $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 40 --out $o/sph_r40
+    $B sweep "$DECK" --methods sph "${ps[@]}" --resolutions 12,20,30 --out $o/sph ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 40 --out $o/fem_r40
+    $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 12,20 --out $o/fem ) & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --title "the seed case in plane strain, no cohesion" \
+     --out results --name agreement_plane
+}
+
+run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
+  # The seed case in axisymmetry, no cohesion, 500, 700, 900 m/s, both methods
+  # conducting heat inside each body ([simulation] heat_conduction; k of the
+  # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
+  # r = 12, 20, 40 and at r = 60 for CS_FEM_R60_VELOCITIES (default 500,700:
+  # about 20 min a run; at 900 m/s the r = 40 mesh already tangles); at r = 20
+  # the adiabatic runs beside them (the variant "adiabatic", whose change the
+  # sensitivity table shows) and the perturbation ensemble (velocity +-0.5 %,
+  # gap +-1 %). Two chains side by side, 1 thread a run: FEM at r = 60, and
+  # everything else.
+  local o=runs/agreement_conduction v3=500,700,900
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
+  local on=(--set simulation.heat_conduction=true)
+  local v60=${CS_FEM_R60_VELOCITIES:-500,700}
+  ( $B sweep "$DECK" --methods fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
+       --velocities "$v60" "${on[@]}" --resolutions 60 --out $o/fem_r60 ) & local c_pid=$!
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 12,20,30 --out $o/sph
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
+    # The noise floor at r = 20: velocity +-0.5 %, gap +-1 %, both methods.
+    $B sweep "$DECK" --methods sph,fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
+       "${on[@]}" --velocities 497.5,502.5,696.5,703.5,895.5,904.5 --resolutions 20 --out $o/ens_v
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" "${on[@]}" --resolutions 20 \
+       --set "impact.gap=0.2475 um" --out $o/ens_gap-
+    $B sweep "$DECK" --methods sph,fem "${rz[@]}" "${on[@]}" --resolutions 20 \
+       --set "impact.gap=0.2525 um" --out $o/ens_gap+
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/sph_r40
+    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 12,20 --out $o/fem
+    $B sweep "$DECK" --methods fem "${rz[@]}" "${on[@]}" --resolutions 40 --out $o/fem_r40
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 60 --out $o/sph_r60 ) & local a_pid=$!
+  wait $a_pid
+  wait $c_pid
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 --variant "adiabatic=$o/adiabatic" \
+     --ensemble "v±0.5%=$o/ens_v" --ensemble "gap-1%=$o/ens_gap-" --ensemble "gap+1%=$o/ens_gap+" \
+     --title "the seed case in RZ, no cohesion, heat conduction on" \
+     --out results --name agreement_conduction
+  # Where each run's hottest points are (max T is one point's).
+  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
+     --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
+  # Whether each FEM run stayed two solid bodies in contact (the table's tangled‡).
+  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+     --title "the FEM runs of agreement_conduction.md" --out results/fem_interpenetration_conduction.md
+}
+
+run_agreement_numerics() {  # issue 17: the numerical parameters that hold the methods apart
+  # After agreement_conduction (its ladders are the baseline): RZ, no cohesion,
+  # conduction on, 500, 700, 900 m/s, one parameter changed at a time:
+  #  - SPH at r = 20, 30, 40, 60 with the Balsara (1995) switch, and with half
+  #    the artificial viscosity (alpha = 0.5, beta = 1): does the viscosity,
+  #    21 % of E0 at r = 60, hold SPH's crater and COR apart from the FEM's?
+  #  - FEM at r = 20, 40 with the contact penalty factor f_s = 1 and 2 (0.5 in
+  #    the ladders): the 900 m/s r = 40 mesh tangles at 0.5.
+  # Writes agreement_numerics.md (each variant against the baseline run of its
+  # resolution) and, with each SPH variant as SPH's ladder against the same
+  # FEM, agreement_balsara.* and agreement_av_half.*. Two chains side by side,
+  # 1 thread a run (about 40 min on the 2-core machine).
+  local c=runs/agreement_conduction o=runs/agreement_numerics
+  [[ -d $c/fem_r40 ]] || { echo "agreement_numerics: run agreement_conduction first" >&2; exit 2; }
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities 500,700,900
+            --set simulation.heat_conduction=true)
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_balsara=true --resolutions 20,30,40,60 \
+       --out $o/balsara
+    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=2 --resolutions 20,40 \
+       --out $o/fem_penalty2 ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_alpha=0.5 --set sph.av_beta=1 \
+       --resolutions 20,30,40,60 --out $o/av_half
+    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=1 --resolutions 20,40 \
+       --out $o/fem_penalty1 ) & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60
+             --ensemble "v±0.5%=$c/ens_v" --ensemble "gap-1%=$c/ens_gap-" --ensemble "gap+1%=$c/ens_gap+")
+  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
+     --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
+     --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
+     --variant "FEM contact penalty 2=$o/fem_penalty2" \
+     --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
+  # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
+  # difference from the (unchanged) FEM.
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/balsara "${fem[@]}" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the Balsara switch" \
+     --out results --name agreement_balsara
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/av_half "${fem[@]}" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with α = 0.5, β = 1" \
+     --out results --name agreement_av_half
+}
