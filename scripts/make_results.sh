@@ -341,5 +341,5 @@ case "$step" in
     run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
     run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_plane; run_mixed_mode_plane_fem
     run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics ;;
-  *) echo "usage: $0 [main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|geometry|taylor|all]" >&2; exit 2 ;;
+  *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|all]" >&2; exit 2 ;;
 esac
