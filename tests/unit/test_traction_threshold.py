@@ -13,7 +13,7 @@ import unittest
 HERE = os.path.dirname(__file__)
 sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
-import sweep_figures  # noqa: E402
+import threshold_report  # noqa: E402
 import traction_threshold as tt  # noqa: E402
 
 
@@ -145,7 +145,7 @@ class Report(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             with open(os.path.join(d, "threshold.json"), "w") as f:
                 json.dump({"tolerance_MPa": 1.0, "range_MPa": [10, 40], "rows": rows}, f)
-            sweep_figures.cmd_threshold(argparse.Namespace(dirs=[d], out=d, tractions=[28.0, 35.0], no_cohesion=[], delta_c=0.2e-6))
+            threshold_report.cmd_threshold(argparse.Namespace(dirs=[d], out=d, tractions=[28.0, 35.0], no_cohesion=[], delta_c=0.2e-6))
             with open(os.path.join(d, "threshold.md")) as f:
                 text = f.read()
             self.assertTrue(os.path.exists(os.path.join(d, "threshold.png")))
