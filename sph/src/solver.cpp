@@ -67,6 +67,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   // and the initial accelerations.
   pack_motion();
   if (update_stress(0.0)) {
+    update_conduction_correction();
     if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, 0.0);
     if (has_wall_) wall_.compute_forces(sys_);
     update_acceleration(0.0);
@@ -170,6 +171,7 @@ bool Solver::step() {
   if (opt_.xsph_epsilon > 0.0) kick(0.5 * dt);
   if (!kick_and_drift(dt)) return false;  // integration.cpp
   if (!update_stress(dt)) return false;   // stress_update.cpp
+  update_conduction_correction();         // heat_conduction.cpp
   if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, dt);
   if (has_wall_) wall_.compute_forces(sys_);
   double max_rate = 0.0;  // momentum, then each particle's closing kick

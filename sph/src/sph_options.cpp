@@ -55,6 +55,10 @@ SphOptions parse_sph_options(const deck::Case& c) {
   o.xsph_epsilon = number("xsph_epsilon", o.xsph_epsilon);
   r.require("xsph_epsilon", o.xsph_epsilon >= 0.0 && o.xsph_epsilon <= 1.0, "must lie in [0, 1]");
 
+  o.conduction_tensor_correction =
+      r.choice_or("conduction_laplacian", {"brookshaw", "tensor_corrected"}, "brookshaw") ==
+      "tensor_corrected";
+
   o.contact_stiffness = number("contact_stiffness", o.contact_stiffness);
   r.require("contact_stiffness", o.contact_stiffness > 0.0 && o.contact_stiffness <= 20.0,
             "must lie in (0, 20] (times the bulk modulus; stiffer needs a smaller time step)");

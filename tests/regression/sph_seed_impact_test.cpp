@@ -78,12 +78,14 @@ namespace {
 // Every particle loop gathers in a fixed neighbour order and reduces only with
 // min/max, so the state after N steps is bitwise the same for any thread count.
 void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometry,
-                                                      bool heat_conduction = false) {
+                                                      bool heat_conduction = false,
+                                                      bool tensor_correction = false) {
   auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
                                "benchmarks/cases/al_on_al_seed.toml");
   c.geometry = geometry;
   c.simulation.heat_conduction = heat_conduction;
-  const auto o = cs::sph::parse_sph_options(c);
+  auto o = cs::sph::parse_sph_options(c);
+  o.conduction_tensor_correction = tensor_correction;
   std::vector<double> x[2], vy[2], p[2], T[2];
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
@@ -117,6 +119,12 @@ TEST(SphSeedImpact, AxisymmetricBitwiseIdenticalForOneAndTwoThreads) {
 TEST(SphSeedImpact, ConductingBitwiseIdenticalForOneAndTwoThreads) {
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain, true);
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, true);
+}
+
+// The conduction correction is a per-particle sum in list order too.
+TEST(SphSeedImpact, ConductionCorrectionBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain, true, true);
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, true, true);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ TEST(SphOptions, DefaultsWithoutSection) {
   EXPECT_DOUBLE_EQ(o.absorbing.width, 2.0 * c.particle.diameter);  // deck default: 2 D
   EXPECT_DOUBLE_EQ(cs::sph::SphOptions{}.absorbing.width, 0.0);    // programs: off
   EXPECT_TRUE(o.ring_disc);
+  EXPECT_FALSE(o.conduction_tensor_correction);  // Brookshaw's Laplacian
 }
 
 // benchmarks/cases/sph_seed_options.toml documents every key at its default:
@@ -82,6 +83,7 @@ TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   EXPECT_EQ(o.one_to_one_bonds, d.one_to_one_bonds);
   EXPECT_EQ(o.tributary_bond_area, d.tributary_bond_area);
   EXPECT_EQ(o.fixed_layers, d.fixed_layers);
+  EXPECT_EQ(o.conduction_tensor_correction, d.conduction_tensor_correction);
   EXPECT_EQ(o.absorbing.width, d.absorbing.width);
   EXPECT_EQ(o.absorbing.strength, d.absorbing.strength);
 }
@@ -100,6 +102,7 @@ contact_stiffness = 2.0
 bond_matching = "one_to_one"
 bond_area = "tributary"
 disc_lattice = "square"
+conduction_laplacian = "tensor_corrected"
 )");
   const auto o = cs::sph::parse_sph_options(c);
   EXPECT_DOUBLE_EQ(o.h_over_dx, 1.2);
@@ -114,6 +117,7 @@ disc_lattice = "square"
   EXPECT_TRUE(o.one_to_one_bonds);
   EXPECT_TRUE(o.tributary_bond_area);
   EXPECT_FALSE(o.ring_disc);
+  EXPECT_TRUE(o.conduction_tensor_correction);
 }
 
 TEST(SphOptions, EndRuleKeysMovedToSimulation) {

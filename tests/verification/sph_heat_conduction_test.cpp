@@ -46,7 +46,8 @@ struct Decay {
 };
 
 Decay measure(deck::Geometry geometry, double expected_rate,
-              const std::function<double(double, double)>& mode, int nx = 24, int ny = 32) {
+              const std::function<double(double, double)>& mode, int nx = 24, int ny = 32,
+              bool tensor_correction = false) {
   const double dx = 24.0e-6 / nx;
   mat::ModelOptions mo;
   mo.plasticity = false;
@@ -56,7 +57,9 @@ Decay measure(deck::Geometry geometry, double expected_rate,
   add_rectangle(sys, 0.0, 0.0, nx, ny, 0.0, 0.0);
   auto& p0 = sys.particles;
   for (std::size_t i = 0; i < p0.size(); ++i) p0.state[i].T = kT0 + kDeltaT * mode(p0.x[i], p0.y[i]);
-  Solver s(std::move(sys), SphOptions{}, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
+  SphOptions options;
+  options.conduction_tensor_correction = tensor_correction;
+  Solver s(std::move(sys), options, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
   const auto& p = s.system().particles;
 
   auto amplitude = [&] {
@@ -103,14 +106,14 @@ Decay measure(deck::Geometry geometry, double expected_rate,
 // The decay rate against the analytic one, and Σ m e kept to round-off (every
 // pair's flows are equal and opposite).
 void check(const std::string& name, const Decay& d, double expected, const std::string& quantity,
-           const std::string& source) {
+           const std::string& source, double tolerance = 2.5e-2) {
   std::printf("%s: rate %.5g 1/s, analytic %.5g, error %.2f %%, %lld steps, heat drift %.2g, "
               "max speed %.2g m/s\n",
               name.c_str(), d.rate, expected, 100.0 * (d.rate / expected - 1.0), d.steps,
               d.heat_drift, d.max_speed);
   EXPECT_GT(d.steps, 100);
   EXPECT_EQ(d.max_speed, 0.0);
-  cs::test::expect_verified(name, quantity, d.rate, expected, 2.5e-2, source);
+  cs::test::expect_verified(name, quantity, d.rate, expected, tolerance, source);
   cs::test::expect_bounded(name + "_heat", "heat drift / sum m|T - T0|", d.heat_drift, 1e-12,
                            "antisymmetric pair flows: exact zero");
 }
@@ -133,10 +136,53 @@ TEST(SphHeatConduction, BesselModeOfAnInsulatedCylinderDecaysAtTheAnalyticRate) 
         "alpha lambda^2, lambda R = 3.8317, insulated cylinder");
 }
 
+// The tensor-corrected Laplacian ([sph] conduction_laplacian =
+// "tensor_corrected") against the same modes. Its free surfaces conduct at the
+// interior's rate: a prototype of the operator (the Rayleigh quotient of the
+// cosine mode on the lattice) gives −0.09, −0.03, −0.00 % with 4, 8, 16 rows
+// where Brookshaw's gives −12.6, −6.4, −3.3 %, and −0.2 % on a strip two rows
+// thick (Brookshaw −25 %). Asserted on the thin slab (4 rows, where
+// Brookshaw's −12.5 % is far outside), on the 32-row slab and on the
+// cylinder, to 0.5 %: measured +0.03 % (4 rows), +0.11 % (32 rows) and
+// +0.06 % (cylinder), against Brookshaw's −12.5, −1.7 and −1.7 %; Σ m e is
+// still kept to round-off (pair weights symmetric in i and j).
+TEST(SphHeatConduction, TensorCorrectedLaplacianConductsAtTheRateAlongFreeSurfaces) {
+  const double L = 24.0e-6;
+  const double expected = conducting_aluminium().thermal_diffusivity() * (M_PI / L) * (M_PI / L);
+  const auto cosine = [&](double x, double) { return std::cos(M_PI * x / L); };
+  check("sph_conduction_slab_4_rows_tensor_corrected",
+        measure(deck::Geometry::plane_strain, expected, cosine, 24, 4, true), expected,
+        "decay rate of cos(pi x/L), 4 rows [1/s]", "alpha (pi/L)^2, insulated slab", 5e-3);
+  check("sph_conduction_slab_tensor_corrected",
+        measure(deck::Geometry::plane_strain, expected, cosine, 24, 32, true), expected,
+        "decay rate of cos(pi x/L) [1/s]", "alpha (pi/L)^2, insulated slab", 5e-3);
+  const double R = 24.0e-6, lambda = kBesselZero / R;
+  const double expected_rz = conducting_aluminium().thermal_diffusivity() * lambda * lambda;
+  check("sph_conduction_cylinder_tensor_corrected",
+        measure(deck::Geometry::axisymmetric, expected_rz,
+                [&](double r, double) { return std::cyl_bessel_j(0.0, lambda * r); }, 24, 32, true),
+        expected_rz, "decay rate of J0(lambda r) [1/s]",
+        "alpha lambda^2, lambda R = 3.8317, insulated cylinder", 5e-3);
+}
+
+// Brookshaw's sum on the thin slab, for contrast: −12.5 % (the −50 %/rows
+// law above), so the corrected test's 0.5 % has teeth.
+TEST(SphHeatConduction, BrookshawLaplacianIsSlowOnAThinSlab) {
+  const double L = 24.0e-6;
+  const double expected = conducting_aluminium().thermal_diffusivity() * (M_PI / L) * (M_PI / L);
+  const Decay d = measure(deck::Geometry::plane_strain, expected,
+                          [&](double x, double) { return std::cos(M_PI * x / L); }, 24, 4);
+  std::printf("thin slab, Brookshaw: error %.2f %%\n", 100.0 * (d.rate / expected - 1.0));
+  EXPECT_NEAR(d.rate / expected - 1.0, -0.125, 0.01);
+}
+
 // Stability at the step limit 0.1 ρ c h²/k: particle noise of ±10 K, in
 // plane strain and in RZ (the axis reflections), decays (to 1 % of it in 300
 // steps) instead of growing.
+// With the tensor correction too: its weights (up to 3 at a surface) stiffen
+// the operator, and the step limit must still hold.
 TEST(SphHeatConduction, ParticleNoiseDecaysAtTheStepLimit) {
+  for (bool tensor_correction : {false, true})
   for (auto geometry : {deck::Geometry::plane_strain, deck::Geometry::axisymmetric}) {
     const double dx = 1.0e-6;
     mat::ModelOptions mo;
@@ -148,7 +194,9 @@ TEST(SphHeatConduction, ParticleNoiseDecaysAtTheStepLimit) {
     std::mt19937 random(7);
     std::uniform_real_distribution<double> noise(-10.0, 10.0);
     for (auto& st : sys.particles.state) st.T = kT0 + noise(random);
-    Solver s(std::move(sys), SphOptions{}, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
+    SphOptions options;
+    options.conduction_tensor_correction = tensor_correction;
+    Solver s(std::move(sys), options, ContactSetup{}, DomainBox{-1e-3, 1e-3, -1e-3, 1e-3});
     const auto& p = s.system().particles;
     auto deviation = [&] {
       double mean = 0.0, dev = 0.0;
@@ -160,8 +208,9 @@ TEST(SphHeatConduction, ParticleNoiseDecaysAtTheStepLimit) {
     const double initial = deviation();
     for (int k = 0; k < 300; ++k) ASSERT_TRUE(s.step()) << s.failure();
     const double final = deviation();
-    std::printf("noise (%s): max deviation %.3g K -> %.3g K\n",
-                geometry == deck::Geometry::axisymmetric ? "RZ" : "plane", initial, final);
+    std::printf("noise (%s, %s): max deviation %.3g K -> %.3g K\n",
+                geometry == deck::Geometry::axisymmetric ? "RZ" : "plane",
+                tensor_correction ? "tensor-corrected" : "Brookshaw", initial, final);
     EXPECT_GT(initial, 5.0);
     EXPECT_LT(final, 0.05 * initial);
   }

@@ -186,6 +186,9 @@ private:
   void setup_heat_conduction();
   template <bool kRZ>
   double conduction_rate(std::size_t i) const;  ///< de_i/dt of conduction [W/kg]
+  void update_conduction_correction();  ///< C_i of every particle, after update_stress
+  template <bool kRZ>
+  void update_conduction_correction_in();
   std::string where(std::size_t i) const;
   bool fail(const std::string& what);
 
@@ -229,6 +232,7 @@ private:
   };
   std::vector<NeighborMotion> motion_;
   std::vector<double> corr00_, corr01_, corr11_;  // kernel-gradient correction B (symmetric)
+  std::vector<double> cond00_, cond01_, cond11_;  // conduction correction C (heat_conduction.cpp)
   // Axisymmetric only: the pair density η = 2π r ρ (plane strain reads ρ)
   // and the hoop acceleration σ_θθ/(ρ r).
   std::vector<double> eta_, hoop_;

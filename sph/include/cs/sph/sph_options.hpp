@@ -66,6 +66,14 @@ struct SphOptions {
   /// XSPH position smoothing ε (Monaghan 1989); 0 = off, 0.5 typical when used.
   double xsph_epsilon = 0.0;
 
+  // --- Heat conduction (with [simulation] heat_conduction) ----------------------
+  /// The pair Laplacian of heat_conduction.cpp: Brookshaw's sum (false), which
+  /// is cut at a free surface (an insulated slab's mode decays −50 %/(rows
+  /// across) too slowly), or the same sum with each pair weighted by
+  /// ½ e_ij·(C_i + C_j)·e_ij (true), C_i the tensor that makes particle i's sum
+  /// exact for a quadratic temperature; C = I in a full support.
+  bool conduction_tensor_correction = false;
+
   // --- Particle–substrate contact (penalty, compressive only) ----------------
   /// Pair stiffness per unit depth as a multiple of the bulk modulus K = ρ0 c0²:
   /// k = factor × K, so a particle column pressed through the contact layer
