@@ -53,6 +53,34 @@ double balsara_expected(const std::array<double, 4>& A, double dt, double c, dou
   return div / (div + curl + 1e-4 * c / h);
 }
 
+// One step of Δt of an n × n block in the linear field v = A x, with the
+// switch on and off (artificial stress off): each particle's viscous heating
+// in both runs, the sound speeds before the step and the smoothing length.
+struct SwitchedStep {
+  std::vector<double> heat_on, heat_off, sound_speed;
+  double h = 0.0;
+};
+
+SwitchedStep step_with_and_without_switch(const std::array<double, 4>& A, int n, double dt) {
+  const VelocityField v = [A](double x, double y) {
+    return std::array<double, 2>{A[0] * x + A[1] * y, A[2] * x + A[3] * y};
+  };
+  SphOptions on, off;
+  on.fixed_time_step = off.fixed_time_step = dt;
+  on.artificial_stress = off.artificial_stress = false;
+  on.av_balsara = true;
+  Solver s_on(block(n, kDx, v), on, ContactSetup{}, kBox);
+  Solver s_off(block(n, kDx, v), off, ContactSetup{}, kBox);
+  SwitchedStep out;
+  out.sound_speed = s_on.system().particles.sound_speed;
+  out.h = s_on.smoothing_length();
+  EXPECT_TRUE(s_on.step()) << s_on.failure();
+  EXPECT_TRUE(s_off.step()) << s_off.failure();
+  out.heat_on = s_on.system().particles.viscous_work;
+  out.heat_off = s_off.system().particles.viscous_work;
+  return out;
+}
+
 TEST(SphBalsara, HeatingRatioEqualsSwitchValue) {
   const int n = 20;
   const double dt = 1e-12;
@@ -67,27 +95,13 @@ TEST(SphBalsara, HeatingRatioEqualsSwitchValue) {
       {"pure shear 1e8/s", {0.0, 1e8, 1e8, 0.0}},
   };
   for (const auto& bc : cases) {
-    const auto A = bc.a;
-    const VelocityField v = [A](double x, double y) {
-      return std::array<double, 2>{A[0] * x + A[1] * y, A[2] * x + A[3] * y};
-    };
-    SphOptions on, off;
-    on.fixed_time_step = off.fixed_time_step = dt;
-    on.artificial_stress = off.artificial_stress = false;
-    on.av_balsara = true;
-    Solver s_on(block(n, kDx, v), on, ContactSetup{}, kBox);
-    Solver s_off(block(n, kDx, v), off, ContactSetup{}, kBox);
-    const auto c0 = s_on.system().particles.sound_speed;
-    ASSERT_TRUE(s_on.step()) << s_on.failure();
-    ASSERT_TRUE(s_off.step()) << s_off.failure();
-    const auto& pn = s_on.system().particles;
-    const auto& pf = s_off.system().particles;
+    const SwitchedStep r = step_with_and_without_switch(bc.a, n, dt);
     double max_err = 0.0, f_seen = 0.0, f_exp = 0.0, min_off = 1e300;
     for (std::size_t i : interior(n, 6)) {
-      f_exp = balsara_expected(A, dt, c0[i], s_on.smoothing_length());
-      f_seen = pn.viscous_work[i] / pf.viscous_work[i];
+      f_exp = balsara_expected(bc.a, dt, r.sound_speed[i], r.h);
+      f_seen = r.heat_on[i] / r.heat_off[i];
       max_err = std::max(max_err, std::abs(f_seen - f_exp));
-      min_off = std::min(min_off, pf.viscous_work[i]);
+      min_off = std::min(min_off, r.heat_off[i]);
     }
     std::cout << bc.name << ": heating ratio on/off " << f_seen << ", Balsara f " << f_exp
               << " (max |difference| " << max_err << ")\n";
@@ -105,20 +119,10 @@ TEST(SphBalsara, CompressionKeepsAndShearRemovesViscosity) {
   const int n = 20;
   const double dt = 1e-12;
   const auto ratio = [&](const std::array<double, 4>& A) {
-    const VelocityField v = [A](double x, double y) {
-      return std::array<double, 2>{A[0] * x + A[1] * y, A[2] * x + A[3] * y};
-    };
-    SphOptions on, off;
-    on.fixed_time_step = off.fixed_time_step = dt;
-    on.artificial_stress = off.artificial_stress = false;
-    on.av_balsara = true;
-    Solver s_on(block(n, kDx, v), on, ContactSetup{}, kBox);
-    Solver s_off(block(n, kDx, v), off, ContactSetup{}, kBox);
-    EXPECT_TRUE(s_on.step() && s_off.step());
+    const SwitchedStep s = step_with_and_without_switch(A, n, dt);
     double lo = 1e300, hi = 0.0;
     for (std::size_t i : interior(n, 6)) {
-      const double r = s_on.system().particles.viscous_work[i] /
-                       s_off.system().particles.viscous_work[i];
+      const double r = s.heat_on[i] / s.heat_off[i];
       lo = std::min(lo, r);
       hi = std::max(hi, r);
     }
