@@ -214,6 +214,44 @@ def ladder_tables(ladders, velocities):
     return lines
 
 
+def ladder_convergence(ladder, v, key):
+    """(order, estimate or reason) of one method's ladder at velocity v."""
+    rs = sorted({r for vv, r in ladder if vv == v})
+    recs = [ladder[(v, r)][1] for r in rs]
+    pts = [(r, value(rec, key)) for r, rec in zip(rs, recs)]
+    return convergence(pts, key, adiabatic=not any(conducts(rec) for rec in recs))
+
+
+def why_apart(ladders, v, key, fin):
+    """What the measurements say of a difference, for the verdict: whether
+    each method's ladder converges on the metric (the three finest, as in the
+    ladder tables), a finer run left out as tangled, and, for the COR and the
+    contact time, a run whose energy error exceeds the rebound energy COR² E0
+    it would have to resolve."""
+    notes = []
+    converged = {}
+    for m in ("sph", "fem"):
+        r_used = fin[m][0]
+        if r_used is None:
+            continue
+        p, f = ladder_convergence(ladders[m], v, key)
+        converged[m] = p is not None
+        if p is None:
+            notes.append(f"{m.upper()} not converging ({f})")
+        finer = [r for (vv, r) in ladders[m] if vv == v and r > r_used]
+        if finer and all(ladders[m][(v, r)][1].get("_tangled") for r in finer):
+            notes.append(f"{m.upper()} r = {', '.join(map(str, sorted(finer)))} tangled‡")
+        if key in ("cor", "contact_time_s"):
+            rec = ladders[m][(v, r_used)][1]
+            cor, err = rec.get("cor", 0.0), rec.get("energy", {}).get("total_error_rel")
+            if err is not None and cor > 0 and err > cor * cor:
+                notes.append(f"{m.upper()} energy error {err / cor ** 2:.1f} × COR² E0")
+    if converged.get("sph") and converged.get("fem"):
+        est = {m: ladder_convergence(ladders[m], v, key)[1] for m in ("sph", "fem")}
+        notes.append(f"both converge: Richardson SPH/FEM − 1 = {fmt_pct(rel(est['sph'], est['fem']), 1)}")
+    return "; ".join(notes)
+
+
 def agreement_rows(ladders, velocities, spreads, spread_r):
     """One row per (metric, velocity): finest values, difference, trend, target."""
     rows = []
@@ -231,9 +269,10 @@ def agreement_rows(ladders, velocities, spreads, spread_r):
             s = max([x for x in s if x is not None], default=None)
             tol = None if target is None else (max(target, 2.0 * s) if key == "cor" and s else target)
             verdict = "" if tol is None or d is None else ("meets" if abs(d) <= tol else "misses")
+            why = why_apart(ladders, v, key, fin) if verdict else ""
             rows.append(dict(metric=label, key=key, velocity=v, scale=scale, unit=unit,
                              sph_r=fin["sph"][0], sph=fin["sph"][1], fem_r=fin["fem"][0], fem=fin["fem"][1],
-                             diff=d, trend=trend, spread=s, target=tol, verdict=verdict))
+                             diff=d, trend=trend, spread=s, target=tol, verdict=verdict, why=why))
     return rows, common
 
 
@@ -420,7 +459,12 @@ def main():
              "Difference = SPH / FEM − 1 at the finest resolution of each; trend = the same difference "
              f"at each resolution both ran ({', '.join(f'r = {r}' for r in common)}). {spread_text} "
              "Target (issue 17): flattening and "
-             "crater depth 5 %, contact time 15 %, COR max(20 %, 2 × spread).", "",
+             "crater depth 5 %, contact time 15 %, COR max(20 %, 2 × spread). After the verdict, what "
+             "the measurements say of the difference: a ladder that does not converge on the metric "
+             "(its three finest resolutions), finer runs left out as tangled, a COR or contact time "
+             "whose run's energy error exceeds the rebound energy COR² E0, and where both ladders "
+             "converge the difference of their Richardson estimates (then the difference is one of "
+             "the methods, not of resolution).", "",
              "| metric | v [m/s] | SPH (r) | FEM (r) | difference | trend | spread | target | |",
              "|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
@@ -429,7 +473,8 @@ def main():
         trend = " → ".join(fmt_pct(row["trend"][r]) or "–" for r in common)
         lines.append(f"| {row['metric']} | {row['velocity']:g} | {cell(row['sph'], row['sph_r'])} | "
                      f"{cell(row['fem'], row['fem_r'])} | {fmt_pct(row['diff'], 1)} | {trend} | "
-                     f"{pct_cell(row['spread'], '±', 1)} | {pct_cell(row['target'], '', 0)} | {row['verdict']} |")
+                     f"{pct_cell(row['spread'], '±', 1)} | {pct_cell(row['target'], '', 0)} | "
+                     f"{row['verdict']}{(': ' + row['why']) if row['why'] else ''} |")
     lines += ["", "## Each method's ladder", "",
               "Observed order p and Richardson estimate from the three finest resolutions "
               "(generalised Richardson extrapolation, Roache 1998), where they are monotone and the "
@@ -455,11 +500,11 @@ def main():
         w = csv.writer(f)
         w.writerow(["metric", "velocity_m_s", "sph_resolution", "sph", "fem_resolution", "fem",
                     "difference_rel"] + [f"difference_rel_r{r}" for r in common] +
-                   ["ensemble_spread_rel", "target_rel", "verdict"])
+                   ["ensemble_spread_rel", "target_rel", "verdict", "why"])
         for row in rows:
             w.writerow([row["key"], row["velocity"], row["sph_r"], row["sph"], row["fem_r"], row["fem"],
                         row["diff"]] + [row["trend"][r] for r in common] +
-                       [row["spread"], row["target"], row["verdict"]])
+                       [row["spread"], row["target"], row["verdict"], row["why"]])
     plot(ladders, velocities, os.path.join(a.out, a.name + ".png"), a.title)
     print(f"wrote {md}, {a.name}.csv, {a.name}.png")
 

@@ -68,7 +68,9 @@ class WholeTable(unittest.TestCase):
             flat = rows["flattening_ratio"]
             # SPH r = 40 against FEM r = 20: 1.4 / 1.5 - 1.
             self.assertAlmostEqual(float(flat[6]), 1.4 / 1.5 - 1.0, places=12)
-            self.assertEqual(flat[-1], "misses")  # 6.7 % > 5 %
+            self.assertEqual(flat[-2], "misses")  # 6.7 % > 5 %
+            # SPH r = 12, 20, 40 converges (differences shrink); FEM has two resolutions.
+            self.assertEqual(flat[-1], "FEM not converging (fewer than three resolutions)")
 
     def test_tangled_fem_run_gives_way_to_the_finest_one_that_is_not(self):
         # FEM r = 40 ends with a particle node 0.8 µm inside the substrate
@@ -117,6 +119,30 @@ class WholeTable(unittest.TestCase):
             self.assertIn("| 0.40 |", text)
             self.assertIn("| B | fem | 40 | 700 | tangled‡: 1 node deep |", text)
             self.assertFalse(os.path.exists(os.path.join(d, "v.csv")))  # the ladders' table is another file
+
+    def test_verdict_says_why(self):
+        # Flattening f = f* + C/r² at r = 12, 20, 40 in both methods (SPH 1.4,
+        # FEM 1.5 in the limit): both converge, their Richardson estimates
+        # differ by 1.4/1.5 − 1 = −6.7 %. The FEM's energy error 0.01 against
+        # COR² = 0.0025 is 4 × the rebound energy: its COR is not resolved.
+        with tempfile.TemporaryDirectory() as d:
+            for method, limit in (("sph", 1.4), ("fem", 1.5)):
+                for r in (12, 20, 40):
+                    rec = record(method, 700.0, r, limit - 20.0 / r ** 2, cor=0.05 if method == "fem" else 0.08)
+                    if method == "fem":
+                        rec["energy"]["total_error_rel"] = 0.01
+                    run = os.path.join(d, method, f"{method}_v700_r{r}")
+                    os.makedirs(run)
+                    with open(os.path.join(run, "summary.json"), "w") as out:
+                        json.dump(rec, out)
+            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            with open(os.path.join(d, "t.csv")) as f:
+                rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
+            self.assertEqual(rows["flattening_ratio"][-2], "misses")
+            self.assertEqual(rows["flattening_ratio"][-1], "both converge: Richardson SPH/FEM − 1 = -6.7 %")
+            self.assertEqual(rows["cor"][-2], "misses")  # 0.08 / 0.05 − 1 = +60 %
+            self.assertIn("FEM energy error 4.0 × COR² E0", rows["cor"][-1])
 
 if __name__ == "__main__":
     unittest.main()
