@@ -132,24 +132,32 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
   #  - SPH at r = 20, 30, 40, 60 with the Balsara (1995) switch, and with half
   #    the artificial viscosity (alpha = 0.5, beta = 1): does the viscosity,
   #    21 % of E0 at r = 60, hold SPH's crater and COR apart from the FEM's?
-  #  - FEM at r = 20, 40 with the contact penalty factor f_s = 1 and 2 (0.5 in
-  #    the ladders): the 900 m/s r = 40 mesh tangles at 0.5.
+  #  - FEM with the contact penalty factor f_s = 1 and 2 (0.5 in the ladders)
+  #    at r = 20, and at r = 40 at 500 m/s (where the ladder's FEM resolves its
+  #    rebound) and 900 m/s (where its mesh tangles at 0.5).
   # Writes agreement_numerics.md (each variant against the baseline run of its
   # resolution) and, with each SPH variant as SPH's ladder against the same
   # FEM, agreement_balsara.* and agreement_av_half.*. Two chains side by side,
-  # 1 thread a run (about 40 min on the 2-core machine).
+  # 1 thread a run (about an hour on the 2-core machine).
   local c=runs/agreement_conduction o=runs/agreement_numerics
   [[ -d $c/fem_r40 ]] || { echo "agreement_numerics: run agreement_conduction first" >&2; exit 2; }
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities 500,700,900
             --set simulation.heat_conduction=true)
+  penalty() {  # $1 = f_s: FEM at r = 20, and at r = 40 where the ladder's FEM resolves its
+    # rebound (500 m/s) and where its mesh tangles (900 m/s)
+    local f=$1 on=(--cohesion off --set case.geometry=axisymmetric --threads 1
+                   --set simulation.heat_conduction=true --set fem.contact_penalty=$1)
+    $B sweep "$DECK" --methods fem "${on[@]}" --velocities 500,700,900 --resolutions 20 \
+       --out $o/fem_penalty$f
+    $B sweep "$DECK" --methods fem "${on[@]}" --velocities 500,900 --resolutions 40 \
+       --out $o/fem_penalty${f}_r40
+  }
   ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_balsara=true --resolutions 20,30,40,60 \
        --out $o/balsara
-    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=2 --resolutions 20,40 \
-       --out $o/fem_penalty2 ) & local a_pid=$!
+    penalty 2 ) & local a_pid=$!
   ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_alpha=0.5 --set sph.av_beta=1 \
        --resolutions 20,30,40,60 --out $o/av_half
-    $B sweep "$DECK" --methods fem "${rz[@]}" --set fem.contact_penalty=1 --resolutions 20,40 \
-       --out $o/fem_penalty1 ) & local b_pid=$!
+    penalty 1 ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
   local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60
@@ -157,7 +165,8 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
   /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
      --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
      --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
-     --variant "FEM contact penalty 2=$o/fem_penalty2" \
+     --variant "FEM contact penalty 1=$o/fem_penalty1_r40" --variant "FEM contact penalty 2=$o/fem_penalty2" \
+     --variant "FEM contact penalty 2=$o/fem_penalty2_r40" \
      --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
   # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
   # difference from the (unchanged) FEM.
