@@ -169,7 +169,9 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --variant "FEM contact penalty 2=$o/fem_penalty2_r40" \
      --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
   # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
-  # difference from the (unchanged) FEM.
+  # difference from the (unchanged) FEM. No ensemble: its SPH members ran
+  # without the variant, so they are no noise floor of it.
+  fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
   /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/balsara "${fem[@]}" \
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the Balsara switch" \
      --out results --name agreement_balsara
