@@ -160,8 +160,7 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
     penalty 1 ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
-  local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60
-             --ensemble "v±0.5%=$c/ens_v" --ensemble "gap-1%=$c/ens_gap-" --ensemble "gap+1%=$c/ens_gap+")
+  local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
   /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
      --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
      --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
@@ -170,8 +169,8 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
   # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
   # difference from the (unchanged) FEM. No ensemble: its SPH members ran
-  # without the variant, so they are no noise floor of it.
-  fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
+  # without the variant, so they are no noise floor of it (and the variants'
+  # table uses none).
   /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/balsara "${fem[@]}" \
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the Balsara switch" \
      --out results --name agreement_balsara

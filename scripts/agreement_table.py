@@ -229,26 +229,26 @@ def why_apart(ladders, v, key, fin):
     contact time, a run whose energy error exceeds the rebound energy COR² E0
     it would have to resolve."""
     notes = []
-    converged = {}
+    estimate = {}  # the Richardson estimate of each ladder that converges
     for m in ("sph", "fem"):
         r_used = fin[m][0]
         if r_used is None:
             continue
         p, f = ladder_convergence(ladders[m], v, key)
-        converged[m] = p is not None
         if p is None:
             notes.append(f"{m.upper()} not converging ({f})")
+        else:
+            estimate[m] = f
         finer = [r for (vv, r) in ladders[m] if vv == v and r > r_used]
         if finer and all(ladders[m][(v, r)][1].get("_tangled") for r in finer):
             notes.append(f"{m.upper()} r = {', '.join(map(str, sorted(finer)))} tangled‡")
         if key in ("cor", "contact_time_s"):
-            rec = ladders[m][(v, r_used)][1]
-            cor, err = rec.get("cor", 0.0), rec.get("energy", {}).get("total_error_rel")
-            if err is not None and cor > 0 and err > cor * cor:
-                notes.append(f"{m.upper()} energy error {err / cor ** 2:.1f} × COR² E0")
-    if converged.get("sph") and converged.get("fem"):
-        est = {m: ladder_convergence(ladders[m], v, key)[1] for m in ("sph", "fem")}
-        notes.append(f"both converge: Richardson SPH/FEM − 1 = {fmt_pct(rel(est['sph'], est['fem']), 1)}")
+            x = energy_error_ratio(ladders[m][(v, r_used)][1])
+            if x is not None and 1.0 < x < math.inf:  # no rebound: nothing to resolve
+                notes.append(f"{m.upper()} energy error {x:.1f} × COR² E0")
+    if len(estimate) == 2:
+        notes.append("both converge: Richardson SPH/FEM − 1 = "
+                     f"{fmt_pct(rel(estimate['sph'], estimate['fem']), 1)}")
     return "; ".join(notes)
 
 
@@ -308,12 +308,19 @@ def driver_lines(ladders, velocities):
     return lines
 
 
-def error_ratio(rec):
-    """The energy error against the rebound energy COR² E0, as a cell."""
+def energy_error_ratio(rec):
+    """The energy error against the rebound energy COR² E0: None without an
+    error on record, inf without a rebound."""
     cor, err = rec.get("cor", 0.0), rec.get("energy", {}).get("total_error_rel")
     if err is None:
-        return ""
-    return f"{err / cor ** 2:.2f}" if cor > 0 else "∞ (no rebound)"
+        return None
+    return err / cor ** 2 if cor > 0 else math.inf
+
+
+def error_ratio(rec):
+    """energy_error_ratio as a cell."""
+    x = energy_error_ratio(rec)
+    return "" if x is None else ("∞ (no rebound)" if math.isinf(x) else f"{x:.2f}")
 
 
 def variant_lines(ladders, items):

@@ -167,28 +167,22 @@ double Solver::conduction_rate(std::size_t i) const {
   const double eta2 = kConductionEta2 * h_ * h_;
   const double ri = kRZ ? ring_radius(me.x) : 0.0;
   double sum = 0.0;
-  if (opt_.conduction_tensor_correction) {
-    const double c00 = cond00_[i], c01 = cond01_[i], c11 = cond11_[i];
-    for (int kk = 0; kk < count; ++kk) {
-      const auto [j, s] = decode_entry<kRZ>(nb[kk], n_real);  // a reflection flips C_xy
-      const NeighborState& o = nbs[j];
-      const double dx = me.x - s * o.x, dy = me.y - o.y;
-      const double r2 = dx * dx + dy * dy;
-      const double weight = kRZ ? ri + ring_radius(o.x) : 2.0;
-      // w_ij r² = ½ r·(C_i + C_j)·r
-      const double wr2 = 0.5 * ((c00 + cond00_[j]) * dx * dx + 2.0 * (c01 + s * cond01_[j]) * dx * dy +
-                                (c11 + cond11_[j]) * dy * dy);
-      sum += o.mass / o.rho * weight * (me.T - o.T) * slot_f[kk] * wr2 / (r2 + eta2);
-    }
-  } else {
-    for (int kk = 0; kk < count; ++kk) {
-      const auto [j, s] = decode_entry<kRZ>(nb[kk], n_real);
-      const NeighborState& o = nbs[j];
-      const double dx = me.x - s * o.x, dy = me.y - o.y;
-      const double r2 = dx * dx + dy * dy;
-      const double weight = kRZ ? ri + ring_radius(o.x) : 2.0;  // (κ_i + κ_j)/k
-      sum += o.mass / o.rho * weight * (me.T - o.T) * slot_f[kk] * r2 / (r2 + eta2);
-    }
+  // With the tensor correction the pair's r² becomes w_ij r² = ½ r·(C_i + C_j)·r
+  // (a reflection flips C_xy); without it the sum is Brookshaw's, bitwise.
+  const bool correct = opt_.conduction_tensor_correction;
+  const double c00 = correct ? cond00_[i] : 0.0, c01 = correct ? cond01_[i] : 0.0;
+  const double c11 = correct ? cond11_[i] : 0.0;
+  for (int kk = 0; kk < count; ++kk) {
+    const auto [j, s] = decode_entry<kRZ>(nb[kk], n_real);
+    const NeighborState& o = nbs[j];
+    const double dx = me.x - s * o.x, dy = me.y - o.y;
+    const double r2 = dx * dx + dy * dy;
+    const double weight = kRZ ? ri + ring_radius(o.x) : 2.0;  // (κ_i + κ_j)/k
+    const double wr2 =
+        correct ? 0.5 * ((c00 + cond00_[j]) * dx * dx + 2.0 * (c01 + s * cond01_[j]) * dx * dy +
+                         (c11 + cond11_[j]) * dy * dy)
+                : r2;
+    sum += o.mass / o.rho * weight * (me.T - o.T) * slot_f[kk] * wr2 / (r2 + eta2);
   }
   return (kRZ ? 2.0 * M_PI : 1.0) * k * sum / me.rho;
 }
