@@ -6,6 +6,7 @@ add_library(cs_harness STATIC
   csbench/cmd_compare.cpp
   csbench/cmd_hugoniot.cpp
   csbench/cmd_materials.cpp
+  csbench/cmd_measure.cpp
   csbench/cmd_run.cpp
   csbench/cmd_sweep.cpp
   csbench/compare.cpp

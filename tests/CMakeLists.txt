@@ -83,6 +83,22 @@ foreach(method sph fem)
   endif()
 endforeach()
 
+# `csbench measure`: the outcome layer's metrics at every frame of a run; the
+# last frame's are the record's.
+foreach(method sph fem)
+  if(TARGET cs_${method})
+    add_test(NAME csbench.measure_${method}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/measure_test.py
+              --csbench $<TARGET_FILE:csbench> --method ${method}
+              --deck ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml
+              --set "simulation.end_time=40 ns" --set "substrate.width=75 um"
+              --set "substrate.depth=50 um" --set output.frames=5
+              --work ${CMAKE_CURRENT_BINARY_DIR}/measure_${method})
+    set_tests_properties(csbench.measure_${method} PROPERTIES LABELS regression
+      ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  endif()
+endforeach()
+
 foreach(solver sph fem)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake AND TARGET cs_${solver})
     include(${CMAKE_CURRENT_SOURCE_DIR}/${solver}_tests.cmake)
@@ -137,6 +153,10 @@ set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)
 add_test(NAME AgreementTable.OrderDifferenceAndLostCrater
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_agreement_table.py)
 set_tests_properties(AgreementTable.OrderDifferenceAndLostCrater PROPERTIES LABELS unit)
+# The crater study's geometry (scripts/crater_study.py).
+add_test(NAME CraterStudy.VolumesAndProfile
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_crater_study.py)
+set_tests_properties(CraterStudy.VolumesAndProfile PROPERTIES LABELS unit)
 # The FEM interpenetration count (scripts/fem_interpenetration.py).
 add_test(NAME FemInterpenetration.DeepNodesAndFolds
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_fem_interpenetration.py)

@@ -40,5 +40,6 @@ void print_material(const char* role, const mat::MaterialParams& m, double T0);
 void add_run_command(CLI::App& app);
 void add_sweep_command(CLI::App& app, const MpiContext& mpi);
 void add_compare_command(CLI::App& app);
+void add_measure_command(CLI::App& app);
 
 }  // namespace cs::bench

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   cs::bench::add_run_command(app);
   cs::bench::add_sweep_command(app, mpi);
   cs::bench::add_compare_command(app);
+  cs::bench::add_measure_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,66 @@
+// `csbench measure RUN_DIR CASE [--set ...]`: the deformation metrics of
+// every frame a run wrote, as CSV on stdout.
+//
+// The result record holds the metrics at the run's end only. How they got
+// there (the crater's peak depth and its elastic spring-back, the splat's
+// spreading in time) is in the point frames (frames.h5). This reads each
+// frame back into material points (cs/impact/material_point_frames.hpp) and
+// measures it with the outcome layer's own function (measure_impact,
+// cs/impact/impact_metrics.hpp), so a frame's numbers are the record's
+// numbers had the run ended there. The deck (with the run's --set
+// overrides) gives the particle's diameter and the geometry, which the
+// frames do not carry.
+#include "commands.hpp"
+
+#include "cs/deck/case_deck.hpp"
+#include "cs/impact/impact_metrics.hpp"
+#include "cs/impact/impact_run.hpp"
+#include "cs/impact/material_point_frames.hpp"
+#include "cs/io/point_frames.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace cs::bench {
+
+void add_measure_command(CLI::App& app) {
+  struct Args {
+    std::string run_dir, file;
+    std::vector<std::string> overrides;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "measure", "The outcome layer's deformation metrics at every frame of a run (CSV on stdout)");
+  cmd->add_option("run_dir", args->run_dir, "a run directory (holds frames.h5)")->required();
+  cmd->add_option("case", args->file, "the case deck the run was made with")->required();
+  add_set_option(cmd, args->overrides);
+  cmd->callback([args] {
+    namespace fs = std::filesystem;
+    const deck::Case c = deck::load_case(args->file, args->overrides);
+    // The run's own setup: its bodies, diameter and geometry, as the run measured them.
+    const impact::RunSetup setup = impact::run_setup("", c, io::RunRequest{});
+    const fs::path frames = fs::path(args->run_dir) / "frames.h5";
+    if (!fs::exists(frames)) throw std::invalid_argument(args->run_dir + ": no frames.h5");
+    const std::size_t n = io::count_point_frames(frames);
+    std::printf("time_s,flattening_ratio,foot_radius_m,final_length_m,crater_depth_m,"
+                "penetration_depth_m,max_temperature_K,max_eqps,splat_points,detached_points\n");
+    for (std::size_t k = 0; k < n; ++k) {
+      const io::PointFrame f = io::read_point_frame(frames, k);
+      const auto t = f.attributes.find("time");
+      if (t == f.attributes.end()) throw std::runtime_error(frames.string() + ": a frame without a time");
+      const impact::ImpactMetrics m = impact::measure_impact(
+          impact::material_points_of(f), setup.particle_body, setup.substrate_body, setup.diameter,
+          setup.geometry);
+      std::printf("%.9g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%zu,%zu\n", t->second,
+                  m.flattening_ratio, m.foot_radius, m.final_length, m.crater_depth,
+                  m.penetration_depth, m.max_temperature, m.max_eqps, m.splat_points,
+                  m.detached_points);
+    }
+  });
+}
+
+}  // namespace cs::bench
