@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""scripts/crater_study.py's geometry against closed forms: the volume of
+revolution of an eroded element (Pappus), the volume of a conical crater
+from its surface points, the floor's depth at a radius, and the eroded gaps
+in the FEM's surface that neither may bridge."""
+import math
+import os
+import sys
+import unittest
+
+import numpy as np
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+import crater_study as cs  # noqa: E402
+
+
+class Geometry(unittest.TestCase):
+    def test_ring_of_square_section_is_pappus(self):
+        # A 1 × 1 square centred at x = 3: area 1, volume 2π · 3 · 1, either orientation.
+        sq = np.array([(2.5, 0), (3.5, 0), (3.5, 1), (2.5, 1)], float)
+        for poly in (sq, sq[::-1]):
+            area, vol = cs.polygon_revolution(poly)
+            self.assertAlmostEqual(area, 1.0, places=12)
+            self.assertAlmostEqual(vol, 2 * math.pi * 3.0, places=12)
+        # A triangle touching the axis: (0,0), (2,0), (0,3): centroid x = 2/3, area 3.
+        _, vol = cs.polygon_revolution(np.array([(0, 0), (2, 0), (0, 3)], float))
+        self.assertAlmostEqual(vol, 2 * math.pi * (2 / 3) * 3, places=12)
+
+    def test_conical_crater_volume(self):
+        # y = −d (1 − x/R) for x < R, 0 beyond: V = π R² d / 3. The trapezoid
+        # rule of 2π x d(x) is second order: −6.25e-6 relative at spacing 0.025 R.
+        R, d = 10.0, 4.0
+        x = np.linspace(0, 15, 601)
+        y = -d * np.clip(1 - x / R, 0, None)
+        vol = cs.crater_volume(x, x, y)
+        self.assertAlmostEqual(vol / (math.pi * R * R * d / 3), 1.0, delta=2e-5)
+
+    def test_depth_at_radius_and_at_the_axis(self):
+        x = np.array([0.2, 1.0, 2.0, 3.0])
+        y = np.array([-5.0, -4.0, -3.0, -1.0])
+        self.assertAlmostEqual(cs.depth_at(x, x, y, 1.5), 3.5, places=12)
+        self.assertAlmostEqual(cs.depth_at(x, x, y, 0.0), 5.0, places=12)  # before the first point
+        self.assertIsNone(cs.depth_at(x, x, y, 4.0))  # beyond the profile
+
+    def test_eroded_gap_is_not_bridged(self):
+        # Initial spacing 0.5 µm, the points from x0 = 2 to 4 eroded.
+        x0 = np.array([0.0, 0.5, 1.0, 1.5, 4.5, 5.0, 5.5])
+        x = x0 * 1.1
+        y = np.array([-3.0, -2.9, -2.8, -2.6, -0.5, 0.0, 0.1])
+        self.assertEqual(cs.gaps(x0), {3})
+        self.assertIsNone(cs.depth_at(x0, x, y, 3.0))  # inside the eroded span
+        self.assertAlmostEqual(cs.depth_at(x0, x, y, 0.825), 2.85, places=12)  # between x = 0.55 and 1.1
+        self.assertIsNone(cs.crater_volume(x0, x, y))  # the crater crosses it
+        # Above y = 0 a gap does not matter.
+        y2 = np.array([-3.0, -2.9, -2.0, 0.0, 0.2, 0.1, 0.0])
+        self.assertIsNotNone(cs.crater_volume(x0, x, y2))
+
+
+if __name__ == "__main__":
+    unittest.main()
