@@ -43,7 +43,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
-import fem_interpenetration  # noqa: E402  (its frame list)
+import fem_interpenetration  # noqa: E402  (its frame list; FEM nodes through the substrate's surface)
+import sph_interpenetration  # noqa: E402  (SPH particles through it)
 
 UM = 1e-6
 PROFILE_RADII_UM = (0.0, 2.0, 4.0, 6.0)
@@ -171,10 +172,15 @@ def history_lines(runs, measured, tangled):
     lines = ["## The crater in time", "",
              "The crater depth by the outcome layer's rule at each point frame: its peak over the "
              "frames, when, and the spring-back from the peak to the run's end (the substrate's "
-             "elastic recovery once the particle has turned back).", "",
+             "elastic recovery once the particle has turned back). Through the surface: the most "
+             "particle points (SPH particles, FEM nodes) at once that were deep inside the substrate "
+             "during the run, and the deepest (SPH: a centre more than a spacing under the surface, "
+             "scripts/sph_interpenetration.py; FEM: a node more than half an element inside, "
+             "fem_interpenetration.py): where they are, the crater's points are no longer the "
+             "boundary between the bodies.", "",
              "| set | method | v [m/s] | r | at 5 ns [µm] | at 10 ns [µm] | peak [µm] | peak at [ns] "
-             "| at the end [µm] | end [ns] | spring-back [µm] |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| at the end [µm] | end [ns] | spring-back [µm] | through the surface: most / deepest [µm] |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for label, run, rec in runs:
         rows = measured[run]
         if not rows:
@@ -186,8 +192,20 @@ def history_lines(runs, measured, tangled):
               for s in (5e-9, 10e-9)]
         lines.append(f"| {run_label(label, rec, tangled.get(run))} | {rec['method']} | {rec['velocity_m_s']:.0f} | "
                      f"{rec['resolution']} | {at[0]} | {at[1]} | {d[k]:.3f} | {t[k] * 1e9:.0f} | {d[-1]:.3f} | "
-                     f"{t[-1] * 1e9:.0f} | {d[k] - d[-1]:.3f} |")
+                     f"{t[-1] * 1e9:.0f} | {d[k] - d[-1]:.3f} | {through_surface(run, rec)} |")
     return lines
+
+
+def through_surface(run, rec):
+    """"most / deepest [µm]" of the particle points deep inside the substrate
+    over the run's frames."""
+    if rec["method"] == "sph":
+        rows = [m for _, m in sph_interpenetration.measure_run(run)]
+    else:
+        rows = [m for _, m in fem_interpenetration.measure_run(run, rec)]
+    if not rows:
+        return "–"
+    return f"{max(m['deep'] for m in rows)} / {max(m['max_depth'] for m in rows):.2f}"
 
 
 def profile_lines(runs, profiles, tangled):

@@ -153,6 +153,10 @@ set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)
 add_test(NAME AgreementTable.OrderDifferenceAndLostCrater
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_agreement_table.py)
 set_tests_properties(AgreementTable.OrderDifferenceAndLostCrater PROPERTIES LABELS unit)
+# The SPH interpenetration count (scripts/sph_interpenetration.py).
+add_test(NAME SphInterpenetration.ThroughTheSurface
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_sph_interpenetration.py)
+set_tests_properties(SphInterpenetration.ThroughTheSurface PROPERTIES LABELS unit)
 # The crater study's geometry (scripts/crater_study.py).
 add_test(NAME CraterStudy.VolumesAndProfile
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_crater_study.py)
