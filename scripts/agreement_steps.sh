@@ -134,11 +134,17 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
   #    21 % of E0 at r = 60, hold SPH's crater and COR apart from the FEM's?
   #  - FEM with the contact penalty factor f_s = 1 and 2 (0.5 in the ladders)
   #    at r = 20, and at r = 40 at 500 m/s (where the ladder's FEM resolves its
-  #    rebound) and 900 m/s (where its mesh tangles at 0.5).
+  #    rebound) and 900 m/s (where its mesh tangles at 0.5);
+  #  - the crater (SPH 6-9 % shallower where both ladders converge): FEM at
+  #    r = 40 eroding earlier and later (Jacobian and step ratios 0.1 and 0.02,
+  #    0.05 in the ladders), SPH at r = 40 and 60 with h/dx = 1.6 (1.3), and
+  #    at r = 60 with the contact distance 1.25 dx (1), 700 and 500 m/s.
   # Writes agreement_numerics.md (each variant against the baseline run of its
-  # resolution) and, with each SPH variant as SPH's ladder against the same
-  # FEM, agreement_balsara.* and agreement_av_half.*. Two chains side by side,
-  # 1 thread a run (about an hour on the 2-core machine).
+  # resolution), with each SPH variant as SPH's ladder against the same FEM
+  # agreement_balsara.* and agreement_av_half.*, and crater_conduction.md (the
+  # crater in time, its floor, what the FEM's erosion removed, points through
+  # the surface). Two chains side by side, 1 thread a run (about 1.3 h on the
+  # 2-core machine).
   local c=runs/agreement_conduction o=runs/agreement_numerics
   [[ -d $c/fem_r40 ]] || { echo "agreement_numerics: run agreement_conduction first" >&2; exit 2; }
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities 500,700,900
@@ -152,12 +158,28 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
     $B sweep "$DECK" --methods fem "${on[@]}" --velocities 500,900 --resolutions 40 \
        --out $o/fem_penalty${f}_r40
   }
+  local crater=(--cohesion off --set case.geometry=axisymmetric --threads 1
+                --set simulation.heat_conduction=true)
+  erosion() {  # $1 = the Jacobian and stable-step ratios of the FEM's erosion (0.05 in the ladders)
+    $B sweep "$DECK" --methods fem "${crater[@]}" --velocities 700,500 --set fem.erosion_jacobian_ratio=$1 \
+       --set fem.erosion_dt_ratio=$1 --resolutions 40 --out $o/fem_erosion${1}_r40
+  }
   ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_balsara=true --resolutions 20,30,40,60 \
        --out $o/balsara
-    penalty 2 ) & local a_pid=$!
+    penalty 2
+    erosion 0.02
+    $B sweep "$DECK" --methods sph "${crater[@]}" --velocities 700,500 --set sph.h_over_dx=1.6 --resolutions 60 \
+       --out $o/sph_h1.6_r60
+  ) & local a_pid=$!
   ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_alpha=0.5 --set sph.av_beta=1 \
        --resolutions 20,30,40,60 --out $o/av_half
-    penalty 1 ) & local b_pid=$!
+    penalty 1
+    erosion 0.1
+    $B sweep "$DECK" --methods sph "${crater[@]}" --velocities 700,500 --set sph.h_over_dx=1.6 --resolutions 40 \
+       --out $o/sph_h1.6_r40
+    $B sweep "$DECK" --methods sph "${crater[@]}" --velocities 700 --set sph.contact_distance=1.25 \
+       --resolutions 60 --out $o/sph_cd1.25_r60
+  ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
   local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
@@ -165,8 +187,20 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
      --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
      --variant "FEM contact penalty 1=$o/fem_penalty1_r40" --variant "FEM contact penalty 2=$o/fem_penalty2" \
-     --variant "FEM contact penalty 2=$o/fem_penalty2_r40" \
+     --variant "FEM contact penalty 2=$o/fem_penalty2_r40" --variant "FEM erosion 0.02=$o/fem_erosion0.02_r40" \
+     --variant "FEM erosion 0.1=$o/fem_erosion0.1_r40" --variant "SPH h/dx 1.6=$o/sph_h1.6_r40" \
+     --variant "SPH h/dx 1.6=$o/sph_h1.6_r60" --variant "SPH contact distance 1.25=$o/sph_cd1.25_r60" \
      --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
+  # Where the craters part: each ladder and variant's crater in time (csbench
+  # measure), its floor, what the FEM's erosion removed, points through the surface.
+  local cr=(--csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric)
+  /usr/bin/python3 scripts/crater_study.py "${cr[@]}" --run SPH=$c/sph --run SPH=$c/sph_r40 --run SPH=$c/sph_r60 \
+     --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 --run "SPH Balsara switch=$o/balsara" \
+     --run "SPH α 0.5, β 1=$o/av_half" --run "SPH h/dx 1.6=$o/sph_h1.6_r40" --run "SPH h/dx 1.6=$o/sph_h1.6_r60" \
+     --run "SPH contact distance 1.25=$o/sph_cd1.25_r60" --run "FEM contact penalty 1=$o/fem_penalty1_r40" \
+     --run "FEM contact penalty 2=$o/fem_penalty2_r40" --run "FEM erosion 0.02=$o/fem_erosion0.02_r40" \
+     --run "FEM erosion 0.1=$o/fem_erosion0.1_r40" \
+     --title "the RZ runs of agreement_conduction.md and agreement_numerics.md" --out results/crater_conduction.md
   # Each SPH variant as SPH's ladder: its order, Richardson estimate and its
   # difference from the (unchanged) FEM. No ensemble: its SPH members ran
   # without the variant, so they are no noise floor of it (and the variants'
