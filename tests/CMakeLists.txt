@@ -63,36 +63,28 @@ if(TARGET cs_sph)
   set_tests_properties(csbench.faults PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
-# Kill and restart (issue 16): a run SIGKILLed after a checkpoint and
-# continued with --restart, and a killed sweep point run again, end bitwise
-# as the same run left alone (summary, series, frames). Cohesion on, so that
-# bonds and their history are part of the state; the small substrate of the
-# MPI sweep test keeps it short.
+# Per method, on the seed deck with the small substrate of the MPI sweep test:
+#  - kill and restart (issue 16): a run SIGKILLed after a checkpoint and
+#    continued with --restart, and a killed sweep point run again, end bitwise
+#    as the same run left alone (summary, series, frames); cohesion on, so that
+#    bonds and their history are part of the state;
+#  - `csbench measure`: the outcome layer's metrics at every frame of a run;
+#    the last frame's are the record's.
+set(small_substrate --set "substrate.width=75 um" --set "substrate.depth=50 um")
 foreach(method sph fem)
   if(TARGET cs_${method})
+    set(common_args --csbench $<TARGET_FILE:csbench> --method ${method}
+                    --deck ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml ${small_substrate})
     add_test(NAME csbench.restart_${method}
-      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart_test.py
-              --csbench $<TARGET_FILE:csbench> --method ${method}
-              --deck ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart_test.py ${common_args}
               --velocity 700 --resolution 8 --cohesion on --every "6 ns"
-              --set "simulation.end_time=80 ns" --set "substrate.width=75 um"
-              --set "substrate.depth=50 um" --set output.frames=21
+              --set "simulation.end_time=80 ns" --set output.frames=21
               --work ${CMAKE_CURRENT_BINARY_DIR}/restart_${method})
     set_tests_properties(csbench.restart_${method} PROPERTIES LABELS regression
       ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
-  endif()
-endforeach()
-
-# `csbench measure`: the outcome layer's metrics at every frame of a run; the
-# last frame's are the record's.
-foreach(method sph fem)
-  if(TARGET cs_${method})
     add_test(NAME csbench.measure_${method}
-      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/measure_test.py
-              --csbench $<TARGET_FILE:csbench> --method ${method}
-              --deck ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml
-              --set "simulation.end_time=40 ns" --set "substrate.width=75 um"
-              --set "substrate.depth=50 um" --set output.frames=5
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/measure_test.py ${common_args}
+              --set "simulation.end_time=40 ns" --set output.frames=5
               --work ${CMAKE_CURRENT_BINARY_DIR}/measure_${method})
     set_tests_properties(csbench.measure_${method} PROPERTIES LABELS regression
       ENVIRONMENT "OMP_WAIT_POLICY=passive")
