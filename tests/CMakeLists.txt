@@ -106,7 +106,6 @@ if(TARGET cs_sph AND TARGET cs_fem)
 endif()
 
 # The command-line front end, end to end.
-# The Richardson extrapolation of the convergence step (benchmarks/plots/sweep_figures.py).
 # A material defined in the deck runs in both methods, and summary.json's copy
 # of it reruns the case bit for bit.
 if(TARGET cs_sph AND TARGET cs_fem)
@@ -119,9 +118,14 @@ if(TARGET cs_sph AND TARGET cs_fem)
     ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
-add_test(NAME SweepFigures.Richardson
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_sweep_figures.py)
-set_tests_properties(SweepFigures.Richardson PROPERTIES LABELS unit)
+# A Python unit test of a script (tests/unit/<file>), label unit.
+function(cs_add_python_unit_test name file)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/${file})
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
+# The Richardson extrapolation of the convergence step (benchmarks/plots/sweep_figures.py).
+cs_add_python_unit_test(SweepFigures.Richardson test_sweep_figures.py)
 
 add_test(NAME csbench.check_seed_deck
   COMMAND csbench check ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml)
@@ -138,22 +142,12 @@ add_test(NAME csbench.hugoniot_seed
   COMMAND csbench hugoniot --material aluminium-seed --velocity 780)
 set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "pressure +P +6\\.24[0-9] GPa")
 # The traction-threshold bisection (scripts/traction_threshold.py) and its report.
-add_test(NAME TractionThreshold.Bisection
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_traction_threshold.py)
-set_tests_properties(TractionThreshold.Bisection PROPERTIES LABELS unit)
+cs_add_python_unit_test(TractionThreshold.Bisection test_traction_threshold.py)
 # The agreement table of SPH against FEM (scripts/agreement_table.py).
-add_test(NAME AgreementTable.OrderDifferenceAndLostCrater
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_agreement_table.py)
-set_tests_properties(AgreementTable.OrderDifferenceAndLostCrater PROPERTIES LABELS unit)
+cs_add_python_unit_test(AgreementTable.OrderDifferenceAndLostCrater test_agreement_table.py)
 # The SPH interpenetration count (scripts/sph_interpenetration.py).
-add_test(NAME SphInterpenetration.ThroughTheSurface
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_sph_interpenetration.py)
-set_tests_properties(SphInterpenetration.ThroughTheSurface PROPERTIES LABELS unit)
+cs_add_python_unit_test(SphInterpenetration.ThroughTheSurface test_sph_interpenetration.py)
 # The crater study's geometry (scripts/crater_study.py).
-add_test(NAME CraterStudy.VolumesAndProfile
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_crater_study.py)
-set_tests_properties(CraterStudy.VolumesAndProfile PROPERTIES LABELS unit)
+cs_add_python_unit_test(CraterStudy.VolumesAndProfile test_crater_study.py)
 # The FEM interpenetration count (scripts/fem_interpenetration.py).
-add_test(NAME FemInterpenetration.DeepNodesAndFolds
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_fem_interpenetration.py)
-set_tests_properties(FemInterpenetration.DeepNodesAndFolds PROPERTIES LABELS unit)
+cs_add_python_unit_test(FemInterpenetration.DeepNodesAndFolds test_fem_interpenetration.py)
