@@ -45,6 +45,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "
 import csbench_runs  # noqa: E402
 import fem_interpenetration  # noqa: E402  (its frame list; FEM nodes through the substrate's surface)
 import sph_interpenetration  # noqa: E402  (SPH particles through it)
+from agreement_table import convergence  # noqa: E402  (order and Richardson estimate of a ladder)
 
 UM = 1e-6
 PROFILE_RADII_UM = (0.0, 2.0, 4.0, 6.0)
@@ -208,6 +209,42 @@ def through_surface(run, rec):
     return f"{max(m['deep'] for m in rows)} / {max(m['max_depth'] for m in rows):.2f}"
 
 
+def peak_ladder_lines(runs, measured, tangled, ladders=("SPH", "FEM")):
+    """The peak crater depth along the two ladders (the sets labelled SPH and
+    FEM), tangled FEM runs left out as in the agreement table: per velocity
+    the peaks, the order and Richardson estimate of the three finest, and
+    SPH/FEM − 1 between the estimates (between the finest peaks where a
+    ladder does not converge)."""
+    peaks = {}  # (label, v) → [(r, peak)]
+    for label, run, rec in runs:
+        if label in ladders and measured[run] and not tangled.get(run):
+            peak = max(r["crater_depth_m"] for r in measured[run]) / UM
+            peaks.setdefault((label, rec["velocity_m_s"]), []).append((rec["resolution"], peak))
+    velocities = sorted({v for (_, v) in peaks})
+    if not velocities:
+        return []
+    lines = ["", "## The peak along the ladders", "",
+             "The crater's peak depth per resolution (tangled‡ FEM runs left out), the observed order "
+             "and Richardson estimate of the three finest (agreement_table.py's rule), and SPH/FEM − 1 "
+             "between the estimates, or between the finest peaks where a ladder does not converge.", "",
+             "| v [m/s] | SPH: r, peak [µm] | SPH: order, estimate | FEM: r, peak [µm] | FEM: order, estimate "
+             "| SPH/FEM − 1 |", "|---|---|---|---|---|---|"]
+    for v in velocities:
+        cells, best = [], {}
+        for label in ladders:
+            pts = sorted(peaks.get((label, v), []))
+            p, f = convergence(pts, "crater_depth_m")
+            cells.append(", ".join(f"{r}: {d:.3f}" for r, d in pts) or "–")
+            cells.append(f"{p:.2f}, {f:.3f}" if p is not None else f"not converging: {f}")
+            best[label] = (f if p is not None else None, pts[-1][1] if pts else None)
+        both = all(best[label][0] is not None for label in ladders)
+        s_val, f_val = (best[label][0 if both else 1] for label in ladders)
+        diff = "–" if s_val is None or f_val is None else (
+            f"{100 * (s_val / f_val - 1):+.1f} % ({'estimates' if both else 'finest peaks'})")
+        lines.append(f"| {v:.0f} | " + " | ".join(cells) + f" | {diff} |")
+    return lines
+
+
 def profile_lines(runs, profiles, tangled):
     lines = ["", "## The crater floor", "",
              "Depth below the original surface of the undeformed top surface's points (the outcome "
@@ -292,6 +329,7 @@ def main():
              "are of revolution (RZ). tangled‡: particle nodes deep inside the substrate at the end "
              "(scripts/fem_interpenetration.py); its numbers are no impact's.", ""]
     lines += history_lines(runs, measured, tangled)
+    lines += peak_ladder_lines(runs, measured, tangled)
     lines += profile_lines(runs, profiles, tangled)
     lines += erosion_lines(runs, profiles, tangled)
     with open(a.out, "w", encoding="utf-8") as f:

@@ -57,5 +57,35 @@ class Geometry(unittest.TestCase):
         self.assertIsNotNone(cs.crater_volume(x0, x, y2))
 
 
+class PeakLadder(unittest.TestCase):
+    def test_estimates_compared_when_both_ladders_converge(self):
+        # Peaks f = f* + C/r² on r = 20, 40, 80: the estimate is f* exactly;
+        # SPH f* = 5.7, FEM f* = 6.0 → SPH/FEM − 1 = −5.0 %.
+        runs, measured = [], {}
+        for label, fstar, C in (("SPH", 5.7, -400.0), ("FEM", 6.0, 800.0)):
+            for r in (20, 40, 80):
+                run = f"{label}{r}"
+                peak = fstar + C / r ** 2
+                runs.append((label, run, {"velocity_m_s": 700.0, "resolution": r}))
+                measured[run] = [{"crater_depth_m": 0.0}, {"crater_depth_m": peak * cs.UM},
+                                 {"crater_depth_m": 0.9 * peak * cs.UM}]
+        row = [l for l in cs.peak_ladder_lines(runs, measured, {}) if l.startswith("| 700")][0]
+        self.assertIn("2.00, 5.700", row)
+        self.assertIn("2.00, 6.000", row)
+        self.assertTrue(row.endswith("| -5.0 % (estimates) |"), row)
+
+    def test_finest_peaks_compared_when_one_does_not_converge(self):
+        runs, measured = [], {}
+        for label, peaks in (("SPH", {20: 5.0, 40: 5.5}), ("FEM", {20: 6.0, 40: 6.2, 80: 6.0})):
+            for r, d in peaks.items():
+                run = f"{label}{r}"
+                runs.append((label, run, {"velocity_m_s": 500.0, "resolution": r}))
+                measured[run] = [{"crater_depth_m": d * cs.UM}]
+        row = [l for l in cs.peak_ladder_lines(runs, measured, {"FEM80": 3}) if l.startswith("| 500")][0]
+        # FEM's r = 80 run is tangled: left out, so FEM has two rungs too.
+        self.assertNotIn("80:", row)
+        self.assertTrue(row.endswith(f"| {100 * (5.5 / 6.2 - 1):+.1f} % (finest peaks) |"), row)
+
+
 if __name__ == "__main__":
     unittest.main()
