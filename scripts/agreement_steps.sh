@@ -87,7 +87,9 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # conducting heat inside each body ([simulation] heat_conduction; k of the
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
   # r = 12, 20, 40 and at r = 60 for CS_FEM_R60_VELOCITIES (default 500,700:
-  # about 20 min a run; at 900 m/s the r = 40 mesh already tangles); at r = 20
+  # about 20 min a run; at 900 m/s the r = 40 mesh already tangles), SPH also
+  # at r = 80 for CS_SPH_R80_VELOCITIES (default 700, where its crater's peak
+  # still deepened at r = 60: about 30 min a run beside another); at r = 20
   # the adiabatic runs beside them (the variant "adiabatic", whose change the
   # sensitivity table shows) and the perturbation ensemble (velocity +-0.5 %,
   # gap +-1 %). Two chains side by side, 1 thread a run: FEM at r = 60, and
@@ -95,9 +97,11 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   local o=runs/agreement_conduction v3=500,700,900
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
   local on=(--set simulation.heat_conduction=true)
-  local v60=${CS_FEM_R60_VELOCITIES:-500,700}
+  local v60=${CS_FEM_R60_VELOCITIES:-500,700} v80=${CS_SPH_R80_VELOCITIES:-700}
   ( $B sweep "$DECK" --methods fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
-       --velocities "$v60" "${on[@]}" --resolutions 60 --out $o/fem_r60 ) & local c_pid=$!
+       --velocities "$v60" "${on[@]}" --resolutions 60 --out $o/fem_r60
+    $B sweep "$DECK" --methods sph --cohesion off --set case.geometry=axisymmetric --threads 1 \
+       --velocities "$v80" "${on[@]}" --resolutions 80 --out $o/sph_r80 ) & local c_pid=$!
   ( $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 12,20,30 --out $o/sph
     $B sweep "$DECK" --methods sph,fem "${rz[@]}" --resolutions 20 --out $o/adiabatic
     # The noise floor at r = 20: velocity +-0.5 %, gap +-1 %, both methods.
@@ -114,12 +118,13 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   wait $a_pid
   wait $c_pid
   /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
-     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 --variant "adiabatic=$o/adiabatic" \
+     --ladder sph=$o/sph_r80 --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 \
+     --variant "adiabatic=$o/adiabatic" \
      --ensemble "v±0.5%=$o/ens_v" --ensemble "gap-1%=$o/ens_gap-" --ensemble "gap+1%=$o/ens_gap+" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
   # Where each run's hottest points are (max T is one point's).
-  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
+  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
      --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
   # Whether each FEM run stayed two solid bodies in contact (the table's tangled‡).
   /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
@@ -195,6 +200,7 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
   # measure), its floor, what the FEM's erosion removed, points through the surface.
   local cr=(--csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric)
   /usr/bin/python3 scripts/crater_study.py "${cr[@]}" --run SPH=$c/sph --run SPH=$c/sph_r40 --run SPH=$c/sph_r60 \
+     --run SPH=$c/sph_r80 \
      --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 --run "SPH Balsara switch=$o/balsara" \
      --run "SPH α 0.5, β 1=$o/av_half" --run "SPH h/dx 1.6=$o/sph_h1.6_r40" --run "SPH h/dx 1.6=$o/sph_h1.6_r60" \
      --run "SPH contact distance 1.25=$o/sph_cd1.25_r60" --run "FEM contact penalty 1=$o/fem_penalty1_r40" \
