@@ -6,23 +6,25 @@ is deeper at converged resolution).
 
 An eroded element leaves the model (cs/fem/erosion.hpp): at the jet root the
 substrate's surface elements fold and go, and the particle then presses on
-the faces they exposed. SPH removes nothing. This reads each run's frames:
+the faces they exposed. SPH removes nothing. This reads each run's frames, in four sections:
 
-  point frames (frames.h5, both methods, every frame): the crater depth as
-  the outcome layer measures it (`csbench measure`, which puts each frame
-  through the record's own measure_impact), its peak over the frames and the
-  time of the peak, and the elastic spring-back from the peak to the end;
-
-  FEM element frames (frame_NNNN.h5, one vertex per cell corner, the cells'
-  eroded flag): per body the eroded elements, their volume in the initial
-  mesh (of revolution about x = 0 in RZ: 2π ∫ x dA, Pappus), how deep below
-  the original surface the eroded substrate reaches, over which initial
-  radii, and when the first substrate element went;
-  point frames (frames.h5, both methods): the undeformed top surface (the
-  points the outcome layer's crater depth reads, y0 + half_size = 0) in the
-  last frame, as depth below y = 0 at the current radii x = 0, 2, 4, 6 µm,
-  and, where the profile has no eroded gap, the crater's volume
-  2π ∫ x max(0, −y) dx.
+  the crater in time: the crater depth at every point frame as the outcome
+  layer measures it (`csbench measure`, which puts each frame through the
+  record's own measure_impact), its peak and when, the elastic spring-back
+  from the peak to the end, and the particle points that went through the
+  substrate's surface during the run (sph_interpenetration.py,
+  fem_interpenetration.py);
+  the peak along the ladders (the sets labelled SPH and FEM): order and
+  Richardson estimate of the three finest, as agreement_table.py reckons them;
+  the crater floor: the undeformed top surface's points (those the crater
+  depth reads, y0 + half_size = 0) in the last frame, as depth below y = 0
+  at the current radii x = 0, 2, 4, 6 µm, and, where the profile has no
+  eroded gap, the crater's volume 2π ∫ x max(0, −y) dx;
+  what the FEM's erosion removed (element frames frame_NNNN.h5, one vertex
+  per cell corner, the cells' eroded flag): per body the eroded elements,
+  their volume in the initial mesh (of revolution about x = 0, Pappus), how
+  deep below the original surface the eroded substrate reaches, over which
+  initial radii, and when the first substrate element went.
 
 Usage: crater_study.py --csbench BIN --deck DECK [--set K=V ...] --run LABEL=DIR [--run ...]
                        --out FILE.md [--title T]
@@ -49,7 +51,6 @@ from agreement_table import convergence  # noqa: E402  (order and Richardson est
 
 UM = 1e-6
 PROFILE_RADII_UM = (0.0, 2.0, 4.0, 6.0)
-GAP_FACTOR = 1.5  # a profile step over this × the median initial spacing crosses eroded points
 
 
 def polygon_revolution(poly):
@@ -111,29 +112,35 @@ def measure_frames(csbench, deck, sets, run):
 
 
 def top_surface(run, diameter_um):
-    """(x0, x, y) [µm] of the undeformed top surface's points in the last
-    point frame, in initial order (x0 ascending); y is the point's top,
-    y + half_size, as the outcome layer's crater depth reads it."""
-    data, _ = csbench_runs.read_frame(run, ["position", "initial_position", "half_size", "body"])
-    p, p0, hs, body = data["position"], data["initial_position"], data["half_size"], data["body"]
-    top = (body == 1) & (np.abs(p0[:, 1] + hs) <= 1e-9 * diameter_um * UM)
-    order = np.argsort(p0[top, 0])
-    x0, x, y = p0[top, 0][order], p[top, 0][order], (p[top, 1] + hs[top])[order]
-    return x0 / UM, x / UM, y / UM
+    """(x0, x, y, x0_initial) [µm]: the undeformed top surface's points in
+    the last point frame, in initial order (x0 ascending), y their tops
+    (y + half_size, as the outcome layer's crater depth reads them), and the
+    initial radii of all of them in the first frame (the FEM's eroded ones
+    are missing from the last)."""
+    def points(time):
+        data, _ = csbench_runs.read_frame(run, ["position", "initial_position", "half_size", "body"], time)
+        p, p0, hs, body = data["position"], data["initial_position"], data["half_size"], data["body"]
+        top = (body == 1) & (np.abs(p0[:, 1] + hs) <= 1e-9 * diameter_um * UM)
+        order = np.argsort(p0[top, 0])
+        return p0[top, 0][order] / UM, p[top, 0][order] / UM, (p[top, 1] + hs[top])[order] / UM
+    x0, x, y = points(None)
+    return x0, x, y, points(0.0)[0]
 
 
-def gaps(x0):
-    """Indices i where the step x0[i] → x0[i+1] crosses missing (eroded) points."""
-    if len(x0) < 3:
+def gaps(x0, x0_initial=None):
+    """Indices i where points of the initial surface between x0[i] and
+    x0[i+1] are missing (eroded); none without the initial radii."""
+    if x0_initial is None or len(x0) < 2:
         return set()
-    step = np.diff(x0)
-    return set(np.where(step > GAP_FACTOR * np.median(step))[0])
+    missing = np.setdiff1d(x0_initial, x0)
+    at = np.searchsorted(x0, missing) - 1  # the surviving point before each missing one
+    return set(int(i) for i in at if 0 <= i < len(x0) - 1)
 
 
-def depth_at(x0, x, y, radius):
+def depth_at(x0, x, y, radius, x0_initial=None):
     """Depth below y = 0 of the surface at the current radius (linear between
     neighbouring points); None where that segment spans eroded points."""
-    g = gaps(x0)
+    g = gaps(x0, x0_initial)
     for i in range(len(x) - 1):
         lo, hi = min(x[i], x[i + 1]), max(x[i], x[i + 1])
         if lo <= radius <= hi:
@@ -146,10 +153,10 @@ def depth_at(x0, x, y, radius):
     return None
 
 
-def crater_volume(x0, x, y):
+def crater_volume(x0, x, y, x0_initial=None):
     """2π ∫ x max(0, −y) dx over the profile, in µm³; None where a segment
     below y = 0 spans eroded points."""
-    g = gaps(x0)
+    g = gaps(x0, x0_initial)
     vol = 0.0
     for i in range(len(x) - 1):
         d0, d1 = max(0.0, -y[i]), max(0.0, -y[i + 1])
@@ -255,10 +262,10 @@ def profile_lines(runs, profiles, tangled):
              + " | crater volume [µm³] |",
              "|---|---|---|---|" + "---|" * len(PROFILE_RADII_UM) + "---|"]
     for label, run, rec in runs:
-        x0, x, y = profiles[run]
-        depths = " | ".join(fmt(depth_at(x0, x, y, r), ".3f") for r in PROFILE_RADII_UM)
+        x0, x, y, x0_initial = profiles[run]
+        depths = " | ".join(fmt(depth_at(x0, x, y, r, x0_initial), ".3f") for r in PROFILE_RADII_UM)
         lines.append(f"| {run_label(label, rec, tangled.get(run))} | {rec['method']} | {rec['velocity_m_s']:.0f} | "
-                     f"{rec['resolution']} | {depths} | {fmt(crater_volume(x0, x, y), '.0f')} |")
+                     f"{rec['resolution']} | {depths} | {fmt(crater_volume(x0, x, y, x0_initial), '.0f')} |")
     return lines
 
 
@@ -318,7 +325,7 @@ def main():
     # The outcome layer's tolerance for "on the top surface" is 1e-9 D; the
     # first frame's extent normal to the substrate is D to within a spacing.
     profiles = {run: top_surface(run, measured[run][0]["final_length_m"] / UM) for _, run, _ in runs}
-    for run, (x0, x, y) in profiles.items():
+    for run, (x0, x, y, _) in profiles.items():
         # The profile's points are the crater's: its deepest is the measured crater depth.
         got, want = max(0.0, -y.min()) if len(y) else 0.0, measured[run][-1]["crater_depth_m"] / UM
         if abs(got - want) > 1e-9 * max(want, 1.0):

@@ -45,16 +45,23 @@ class Geometry(unittest.TestCase):
 
     def test_eroded_gap_is_not_bridged(self):
         # Initial spacing 0.5 µm, the points from x0 = 2 to 4 eroded.
+        x0_initial = np.arange(0.0, 5.75, 0.5)
         x0 = np.array([0.0, 0.5, 1.0, 1.5, 4.5, 5.0, 5.5])
         x = x0 * 1.1
         y = np.array([-3.0, -2.9, -2.8, -2.6, -0.5, 0.0, 0.1])
-        self.assertEqual(cs.gaps(x0), {3})
-        self.assertIsNone(cs.depth_at(x0, x, y, 3.0))  # inside the eroded span
-        self.assertAlmostEqual(cs.depth_at(x0, x, y, 0.825), 2.85, places=12)  # between x = 0.55 and 1.1
-        self.assertIsNone(cs.crater_volume(x0, x, y))  # the crater crosses it
+        self.assertEqual(cs.gaps(x0, x0_initial), {3})
+        self.assertIsNone(cs.depth_at(x0, x, y, 3.0, x0_initial))  # inside the eroded span
+        self.assertAlmostEqual(cs.depth_at(x0, x, y, 0.825, x0_initial), 2.85, places=12)  # x = 0.55 to 1.1
+        self.assertIsNone(cs.crater_volume(x0, x, y, x0_initial))  # the crater crosses it
         # Above y = 0 a gap does not matter.
         y2 = np.array([-3.0, -2.9, -2.0, 0.0, 0.2, 0.1, 0.0])
-        self.assertIsNotNone(cs.crater_volume(x0, x, y2))
+        self.assertIsNotNone(cs.crater_volume(x0, x, y2, x0_initial))
+
+    def test_graded_spacing_is_no_gap(self):
+        # An FEM substrate mesh coarsens away from the impact: nothing missing, no gap.
+        x0 = np.cumsum(np.r_[0.0, 0.42 * 1.15 ** np.arange(12)])
+        self.assertEqual(cs.gaps(x0, x0.copy()), set())
+        self.assertEqual(cs.gaps(x0), set())
 
 
 class PeakLadder(unittest.TestCase):
