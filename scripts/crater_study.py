@@ -281,7 +281,7 @@ def erosion_lines(runs, profiles, tangled):
              "\"down to\": the deepest initial point of an eroded substrate element below the original "
              "surface, \"over x0\" its initial radii; the last column sets the eroded substrate volume "
              "against the crater volume of the finest SPH run at the same velocity (the FEM's own "
-             "cannot be read: its surface points over the eroded radii are gone).", "",
+             "cannot be read where erosion took the surface points under the particle).", "",
              "| set | v [m/s] | r | crater depth [µm] | substrate elements | substrate volume [µm³] "
              "| down to [µm] | over x0 [µm] | first at [ns] | particle elements | particle volume [µm³] "
              "| substrate eroded / SPH crater volume |",
