@@ -26,6 +26,23 @@
 #include <vector>
 
 namespace cs::bench {
+namespace {
+
+/// The frames do not say their geometry, but they show it: an axisymmetric
+/// run has x = r ≥ 0 everywhere, a plane-strain one the whole particle
+/// about x = 0. A deck (or missing --set) of the other geometry would
+/// measure every flattening wrong, so it is refused.
+void check_geometry(const io::PointFrame& f, deck::Geometry geometry, const std::string& run_dir) {
+  bool left = false;
+  for (std::size_t i = 0; i < f.n && !left; ++i) left = f.position[3 * i] < 0.0;
+  const bool axi = geometry == deck::Geometry::axisymmetric;
+  if (axi == left)
+    throw std::invalid_argument(run_dir + ": its frames are " + (left ? "plane strain" : "axisymmetric") +
+                                " (" + (left ? "points at x < 0" : "no point at x < 0") +
+                                "), the deck's case.geometry is not: give the deck and --set the run was made with");
+}
+
+}  // namespace
 
 void add_measure_command(CLI::App& app) {
   struct Args {
@@ -46,10 +63,13 @@ void add_measure_command(CLI::App& app) {
     const fs::path frames = fs::path(args->run_dir) / "frames.h5";
     if (!fs::exists(frames)) throw std::invalid_argument(args->run_dir + ": no frames.h5");
     const std::size_t n = io::count_point_frames(frames);
-    std::printf("time_s,flattening_ratio,foot_radius_m,final_length_m,crater_depth_m,"
-                "penetration_depth_m,max_temperature_K,max_eqps,splat_points,detached_points\n");
     for (std::size_t k = 0; k < n; ++k) {
       const io::PointFrame f = io::read_point_frame(frames, k);
+      if (k == 0) {
+        check_geometry(f, setup.geometry, args->run_dir);
+        std::printf("time_s,flattening_ratio,foot_radius_m,final_length_m,crater_depth_m,"
+                    "penetration_depth_m,max_temperature_K,max_eqps,splat_points,detached_points\n");
+      }
       const auto t = f.attributes.find("time");
       if (t == f.attributes.end()) throw std::runtime_error(frames.string() + ": a frame without a time");
       const impact::ImpactMetrics m = impact::measure_impact(

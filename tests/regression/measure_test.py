@@ -12,6 +12,8 @@ its run directory:
   - the last row is the run's record: its frame is the end state, and both
     go through the one measure_impact, so every metric agrees to the CSV's
     12 digits (1e-11 relative);
+  - a deck of the other geometry (axisymmetric for this plane-strain run)
+    fails with one line naming case.geometry;
   - a directory without frames.h5 fails with one line naming it.
 
   measure_test.py --csbench BIN --deck DECK --method sph --work DIR [--set k=v ...]
@@ -86,6 +88,12 @@ def main():
             fail(f"last frame {col} = {got!r}, record {key} = {want!r}")
     if float(last["crater_depth_m"]) <= 0.0:
         fail("no crater at the end of a 700 m/s impact")
+
+    other = [x for x in sets]
+    other += ["--set", "case.geometry=axisymmetric"]  # the run is plane strain (the seed deck)
+    p = subprocess.run([a.csbench, "measure", run_dir, a.deck] + other, capture_output=True, text=True)
+    if p.returncode == 0 or "case.geometry" not in p.stderr or len(p.stderr.strip().splitlines()) != 1:
+        fail(f"another geometry than the run's: exit {p.returncode}, stderr {p.stderr!r}")
 
     missing = os.path.join(a.work, "no_such_run")
     p = subprocess.run([a.csbench, "measure", missing, a.deck], capture_output=True, text=True)
