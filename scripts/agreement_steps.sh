@@ -88,8 +88,8 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
   # r = 12, 20, 40 and at r = 60 for CS_FEM_R60_VELOCITIES (default 500,700:
   # about 20 min a run; at 900 m/s the r = 40 mesh already tangles), SPH also
-  # at r = 80 for CS_SPH_R80_VELOCITIES (default 700, where its crater's peak
-  # still deepened at r = 60: about 30 min a run beside another); at r = 20
+  # at r = 80 for CS_SPH_R80_VELOCITIES (default 500,700; at 700 m/s its
+  # crater's peak still deepened at r = 60: about 30 min a run); at r = 20
   # the adiabatic runs beside them (the variant "adiabatic", whose change the
   # sensitivity table shows) and the perturbation ensemble (velocity +-0.5 %,
   # gap +-1 %). Two chains side by side, 1 thread a run: FEM at r = 60, and
@@ -97,7 +97,7 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   local o=runs/agreement_conduction v3=500,700,900
   local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities $v3)
   local on=(--set simulation.heat_conduction=true)
-  local v60=${CS_FEM_R60_VELOCITIES:-500,700} v80=${CS_SPH_R80_VELOCITIES:-700}
+  local v60=${CS_FEM_R60_VELOCITIES:-500,700} v80=${CS_SPH_R80_VELOCITIES:-500,700}
   ( $B sweep "$DECK" --methods fem --cohesion off --set case.geometry=axisymmetric --threads 1 \
        --velocities "$v60" "${on[@]}" --resolutions 60 --out $o/fem_r60
     $B sweep "$DECK" --methods sph --cohesion off --set case.geometry=axisymmetric --threads 1 \
@@ -142,8 +142,9 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
   #    rebound) and 900 m/s (where its mesh tangles at 0.5);
   #  - the crater (SPH 6-9 % shallower where both ladders converge): FEM at
   #    r = 40 eroding earlier and later (Jacobian and step ratios 0.1 and 0.02,
-  #    0.05 in the ladders), SPH at r = 40 and 60 with h/dx = 1.6 (1.3), and
-  #    at r = 60 with the contact distance 1.25 dx (1), 700 and 500 m/s.
+  #    0.05 in the ladders), SPH at r = 40 and 60 with h/dx = 1.6 (1.3), 700
+  #    and 500 m/s, and at r = 60 and 80 with the contact distance 1.25 dx
+  #    (1), 700 m/s.
   # Writes agreement_numerics.md (each variant against the baseline run of its
   # resolution), with each SPH variant as SPH's ladder against the same FEM
   # agreement_balsara.* and agreement_av_half.*, and crater_conduction.md (the
@@ -184,17 +185,20 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
        --out $o/sph_h1.6_r40
     $B sweep "$DECK" --methods sph "${crater[@]}" --velocities 700 --set sph.contact_distance=1.25 \
        --resolutions 60 --out $o/sph_cd1.25_r60
+    $B sweep "$DECK" --methods sph "${crater[@]}" --velocities 700 --set sph.contact_distance=1.25 \
+       --resolutions 80 --out $o/sph_cd1.25_r80
   ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
   local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
   /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
-     --ladder sph=$c/sph_r60 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
+     --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
      --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
      --variant "FEM contact penalty 1=$o/fem_penalty1_r40" --variant "FEM contact penalty 2=$o/fem_penalty2" \
      --variant "FEM contact penalty 2=$o/fem_penalty2_r40" --variant "FEM erosion 0.02=$o/fem_erosion0.02_r40" \
      --variant "FEM erosion 0.1=$o/fem_erosion0.1_r40" --variant "SPH h/dx 1.6=$o/sph_h1.6_r40" \
      --variant "SPH h/dx 1.6=$o/sph_h1.6_r60" --variant "SPH contact distance 1.25=$o/sph_cd1.25_r60" \
+     --variant "SPH contact distance 1.25=$o/sph_cd1.25_r80" \
      --title "the seed case in RZ, no cohesion, heat conduction on" --out results --name agreement_numerics
   # Where the craters part: each ladder and variant's crater in time (csbench
   # measure), its floor, what the FEM's erosion removed, points through the surface.
@@ -203,7 +207,8 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --run SPH=$c/sph_r80 \
      --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 --run "SPH Balsara switch=$o/balsara" \
      --run "SPH α 0.5, β 1=$o/av_half" --run "SPH h/dx 1.6=$o/sph_h1.6_r40" --run "SPH h/dx 1.6=$o/sph_h1.6_r60" \
-     --run "SPH contact distance 1.25=$o/sph_cd1.25_r60" --run "FEM contact penalty 1=$o/fem_penalty1_r40" \
+     --run "SPH contact distance 1.25=$o/sph_cd1.25_r60" --run "SPH contact distance 1.25=$o/sph_cd1.25_r80" \
+     --run "FEM contact penalty 1=$o/fem_penalty1_r40" \
      --run "FEM contact penalty 2=$o/fem_penalty2_r40" --run "FEM erosion 0.02=$o/fem_erosion0.02_r40" \
      --run "FEM erosion 0.1=$o/fem_erosion0.1_r40" \
      --title "the RZ runs of agreement_conduction.md and agreement_numerics.md" --out results/crater_conduction.md
