@@ -111,7 +111,7 @@ def measure_frames(csbench, deck, sets, run):
     return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(p.stdout))]
 
 
-def top_surface(run, diameter_um):
+def top_surface(run):
     """(x0, x, y, x0_initial) [µm]: the undeformed top surface's points in
     the last point frame, in initial order (x0 ascending), y their tops
     (y + half_size, as the outcome layer's crater depth reads them), and the
@@ -119,10 +119,9 @@ def top_surface(run, diameter_um):
     are missing from the last)."""
     def points(time):
         data, _ = csbench_runs.read_frame(run, ["position", "initial_position", "half_size", "body"], time)
-        p, p0, hs, body = data["position"], data["initial_position"], data["half_size"], data["body"]
-        top = (body == 1) & (np.abs(p0[:, 1] + hs) <= 1e-9 * diameter_um * UM)
-        order = np.argsort(p0[top, 0])
-        return p0[top, 0][order] / UM, p[top, 0][order] / UM, (p[top, 1] + hs[top])[order] / UM
+        p, p0, hs = data["position"], data["initial_position"], data["half_size"]
+        top = csbench_runs.undeformed_top(p0, hs, data["body"])
+        return p0[top, 0] / UM, p[top, 0] / UM, (p[top, 1] + hs[top]) / UM
     x0, x, y = points(None)
     return x0, x, y, points(0.0)[0]
 
@@ -172,11 +171,18 @@ def fmt(v, spec=".2f"):
     return "–" if v is None else format(v, spec)
 
 
+def crater_peak(rows):
+    """(index, depth [µm]) of the deepest crater over a run's measured frames."""
+    d = np.array([r["crater_depth_m"] for r in rows]) / UM
+    k = int(np.argmax(d))
+    return k, d[k]
+
+
 def run_label(label, rec, tangled):
     return f"{label}{' (tangled‡)' if tangled else ''}"
 
 
-def history_lines(runs, measured, tangled):
+def history_lines(runs, measured, tangled, through):
     lines = ["## The crater in time", "",
              "The crater depth by the outcome layer's rule at each point frame: its peak over the "
              "frames, when, and the spring-back from the peak to the run's end (the substrate's "
@@ -195,22 +201,26 @@ def history_lines(runs, measured, tangled):
             continue
         t = np.array([r["time_s"] for r in rows])
         d = np.array([r["crater_depth_m"] for r in rows]) / UM
-        k = int(np.argmax(d))
+        k, _ = crater_peak(rows)
         at = [fmt(d[np.argmin(np.abs(t - s))] if np.min(np.abs(t - s)) < 0.5e-9 else None, ".3f")
               for s in (5e-9, 10e-9)]
         lines.append(f"| {run_label(label, rec, tangled.get(run))} | {rec['method']} | {rec['velocity_m_s']:.0f} | "
                      f"{rec['resolution']} | {at[0]} | {at[1]} | {d[k]:.3f} | {t[k] * 1e9:.0f} | {d[-1]:.3f} | "
-                     f"{t[-1] * 1e9:.0f} | {d[k] - d[-1]:.3f} | {through_surface(run, rec)} |")
+                     f"{t[-1] * 1e9:.0f} | {d[k] - d[-1]:.3f} | {through[run]} |")
     return lines
 
 
 def through_surface(run, rec):
-    """"most / deepest [µm]" of the particle points deep inside the substrate
-    over the run's frames."""
+    """Per frame, the particle points deep inside the substrate (SPH:
+    sph_interpenetration, FEM: fem_interpenetration, whose last frame is the
+    agreement table's tangled‡ rule)."""
     if rec["method"] == "sph":
-        rows = [m for _, m in sph_interpenetration.measure_run(run)]
-    else:
-        rows = [m for _, m in fem_interpenetration.measure_run(run, rec)]
+        return [m for _, m in sph_interpenetration.measure_run(run)]
+    return [m for _, m in fem_interpenetration.measure_run(run, rec)]
+
+
+def through_cell(rows):
+    """"most / deepest [µm]" over a run's frames."""
     if not rows:
         return "–"
     return f"{max(m['deep'] for m in rows)} / {max(m['max_depth'] for m in rows):.2f}"
@@ -225,7 +235,7 @@ def peak_ladder_lines(runs, measured, tangled, ladders=("SPH", "FEM")):
     peaks = {}  # (label, v) → [(r, peak)]
     for label, run, rec in runs:
         if label in ladders and measured[run] and not tangled.get(run):
-            peak = max(r["crater_depth_m"] for r in measured[run]) / UM
+            _, peak = crater_peak(measured[run])
             peaks.setdefault((label, rec["velocity_m_s"]), []).append((rec["resolution"], peak))
     velocities = sorted({v for (_, v) in peaks})
     if not velocities:
@@ -317,14 +327,15 @@ def main():
             if rec.get("status") == "ok":
                 runs.append((label, run, rec))
     runs.sort(key=lambda t: (t[2]["velocity_m_s"], t[2]["method"] != "sph", t[0], t[2]["resolution"]))
-    # An FEM run with particle nodes deep in the substrate at its end is no
-    # impact of two solids (the agreement table's tangled‡).
-    tangled = {run: fem_interpenetration.deep_nodes_at_end(run, rec) for _, run, rec in runs
+    # Points through the surface, per frame; an FEM run with particle nodes
+    # deep in the substrate at its end is no impact of two solids (the
+    # agreement table's tangled‡).
+    deep = {run: through_surface(run, rec) for _, run, rec in runs}
+    tangled = {run: deep[run][-1]["deep"] if deep[run] else 0 for _, run, rec in runs
                if rec["method"] == "fem"}
+    through = {run: through_cell(rows) for run, rows in deep.items()}
     measured = {run: measure_frames(a.csbench, a.deck, a.set, run) for _, run, _ in runs}
-    # The outcome layer's tolerance for "on the top surface" is 1e-9 D; the
-    # first frame's extent normal to the substrate is D to within a spacing.
-    profiles = {run: top_surface(run, measured[run][0]["final_length_m"] / UM) for _, run, _ in runs}
+    profiles = {run: top_surface(run) for _, run, _ in runs}
     for run, (x0, x, y, _) in profiles.items():
         # The profile's points are the crater's: its deepest is the measured crater depth.
         got, want = max(0.0, -y.min()) if len(y) else 0.0, measured[run][-1]["crater_depth_m"] / UM
@@ -335,7 +346,7 @@ def main():
              "folds or its stable step collapses (cs/fem/erosion.hpp); SPH removes nothing. Volumes "
              "are of revolution (RZ). tangled‡: particle nodes deep inside the substrate at the end "
              "(scripts/fem_interpenetration.py); its numbers are no impact's.", ""]
-    lines += history_lines(runs, measured, tangled)
+    lines += history_lines(runs, measured, tangled, through)
     lines += peak_ladder_lines(runs, measured, tangled)
     lines += profile_lines(runs, profiles, tangled)
     lines += erosion_lines(runs, profiles, tangled)

@@ -59,6 +59,17 @@ def inside(quad, pts):
     return res
 
 
+def segment_distance(points, a, b):
+    """Distance of each point to the nearest of the segments a[k] → b[k]."""
+    ab = b - a
+    len2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
+    out = np.empty(len(points))
+    for k, p in enumerate(points):
+        t = np.clip(np.einsum("ij,ij->i", p - a, ab) / len2, 0.0, 1.0)
+        out[k] = np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1))
+    return out
+
+
 def boundary_distance(quads, pts):
     """Distance of each point to the edges that belong to one quad only."""
     count, ends = Counter(), {}
@@ -69,14 +80,7 @@ def boundary_distance(quads, pts):
             count[key] += 1
             ends[key] = (a, b)
     edges = np.array([ends[k] for k, n in count.items() if n == 1])
-    a, b = edges[:, 0], edges[:, 1]
-    ab = b - a
-    len2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    out = np.empty(len(pts))
-    for k, p in enumerate(pts):
-        t = np.clip(np.einsum("ij,ij->i", p - a, ab) / len2, 0.0, 1.0)
-        out[k] = np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1))
-    return out
+    return segment_distance(pts, edges[:, 0], edges[:, 1])
 
 
 def measure_frame(path, threshold):

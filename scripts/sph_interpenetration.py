@@ -28,20 +28,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
+sys.path.insert(0, os.path.dirname(__file__))
+from fem_interpenetration import segment_distance  # noqa: E402
 
 UM = 1e-6
 DEEP_SPACINGS = 1.0  # a centre this many spacings under the surface went through it
-
-
-def segment_distance(points, a, b):
-    """Distance of each point to the polyline of segments a[k] → b[k]."""
-    ab = b - a
-    len2 = np.maximum(np.einsum("ij,ij->i", ab, ab), 1e-300)
-    out = np.empty(len(points))
-    for k, p in enumerate(points):
-        t = np.clip(np.einsum("ij,ij->i", p - a, ab) / len2, 0.0, 1.0)
-        out[k] = np.min(np.linalg.norm(a + t[:, None] * ab - p, axis=1))
-    return out
 
 
 def under_surface(surface, points, floor):
@@ -54,9 +45,8 @@ def under_surface(surface, points, floor):
 
 def measure_frame(position, initial_position, half_size, body):
     """{deep, max_depth [µm], deepest_at (x, y) [µm]} of one frame (SI arrays)."""
-    p, p0, a = position[:, :2] / UM, initial_position[:, :2] / UM, half_size / UM
-    top = np.where((body == 1) & (np.abs(p0[:, 1] + a) <= 1e-6 * np.max(a)))[0]
-    top = top[np.argsort(p0[top, 0])]
+    p, a = position[:, :2] / UM, half_size / UM
+    top = csbench_runs.undeformed_top(initial_position, half_size, body)
     par = np.where(body == 0)[0]
     if len(top) < 2 or not len(par):
         return {"deep": 0, "max_depth": 0.0, "deepest_at": None}

@@ -154,6 +154,19 @@ def read_frame(run_dir, fields, time=None, optional=(), required=True):
         return data, float(grp.attrs["time"])
 
 
+def undeformed_top(initial_position, half_size, body, particle=0, substrate=1):
+    """Indices of the substrate's points that formed its undeformed top
+    surface, in initial order (x0 ascending): the points the outcome layer's
+    crater depth reads (cs/impact/impact_metrics.cpp: y0 + half_size = 0 to
+    within 1e-9 D). D is taken as the particle's initial extent normal to the
+    substrate (its diameter to within a spacing; the frames carry no D)."""
+    y0 = initial_position[:, 1]
+    par = body == particle
+    d = (np.max(y0[par] + half_size[par]) - np.min(y0[par] - half_size[par])) if par.any() else 0.0
+    top = np.where((body == substrate) & (np.abs(y0 + half_size) <= 1e-9 * d))[0]
+    return top[np.argsort(initial_position[top, 0], kind="stable")]
+
+
 # --- bisection ------------------------------------------------------------------
 
 def bisect(g, lo, hi, iterations=200):
