@@ -223,3 +223,37 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with α = 0.5, β = 1" \
      --out results --name agreement_av_half
 }
+
+run_segment_contact() {  # issue 17: SPH with the segment backstop behind its pair contact
+  # RZ, no cohesion, conduction on: SPH at r = 60 (500, 700, 900 m/s) and at
+  # r = 80 (CS_SEGMENT_R80_VELOCITIES, default 700: where the pairs let
+  # particles through the surface, results/README.md item 14), with [sph]
+  # segment_contact on, beside the baseline runs of agreement_conduction
+  # (the same sweeps into the same directories, so a complete
+  # agreement_conduction is reused and a missing run is made). Writes
+  # segment_contact.md (each variant against the baseline run of its
+  # resolution) and segment_contact_crater.md (the crater in time and the
+  # points through the surface). Two chains side by side, 1 thread a run
+  # (about 55 min on the 2-core machine from nothing).
+  local c=runs/agreement_conduction o=runs/agreement_numerics v80=${CS_SEGMENT_R80_VELOCITIES:-700}
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --set simulation.heat_conduction=true)
+  local seg=(--set sph.segment_contact=true)
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --velocities "$v80" --resolutions 80 --out $c/sph_r80
+    $B sweep "$DECK" --methods sph "${rz[@]}" "${seg[@]}" --velocities 500,700,900 --resolutions 60 \
+       --out $o/sph_segment_r60 ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" "${seg[@]}" --velocities "$v80" --resolutions 80 \
+       --out $o/sph_segment_r80
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --resolutions 60 --out $c/sph_r60
+  ) & local b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 \
+     --variant "SPH segment contact=$o/sph_segment_r60" --variant "SPH segment contact=$o/sph_segment_r80" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the segment backstop" \
+     --out results --name segment_contact
+  /usr/bin/python3 scripts/crater_study.py --csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric \
+     --run "SPH pairs=$c/sph_r60" --run "SPH pairs=$c/sph_r80" \
+     --run "SPH segment contact=$o/sph_segment_r60" --run "SPH segment contact=$o/sph_segment_r80" \
+     --title "SPH with its pair contact alone and with the segment backstop" \
+     --out results/segment_contact_crater.md
+}

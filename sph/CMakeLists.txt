@@ -6,6 +6,7 @@ add_library(cs_sph
   src/neighbor_search.cpp
   src/contact.cpp
   src/contact_bonds.cpp
+  src/segment_contact.cpp
   src/rigid_wall.cpp
   src/solver.cpp
   src/integration.cpp

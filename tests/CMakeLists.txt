@@ -82,6 +82,18 @@ foreach(method sph fem)
               --work ${CMAKE_CURRENT_BINARY_DIR}/restart_${method})
     set_tests_properties(csbench.restart_${method} PROPERTIES LABELS regression
       ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
+    if(method STREQUAL "sph")
+      # The segment backstop's candidate lists are state too (soft pairs, so
+      # that it acts: SphSeedImpact.SegmentContactBitwiseIdenticalForOneAndTwoThreads).
+      add_test(NAME csbench.restart_sph_segment_contact
+        COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/restart_test.py ${common_args}
+                --velocity 700 --resolution 8 --cohesion on --every "6 ns"
+                --set "simulation.end_time=80 ns" --set output.frames=21
+                --set sph.segment_contact=true --set sph.contact_stiffness=0.05
+                --work ${CMAKE_CURRENT_BINARY_DIR}/restart_sph_segment_contact)
+      set_tests_properties(csbench.restart_sph_segment_contact PROPERTIES LABELS regression
+        ENVIRONMENT "OMP_WAIT_POLICY=passive;OMP_NUM_THREADS=2")
+    endif()
     add_test(NAME csbench.measure_${method}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/measure_test.py ${common_args}
               --set "simulation.end_time=40 ns" --set output.frames=5

@@ -5,6 +5,7 @@
 cs_add_gtest(test_sph_unit
   SOURCES unit/sph_kernel_test.cpp unit/sph_options_test.cpp unit/sph_lattice_test.cpp
           unit/sph_contact_test.cpp unit/sph_pair_work_test.cpp
+          unit/sph_segment_contact_test.cpp
   LIBS cs_sph LABELS unit)
 cs_add_gtest(test_sph_verification
   SOURCES verification/sph_conservation_test.cpp verification/sph_wave_speed_test.cpp

@@ -99,6 +99,7 @@ bool Solver::accelerate(double dt, double* next_rate) {
       if (has_contact_) {
         double fx = 0.0, fy = 0.0;
         contact_.gather(i, p.body[i], fx, fy);
+        if (has_segments_) segments_.gather(i, fx, fy);
         ax += fx / p.mass[i];
         ay += fy / p.mass[i];
       }

@@ -51,8 +51,16 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
                                   opt_.tributary_bond_area ? BondArea::tributary
                                                            : BondArea::lattice,
                                   axisymmetric_);
+      if (opt_.segment_contact) {
+        const Body& A = sys_.bodies[static_cast<std::size_t>(contact.body_a)];
+        segments_ = SegmentContact(top_row(sys_, contact.body_b), A.begin, A.end, k,
+                                   opt_.contact_distance * dx_, axisymmetric_);
+        has_segments_ = true;
+      }
     }
-    // A particle pressed by up to four pairs is a spring of stiffness 4k on mass ρ0 dx²:
+    // A particle pressed by up to four pairs is a spring of stiffness 4k on
+    // mass ρ0 dx² (the segment backstop acts where the pairs have let a
+    // particle through, so it adds no fifth spring to a fully pressed one):
     // leapfrog is stable for Δt < 2/ω; keep the same Courant margin. Rings:
     // stiffness k 2π r̄ on mass ρ0 dx² 2π r, and r̄/r ≤ 2 for a ring at
     // r ≥ dx/2 and a partner within the contact distance dx.
@@ -69,6 +77,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   if (update_stress(0.0)) {
     update_conduction_correction();
     if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, 0.0);
+    if (has_segments_) segments_.compute_forces(sys_.particles);
     if (has_wall_) wall_.compute_forces(sys_);
     update_acceleration(0.0);
   }
@@ -87,6 +96,7 @@ void Solver::rebuild_neighbors() {
   nbr_.build(sys_.particles, list_radius_, pair_radius, has_contact_ ? contact_.body_a() : -1,
              has_contact_ ? contact_.body_b() : -1, axisymmetric_);
   if (has_contact_) contact_.rebuild(nbr_, sys_);
+  if (has_segments_) segments_.rebuild(sys_.particles, skin_);
 }
 
 // The estimated cost of a particle in each pair pass, in units of one pair
@@ -173,6 +183,7 @@ bool Solver::step() {
   if (!update_stress(dt)) return false;   // stress_update.cpp
   update_conduction_correction();         // heat_conduction.cpp
   if (has_contact_) contact_.compute_forces(sys_.particles, nbr_, spin_, dt);
+  if (has_segments_) segments_.compute_forces(sys_.particles);
   if (has_wall_) wall_.compute_forces(sys_);
   double max_rate = 0.0;  // momentum, then each particle's closing kick
   if (!update_acceleration(dt, &max_rate)) return false;  // momentum_update.cpp
@@ -219,11 +230,13 @@ EnergyState Solver::energy() const {
     e.cohesive = contact_.cohesive_energy();
   }
   if (has_wall_) e.contact += wall_.energy();
+  if (has_segments_) e.contact += segments_.energy();
   return e;
 }
 
 std::size_t Solver::touching_contacts() const {
-  return (has_contact_ ? contact_.touching_pairs() : 0) + (has_wall_ ? wall_.touching() : 0);
+  return (has_contact_ ? contact_.touching_pairs() : 0) + (has_wall_ ? wall_.touching() : 0) +
+         (has_segments_ ? segments_.active() : 0);
 }
 
 std::array<double, 2> Solver::momentum() const {

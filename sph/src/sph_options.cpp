@@ -66,6 +66,10 @@ SphOptions parse_sph_options(const deck::Case& c) {
   r.require("contact_distance", o.contact_distance >= 0.5 && o.contact_distance <= 1.5,
             "must lie in [0.5, 1.5] particle spacings");
 
+  o.segment_contact = r.boolean_or("segment_contact", o.segment_contact);
+  r.require("segment_contact", !(o.segment_contact && c.substrate.rigid),
+            "a rigid substrate is a plane wall already; it has no particle surface to segment");
+
   o.one_to_one_bonds =
       r.choice_or("bond_matching", {"particle", "one_to_one"}, "particle") == "one_to_one";
   o.tributary_bond_area =

@@ -79,20 +79,29 @@ namespace {
 // min/max, so the state after N steps is bitwise the same for any thread count.
 void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometry,
                                                       bool heat_conduction = false,
-                                                      bool tensor_correction = false) {
+                                                      bool tensor_correction = false,
+                                                      bool segment_contact = false) {
   auto c = cs::deck::load_case(std::filesystem::path(CS_SOURCE_DIR) /
                                "benchmarks/cases/al_on_al_seed.toml");
   c.geometry = geometry;
   c.simulation.heat_conduction = heat_conduction;
   auto o = cs::sph::parse_sph_options(c);
   o.conduction_tensor_correction = tensor_correction;
+  if (segment_contact) {  // soft pairs let the centres near enough for the segments to act
+    o.segment_contact = true;
+    o.contact_stiffness = 0.05;
+  }
   std::vector<double> x[2], vy[2], p[2], T[2];
+  std::size_t segment_pushes = 0;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     auto setup = cs::sph::build_impact(c, o, 780.0, 10, false);
     ASSERT_GE(setup.system.size(), 1024u);  // large enough for the loops to go parallel
     cs::sph::Solver s(std::move(setup.system), o, setup.contact, setup.domain);
-    for (int k = 0; k < 150; ++k) ASSERT_TRUE(s.step()) << s.failure();
+    for (int k = 0; k < 150; ++k) {
+      ASSERT_TRUE(s.step()) << s.failure();
+      if (segment_contact) segment_pushes += s.segment_contact()->active();
+    }
     const auto& d = s.system().particles;
     x[threads - 1] = d.x;
     vy[threads - 1] = d.vy;
@@ -103,6 +112,9 @@ void expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry geometr
   EXPECT_TRUE(vy[0] == vy[1]);
   EXPECT_TRUE(p[0] == p[1]);
   EXPECT_TRUE(T[0] == T[1]);
+  if (segment_contact) {
+    EXPECT_GT(segment_pushes, 0u);  // the segments did act
+  }
 }
 
 TEST(SphSeedImpact, BitwiseIdenticalForOneAndTwoThreads) {
@@ -125,6 +137,13 @@ TEST(SphSeedImpact, ConductingBitwiseIdenticalForOneAndTwoThreads) {
 TEST(SphSeedImpact, ConductionCorrectionBitwiseIdenticalForOneAndTwoThreads) {
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain, true, true);
   expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, true, true);
+}
+
+// The segment backstop finds its forces per particle and sums the reactions
+// in particle order.
+TEST(SphSeedImpact, SegmentContactBitwiseIdenticalForOneAndTwoThreads) {
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::plane_strain, false, false, true);
+  expect_bitwise_identical_for_one_and_two_threads(cs::deck::Geometry::axisymmetric, false, false, true);
 }
 
 }  // namespace

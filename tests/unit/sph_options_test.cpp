@@ -80,6 +80,7 @@ TEST(SphOptions, ReferenceDeckSpellsOutTheDefaults) {
   EXPECT_EQ(o.ring_disc, d.ring_disc);
   EXPECT_EQ(o.contact_stiffness, d.contact_stiffness);
   EXPECT_EQ(o.contact_distance, d.contact_distance);
+  EXPECT_EQ(o.segment_contact, d.segment_contact);
   EXPECT_EQ(o.one_to_one_bonds, d.one_to_one_bonds);
   EXPECT_EQ(o.tributary_bond_area, d.tributary_bond_area);
   EXPECT_EQ(o.fixed_layers, d.fixed_layers);
@@ -103,6 +104,7 @@ bond_matching = "one_to_one"
 bond_area = "tributary"
 disc_lattice = "square"
 conduction_laplacian = "tensor_corrected"
+segment_contact = true
 )");
   const auto o = cs::sph::parse_sph_options(c);
   EXPECT_DOUBLE_EQ(o.h_over_dx, 1.2);
@@ -118,6 +120,21 @@ conduction_laplacian = "tensor_corrected"
   EXPECT_TRUE(o.tributary_bond_area);
   EXPECT_FALSE(o.ring_disc);
   EXPECT_TRUE(o.conduction_tensor_correction);
+  EXPECT_TRUE(o.segment_contact);
+}
+
+// A rigid substrate meets the particle as a plane wall (rigid_wall.hpp): it
+// has no particle surface for segments, so asking for them is a deck error.
+TEST(SphOptions, SegmentContactOnARigidSubstrateIsAnError) {
+  EXPECT_FALSE(cs::sph::SphOptions{}.segment_contact);  // the pairs alone by default
+  std::string text = seed_text();
+  text.replace(text.find("[impact]"), 8, "rigid = true\n[impact]");
+  try {
+    cs::sph::parse_sph_options(cs::deck::parse_case(text + "[sph]\nsegment_contact = true\n", "test.toml"));
+    FAIL() << "no error for segment contact on a rigid substrate";
+  } catch (const cs::deck::DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("segment_contact"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SphOptions, EndRuleKeysMovedToSimulation) {

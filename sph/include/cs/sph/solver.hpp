@@ -52,6 +52,7 @@
 #include "cs/sph/parallel.hpp"
 #include "cs/sph/particle_system.hpp"
 #include "cs/sph/rigid_wall.hpp"
+#include "cs/sph/segment_contact.hpp"
 #include "cs/sph/sph_options.hpp"
 
 #include <algorithm>
@@ -108,6 +109,8 @@ public:
   long long steps() const { return steps_; }
   const ParticleSystem& system() const { return sys_; }
   const ContactInterface& contact() const { return contact_; }
+  /// The segment backstop ([sph] segment_contact), if on.
+  const SegmentContact* segment_contact() const { return has_segments_ ? &segments_ : nullptr; }
   /// Contact pairs in compression, and particles pressed on a rigid wall.
   std::size_t touching_contacts() const;
   const SphOptions& options() const { return opt_; }
@@ -142,6 +145,7 @@ public:
     nbr_.checkpoint(ar, "sph.neighbors.");
     contact_.checkpoint(ar, "sph.contact.");
     wall_.checkpoint(ar, "sph.wall.");
+    if (has_segments_) segments_.checkpoint(ar, "sph.segments.");
     const char* at = "sph.solver.";
     for (const auto& [name, v] : std::initializer_list<std::pair<const char*, std::vector<double>*>>{
              {"rho_next", &rho_next_}, {"pair_f", &pair_f_}, {"pair_w", &pair_w_},
@@ -202,6 +206,8 @@ private:
   NeighborSearch nbr_;
   ContactInterface contact_;
   bool has_contact_ = false;
+  SegmentContact segments_;
+  bool has_segments_ = false;
   RigidWall wall_;
   bool has_wall_ = false;
   double contact_dt_limit_ = 0.0;

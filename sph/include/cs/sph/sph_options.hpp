@@ -81,6 +81,11 @@ struct SphOptions {
   double contact_stiffness = 1.0;
   /// Contact distance between particle centres, in spacings: 1 = surfaces touch.
   double contact_distance = 1.0;
+  /// Also meet the substrate's top surface as a polyline of segments, a
+  /// backstop acting where a powder-particle centre has come within half the
+  /// contact distance of it (segment_contact.hpp): off by default, which is
+  /// the pair contact behind results/.
+  bool segment_contact = false;
   /// Which particles may hold an intact cohesive bond (contact.hpp): `particle`
   /// (one per powder-particle particle, the session-1 law behind results/) or
   /// `one_to_one` (also one per substrate particle).
