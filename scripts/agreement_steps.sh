@@ -224,36 +224,66 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --out results --name agreement_av_half
 }
 
-run_segment_contact() {  # issue 17: SPH with the segment backstop behind its pair contact
-  # RZ, no cohesion, conduction on: SPH at r = 60 (500, 700, 900 m/s) and at
-  # r = 80 (CS_SEGMENT_R80_VELOCITIES, default 700: where the pairs let
-  # particles through the surface, results/README.md item 14), with [sph]
-  # segment_contact on, beside the baseline runs of agreement_conduction
-  # (the same sweeps into the same directories, so a complete
-  # agreement_conduction is reused and a missing run is made). Writes
-  # segment_contact.md (each variant against the baseline run of its
-  # resolution) and segment_contact_crater.md (the crater in time and the
-  # points through the surface). Two chains side by side, 1 thread a run
-  # (about 55 min on the 2-core machine from nothing).
-  local c=runs/agreement_conduction o=runs/agreement_numerics v80=${CS_SEGMENT_R80_VELOCITIES:-700}
-  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --set simulation.heat_conduction=true)
-  local seg=(--set sph.segment_contact=true)
-  ( $B sweep "$DECK" --methods sph "${rz[@]}" --velocities "$v80" --resolutions 80 --out $c/sph_r80
-    $B sweep "$DECK" --methods sph "${rz[@]}" "${seg[@]}" --velocities 500,700,900 --resolutions 60 \
-       --out $o/sph_segment_r60 ) & local a_pid=$!
-  ( $B sweep "$DECK" --methods sph "${rz[@]}" "${seg[@]}" --velocities "$v80" --resolutions 80 \
-       --out $o/sph_segment_r80
-    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --resolutions 60 --out $c/sph_r60
+run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop behind its pair contact
+  # After agreement_conduction (its ladders are the baseline and its FEM the
+  # reference): RZ, no cohesion, conduction on, [sph] segment_contact on, SPH at
+  # r = 12, 20, 30, 40, 60 (500, 700, 900 m/s) and r = 80 (CS_SPH_R80_VELOCITIES,
+  # default 500,700), as agreement_conduction's SPH ladder. Where the pairs
+  # let powder particles through the stretched surface (results/README.md
+  # item 14), the backstop holds them. Writes agreement_segment.{md,csv,png}
+  # (the backstop's ladder as SPH's, against the same FEM), segment_contact.md
+  # (each run against the baseline run of its resolution) and
+  # segment_contact_crater.md (the crater in time, the peak along the ladders,
+  # the points through the surface); and at r = 60 the Balsara switch and half
+  # the viscosity without and with the backstop. Two chains side by side, 1
+  # thread a run.
+  local c=runs/agreement_conduction o=runs/segment_contact v80=${CS_SPH_R80_VELOCITIES:-500,700}
+  [[ -d $c/fem_r40 ]] || { echo "segment_contact: run agreement_conduction first" >&2; exit 2; }
+  local rz=(--cohesion off --set case.geometry=axisymmetric --threads 1 --set simulation.heat_conduction=true
+            --set sph.segment_contact=true)
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --velocities "$v80" --resolutions 80 --out $o/sph_r80
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --resolutions 12,20,30 --out $o/sph
+  ) & local a_pid=$!
+  ( $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --resolutions 60 --out $o/sph_r60
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --resolutions 40 --out $o/sph_r40
   ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
-  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 \
-     --variant "SPH segment contact=$o/sph_segment_r60" --variant "SPH segment contact=$o/sph_segment_r80" \
+  # Less viscosity with the surface held: agreement_numerics' Balsara and
+  # half-viscosity runs at r = 60 (the same sweeps into the same directories)
+  # beside the same with the backstop. Item 14 found them passing 5-57
+  # particles through the surface.
+  local n=runs/agreement_numerics
+  local nv=(--cohesion off --set case.geometry=axisymmetric --threads 1 --velocities 500,700,900
+            --set simulation.heat_conduction=true)
+  ( $B sweep "$DECK" --methods sph "${nv[@]}" --set sph.av_balsara=true --resolutions 60 --out $n/balsara
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --set sph.av_balsara=true \
+       --resolutions 60 --out $o/balsara_r60 ) & a_pid=$!
+  ( $B sweep "$DECK" --methods sph "${nv[@]}" --set sph.av_alpha=0.5 --set sph.av_beta=1 --resolutions 60 \
+       --out $n/av_half
+    $B sweep "$DECK" --methods sph "${rz[@]}" --velocities 500,700,900 --set sph.av_alpha=0.5 --set sph.av_beta=1 \
+       --resolutions 60 --out $o/av_half_r60 ) & b_pid=$!
+  wait $a_pid
+  wait $b_pid
+  local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
+  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
+     --ladder sph=$o/sph_r80 "${fem[@]}" \
+     --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the segment backstop" \
+     --out results --name agreement_segment
+  local variants=()
+  for d in sph sph_r40 sph_r60 sph_r80; do variants+=(--variant "SPH segment contact=$o/$d"); done
+  variants+=(--variant "SPH Balsara switch=$n/balsara" --variant "SPH Balsara switch, segment contact=$o/balsara_r60"
+             --variant "SPH α 0.5, β 1=$n/av_half" --variant "SPH α 0.5, β 1, segment contact=$o/av_half_r60")
+  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
+     --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 "${variants[@]}" \
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the segment backstop" \
      --out results --name segment_contact
+  local runs=()
+  for d in sph sph_r40 sph_r60 sph_r80; do runs+=(--run "SPH=$o/$d" --run "SPH pairs only=$c/$d"); done
+  runs+=(--run "SPH Balsara switch=$n/balsara" --run "SPH Balsara switch, segment contact=$o/balsara_r60"
+         --run "SPH α 0.5, β 1=$n/av_half" --run "SPH α 0.5, β 1, segment contact=$o/av_half_r60")
   /usr/bin/python3 scripts/crater_study.py --csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric \
-     --run "SPH pairs=$c/sph_r60" --run "SPH pairs=$c/sph_r80" \
-     --run "SPH segment contact=$o/sph_segment_r60" --run "SPH segment contact=$o/sph_segment_r80" \
-     --title "SPH with its pair contact alone and with the segment backstop" \
+     "${runs[@]}" --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 \
+     --title "SPH with the segment backstop (SPH) and without it (SPH pairs only)" \
      --out results/segment_contact_crater.md
 }
