@@ -234,7 +234,8 @@ run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop beh
   # (the backstop's ladder as SPH's, against the same FEM), segment_contact.md
   # (each run against the baseline run of its resolution) and
   # segment_contact_crater.md (the crater in time, the peak along the ladders,
-  # the points through the surface); and at r = 60 the Balsara switch and half
+  # the points through the surface), contact_tail.md (how much of each contact
+  # time is a tail of a few pairs); and at r = 60 the Balsara switch and half
   # the viscosity without and with the backstop. Two chains side by side, 1
   # thread a run.
   local c=runs/agreement_conduction o=runs/segment_contact v80=${CS_SPH_R80_VELOCITIES:-500,700}
@@ -286,4 +287,9 @@ run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop beh
      "${runs[@]}" --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 \
      --title "SPH with the segment backstop (SPH) and without it (SPH pairs only)" \
      --out results/segment_contact_crater.md
+  # How much of each contact time is a tail of a few lingering pairs.
+  /usr/bin/python3 scripts/contact_tail.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $c/sph $c/sph_r40 \
+     $c/sph_r60 $c/sph_r80 $c/fem $c/fem_r40 $c/fem_r60 \
+     --title "SPH with the backstop (segment_contact/), SPH pairs only and FEM (agreement_conduction/)" \
+     --out results/contact_tail.md
 }
