@@ -65,7 +65,7 @@ def main():
         t = contact_tail(*read_series(run), a.fraction)
         if t is None:
             continue
-        name = os.path.join(os.path.basename(os.path.dirname(run)), os.path.basename(run))
+        name = "/".join(os.path.normpath(run).split(os.sep)[-3:])  # set/sweep/run
         lines.append(f"| {name} | {rec['method']} | {rec['velocity_m_s']:.0f} | {rec['resolution']} | "
                      f"{t['peak']} | {1e9 * rec['contact_time_s']:.1f} | {1e9 * t['bulk_s']:.1f} | "
                      f"{1e9 * (rec['contact_time_s'] - t['bulk_s']):.1f} | {t['left']} |")
