@@ -87,9 +87,9 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # conducting heat inside each body ([simulation] heat_conduction; k of the
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
   # r = 12, 20, 40 and at r = 60 for CS_FEM_R60_VELOCITIES (default 500,700:
-  # about 20 min a run; at 900 m/s the r = 40 mesh already tangles), SPH also
+  # 10-30 min a run by machine; at 900 m/s the r = 40 mesh already tangles), SPH also
   # at r = 80 for CS_SPH_R80_VELOCITIES (default 500,700; at 700 m/s its
-  # crater's peak still deepened at r = 60: about 30 min a run); at r = 20
+  # crater's peak still deepened at r = 60: 7-30 min a run); at r = 20
   # the adiabatic runs beside them (the variant "adiabatic", whose change the
   # sensitivity table shows) and the perturbation ensemble (velocity +-0.5 %,
   # gap +-1 %). Two chains side by side, 1 thread a run: FEM at r = 60, and
