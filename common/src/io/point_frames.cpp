@@ -170,18 +170,31 @@ void PointFrameWriter::resume(CheckpointReader& ar, const std::string& at) {
   }
   if (info_.size() != times_.size()) ar.fail(at + "list", "does not list one entry per frame time");
   if (times_.empty()) return;  // nothing to keep: the first frame starts the file afresh
-  const std::string file = (dir_ / h5_name_).string();
+  // The frames the checkpoint lists were flushed whole when written; the one
+  // being written when the run was killed may be half there, and deleting it
+  // from the file in place can fail on its half-written metadata. So the file
+  // is rebuilt: the listed frames copied into a fresh file, which then
+  // replaces it (the frames after the checkpoint are dropped with the old file).
+  const std::filesystem::path path = dir_ / h5_name_, rebuilt = dir_ / (h5_name_ + ".resume");
+  const std::string file = path.string();
+  {
+    const hdf5::Handle old = hdf5::owned(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+                                         H5Fclose, "reopen the frames " + file + " to resume them");
+    const hdf5::Handle fresh =
+        hdf5::owned(H5Fcreate(rebuilt.string().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                    H5Fclose, "create " + rebuilt.string());
+    for (std::size_t k = 0; k < times_.size(); ++k) {
+      const std::string name = frame_name(k);
+      if (H5Lexists(old.get(), name.c_str(), H5P_DEFAULT) <= 0)
+        throw std::runtime_error("the frames " + file + " lack " + name + ", which the checkpoint lists");
+      hdf5::check(H5Ocopy(old.get(), name.c_str(), fresh.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+                  "copy " + name + " of " + file + " to resume the frames");
+    }
+    hdf5::check(H5Fflush(fresh.get(), H5F_SCOPE_GLOBAL), "flush " + rebuilt.string());
+  }
+  std::filesystem::rename(rebuilt, path);
   file_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file_ < 0) throw std::runtime_error("cannot reopen the frames " + file + " to resume them");
-  for (std::size_t k = 0; k < times_.size(); ++k)
-    if (H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) <= 0)
-      throw std::runtime_error("the frames " + file + " lack " + frame_name(k) +
-                               ", which the checkpoint lists");
-  for (std::size_t k = times_.size();
-       H5Lexists(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT) > 0; ++k)
-    hdf5::check(H5Ldelete(static_cast<hid_t>(file_), frame_name(k).c_str(), H5P_DEFAULT),
-                "delete " + frame_name(k) + " (written after the checkpoint) from " + file);
-  hdf5::check(H5Fflush(static_cast<hid_t>(file_), H5F_SCOPE_GLOBAL), "flush " + file);
   write_xdmf();
 }
 
