@@ -67,8 +67,10 @@ public:
   /// The frame list (times, sizes, fields) into a checkpoint under `at`.
   void save(CheckpointWriter& ar, const std::string& at) const;
   /// After a restart, before the first frame: continues dir/h5_name with the
-  /// frames listed in the checkpoint `ar` under `at` (save()), deleting those
-  /// written after the checkpoint, and rewrites the XDMF index.
+  /// frames listed in the checkpoint `ar` under `at` (save()), copied into a
+  /// fresh file that replaces it (those written after the checkpoint, one of
+  /// them perhaps half-written by a killed run, are dropped), and rewrites
+  /// the XDMF index.
   void resume(CheckpointReader& ar, const std::string& at);
 
 private:
