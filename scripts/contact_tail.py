@@ -14,7 +14,6 @@ Usage: contact_tail.py --runs DIR [DIR ...] --out FILE.md [--fraction 0.1] [--ti
 Each DIR is a sweep directory (its run directories are read) or a run directory.
 """
 import argparse
-import csv
 import os
 import sys
 
@@ -38,12 +37,6 @@ def contact_tail(times, pairs, fraction):
             "bulk_s": times[last_bulk] - times[first], "left": left}
 
 
-def read_series(run):
-    with open(os.path.join(run, "series.csv"), newline="") as f:
-        rows = list(csv.DictReader(f))
-    return [float(r["time"]) for r in rows], [int(float(r["contact_pairs"])) for r in rows]
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", nargs="+", required=True)
@@ -62,7 +55,8 @@ def main():
     for run, rec in csbench_runs.find_runs(a.runs):
         if rec.get("status") != "ok":
             continue
-        t = contact_tail(*read_series(run), a.fraction)
+        series = csbench_runs.read_series(run)
+        t = contact_tail(list(series["time"]), [int(n) for n in series["contact_pairs"]], a.fraction)
         if t is None:
             continue
         name = "/".join(os.path.normpath(run).split(os.sep)[-3:])  # set/sweep/run

@@ -67,7 +67,6 @@ double SegmentContact::distance_to(const ParticleData& p, std::size_t i, std::si
 }
 
 void SegmentContact::rebuild(const ParticleData& p, double skin) {
-  const long long n_a = static_cast<long long>(a_end_ - a_begin_);
   const double reach = d0_ + skin;
   // The surface's bounding box grown by the reach: particles outside it list nothing.
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
@@ -82,25 +81,15 @@ void SegmentContact::rebuild(const ParticleData& p, double skin) {
     return p.x[i] > x_lo - reach && p.x[i] < x_hi + reach && p.y[i] > y_lo - reach &&
            p.y[i] < y_hi + reach;
   };
-  std::vector<int> count(static_cast<std::size_t>(n_a), 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n_a))
-  for (long long kk = 0; kk < n_a; ++kk) {
-    const std::size_t i = a_begin_ + static_cast<std::size_t>(kk);
-    if (!near_box(i)) continue;
-    int c = 0;
-    for (std::size_t s = 0; s < first_.size(); ++s) c += distance_to(p, i, s) < reach ? 1 : 0;
-    count[static_cast<std::size_t>(kk)] = c;
-  }
-  cand_offset_.assign(static_cast<std::size_t>(n_a) + 1, 0);
-  std::partial_sum(count.begin(), count.end(), cand_offset_.begin() + 1);
-  cand_.assign(static_cast<std::size_t>(cand_offset_.back()), 0);
-#pragma omp parallel for schedule(static) if (worth_parallel(n_a))
-  for (long long kk = 0; kk < n_a; ++kk) {
-    if (count[static_cast<std::size_t>(kk)] == 0) continue;
-    const std::size_t i = a_begin_ + static_cast<std::size_t>(kk);
-    int at = cand_offset_[static_cast<std::size_t>(kk)];
-    for (std::size_t s = 0; s < first_.size(); ++s)
-      if (distance_to(p, i, s) < reach) cand_[static_cast<std::size_t>(at++)] = static_cast<int>(s);
+  // One pass in particle order (deterministic); only at a list build, and
+  // only the particles near the surface test its segments.
+  cand_offset_.assign(a_end_ - a_begin_ + 1, 0);
+  cand_.clear();
+  for (std::size_t i = a_begin_; i < a_end_; ++i) {
+    if (near_box(i))
+      for (std::size_t s = 0; s < first_.size(); ++s)
+        if (distance_to(p, i, s) < reach) cand_.push_back(static_cast<int>(s));
+    cand_offset_[i - a_begin_ + 1] = static_cast<int>(cand_.size());
   }
 }
 
