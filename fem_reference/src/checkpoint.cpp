@@ -48,7 +48,7 @@ void checkpoint_state(Archive& ar, Solver& m) {
   checkpoint_contact(ar, m.contact);
   checkpoint_clock(ar, m.clock);
   ar("fem.work.plastic", m.work.plastic), ar("fem.work.viscous", m.work.viscous);
-  ar("fem.work.external", m.work.external);
+  ar("fem.work.external", m.work.external), ar("fem.work.contact", m.work.contact);
   ar("fem.erosion.ledger", m.ledger);
 }
 

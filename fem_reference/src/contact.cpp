@@ -10,6 +10,12 @@
 // Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
 // tributary area; the reaction goes to the segment's nodes by the linear
 // shape functions. The spring's energy ½ ε g² A is the ledger's "contact".
+// That force is its gradient with A held fixed; A moves with the node's
+// surface neighbours (and, in RZ, with its radius), so over a contact whose
+// surface stretches the spring gives back more than it took (FEM, RZ, r = 20,
+// 500 m/s: +0.49 % of E0, five times the rebound energy COR² E0). With
+// [fem] conservative_penalty the force also carries −½ ε g² ∂A/∂x on the node
+// and its surface neighbours (area_gradient_forces), and is the exact gradient.
 // With cohesion, a particle node that touched carries a bond
 // (cs/mat/cohesive_law.hpp, the deck's law). Under pressure it is welded
 // where it touches: anchored at the material point ξ of the substrate face
@@ -118,6 +124,7 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
 // 4. Contact: penalty node-to-segment, both bodies as slave in turn.
 void ExplicitSolver::Impl::contact_forces() {
   internal::ContactState& C = contact;
+  work.contact += 0.5 * contact_force_dot_displacement();  // the last step's forces over Δx
   for (auto& f : f_con) f = {0.0, 0.0};
   C.energy = 0.0;
   C.n_compression = 0;
@@ -139,9 +146,12 @@ void ExplicitSolver::Impl::contact_forces() {
     }
   }
   const int passes = problem.options.two_pass ? 2 : 1;
+  const bool conservative = problem.options.conservative_penalty;
+  std::vector<double> spring_energy_density;  // ½ ε g² per slave node (per unit area)
   for (int pass = 0; pass < passes; ++pass) {
     const int slave = pass == 0 ? 0 : 1, master = 1 - slave;
     const double K = C.bulk_modulus[master];
+    if (conservative) spring_energy_density.assign(n_nodes, 0.0);
     for (std::size_t si = 0; si < C.surface_nodes[slave].size(); ++si) {
       const unsigned n = C.surface_nodes[slave][si];
       if (orphan[n]) continue;
@@ -196,6 +206,7 @@ void ExplicitSolver::Impl::contact_forces() {
           const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
           fn = -eps * g_pen * A;
           C.energy += 0.5 * eps * g_pen * g_pen * A;
+          if (conservative) spring_energy_density[n] = 0.5 * eps * g_pen * g_pen;
         }
         if (bond && !bond->state.broken) {  // welded here, under pressure
           bond->created = true;
@@ -245,10 +256,58 @@ void ExplicitSolver::Impl::contact_forces() {
       f_con[s[1]][0] -= hit.xi * fx;
       f_con[s[1]][1] -= hit.xi * fy;
     }
+    if (conservative) area_gradient_forces(slave, spring_energy_density);
   }
+  work.contact += 0.5 * contact_force_dot_displacement();  // and this step's
   if (C.fresh_pending) {
     C.fresh_pending = false;
     std::fill(C.fresh_node.begin(), C.fresh_node.end(), 0);
+  }
+}
+
+/// f_con · (x^{n+1} − x^n), summed in node order (the same bits for any
+/// thread count): with the forces before and after the update, the
+/// trapezoid rule's two halves of the contact forces' work over the step.
+double ExplicitSolver::Impl::contact_force_dot_displacement() const {
+  double w = 0.0;
+  for (std::size_t i = 0; i < n_nodes; ++i)
+    w += f_con[i][0] * (x[i][0] - clock.x_save[i][0]) + f_con[i][1] * (x[i][1] - clock.x_save[i][1]);
+  return w;
+}
+
+/// The rest of the penalty's gradient: −e_n ∂A_n/∂x for each slave node n
+/// with a loaded spring (e_n = ½ ε g², its energy per unit area), A_n =
+/// Σ over its two surface segments of ½ L × (2π max(r_n, L/4) in RZ, else 1),
+/// exactly as contact_forces() sums it. ∂L/∂x_q = u = −∂L/∂x_p along a
+/// segment p → q; in RZ the node's own radius enters too. In plane strain the
+/// terms sum to zero (A does not change under a translation), so momentum is
+/// kept; in RZ the axial momentum is.
+void ExplicitSolver::Impl::area_gradient_forces(int slave, const std::vector<double>& energy_density) {
+  for (const auto& s : contact.segments[slave]) {
+    const unsigned p = s[0], q = s[1];
+    const double ux = x[q][0] - x[p][0], uy = x[q][1] - x[p][1];
+    const double len = std::hypot(ux, uy);
+    if (len <= 0.0) continue;
+    const double tx = ux / len, ty = uy / len;
+    for (unsigned n : s) {
+      const double e = energy_density[n];
+      if (e == 0.0) continue;
+      // This segment's share of A_n is T = ½ L w: dT/dL along ±t, and dT/dr_n.
+      double dT_dL = 0.5, dT_dr = 0.0;
+      if (axi) {
+        if (x[n][0] >= 0.25 * len) {
+          dT_dL = 0.5 * two_pi * x[n][0];  // T = π L r_n
+          dT_dr = 0.5 * two_pi * len;
+        } else {
+          dT_dL = 0.25 * two_pi * len;  // T = π L² / 4
+        }
+      }
+      f_con[q][0] -= e * dT_dL * tx;
+      f_con[q][1] -= e * dT_dL * ty;
+      f_con[p][0] += e * dT_dL * tx;
+      f_con[p][1] += e * dT_dL * ty;
+      f_con[n][0] -= e * dT_dr;
+    }
   }
 }
 

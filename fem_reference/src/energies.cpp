@@ -33,6 +33,7 @@ Energies ExplicitSolver::Impl::energies() const {
 
 Energies ExplicitSolver::energies() const { return impl_->energies(); }
 double ExplicitSolver::external_work() const { return impl_->work.external; }
+double ExplicitSolver::contact_work() const { return impl_->work.contact; }
 
 double ExplicitSolver::body_kinetic_energy(int body) const {
   double e = 0.0;

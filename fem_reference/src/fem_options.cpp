@@ -25,6 +25,7 @@ FemOptions parse_fem_options(const deck::Case& c) {
   r.require("contact_penalty", o.contact_penalty > 0.0 && o.contact_penalty <= 10.0,
             "the penalty factor must lie in (0, 10]; larger values destabilise the explicit step");
   o.two_pass = r.boolean_or("two_pass", o.two_pass);
+  o.conservative_penalty = r.boolean_or("conservative_penalty", o.conservative_penalty);
   o.erosion = r.boolean_or("erosion", o.erosion);
   o.erosion_jacobian_ratio =
       r.quantity_or("erosion_jacobian_ratio", Dimension::dimensionless, o.erosion_jacobian_ratio);

@@ -91,6 +91,11 @@ struct StepControl {
 struct Work {
   double plastic = 0.0, viscous = 0.0;
   double external = 0.0;  // done by the prescribed velocities
+  // Done by the contact forces (penalty and bonds) on the nodes, by the
+  // trapezoid rule over each step: minus the springs' energy plus the bonds'
+  // work when the contact forces are the gradient of what the ledger books
+  // (contact.cpp; the check of [fem] conservative_penalty).
+  double contact = 0.0;
 };
 
 /// The nearest segment a slave node is in contact with (contact.cpp).
@@ -188,6 +193,9 @@ struct ExplicitSolver::Impl {
   double heat_rates();
   void contact_forces();                            // 4. (contact.cpp)
   internal::SegmentHit nearest_segment(int master, double px, double py) const;
+  /// −e_n ∂A_n/∂x of the penalty springs on the slave body's surface ([fem] conservative_penalty).
+  void area_gradient_forces(int slave, const std::vector<double>& energy_density);
+  double contact_force_dot_displacement() const;
   void finish_step();                               // 5. a^{n+1}, v^{n+1}
   void absorb();                                    // 5b. the absorbing layer (absorbing_layer.cpp)
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)

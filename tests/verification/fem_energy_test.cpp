@@ -93,4 +93,41 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
   EXPECT_LT(max_T[1], max_T[0] - 10.0);
 }
 
+// The penalty spring's energy is ½ ε g² A with the node's tributary area A
+// (contact.cpp). Its force with A held fixed is not the whole gradient: in RZ
+// A grows with the node's radius and its segments' stretch as the particle
+// spreads, and the springs give back more than they took. The contact
+// forces' own work (trapezoid rule over each step) then does not balance the
+// springs' energy. With [fem] conservative_penalty the force is the exact
+// gradient, and once the springs are unloaded the contact forces have done no
+// net work. Seed particle, RZ, r = 12, 500 m/s, no erosion (the pure
+// Lagrangian budget), 40 ns (the particle is off by 35 ns).
+TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
+  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  c.geometry = deck::Geometry::axisymmetric;
+  double closure[2] = {0.0, 0.0};
+  for (int conservative : {0, 1}) {
+    io::RunRequest req;
+    req.velocity = 500.0;
+    req.resolution = 12;
+    req.cohesion = false;
+    fem::Problem p = fem::make_problem(c, req);
+    p.threads = 1;
+    p.options.erosion = false;
+    p.options.conservative_penalty = conservative == 1;
+    fem::ExplicitSolver s(p);
+    const double E0 = s.energies().total();
+    ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
+    const fem::Energies E = s.energies();
+    closure[conservative] = (s.contact_work() + E.contact) / E0;
+    std::printf("conservative_penalty %d: contact forces' work %.4g %% of E0, springs %.3g %%, "
+                "closure %.3g %%, |dE|/E0 %.3g %%\n",
+                conservative, 100.0 * s.contact_work() / E0, 100.0 * E.contact / E0,
+                100.0 * closure[conservative], 100.0 * std::abs(E.total() - E0) / E0);
+  }
+  cs::test::expect_bounded("fem_conservative_penalty", "|W_contact + E_springs| / E0 after the contact, RZ r = 12",
+                           std::abs(closure[1]), 3e-4, "a conservative force's work: exact zero");
+  EXPECT_GT(closure[0], 1e-3);  // without it, the springs gave back more than they took
+}
+
 }  // namespace

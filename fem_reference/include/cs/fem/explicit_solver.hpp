@@ -135,6 +135,9 @@ public:
   Energies energies() const;
   /// Work done on the model by prescribed velocities, cumulative [J(/m)].
   double external_work() const;
+  /// Work done by the contact forces (penalty and bonds) on the nodes, cumulative [J(/m)]:
+  /// −(springs' energy + bonds' work) when the forces are their ledger's gradient.
+  double contact_work() const;
   /// Mass [kg/m or kg], centre of mass and its velocity of one body.
   double body_mass(int body) const;
   std::array<double, 2> body_com_position(int body) const;

@@ -10,6 +10,11 @@
 //   q_linear = 0.06             # linear (Landshoff) bulk viscosity C1
 //   contact_penalty = 0.5       # penalty factor f_s: ε = f_s K / h per pass
 //   two_pass = true             # symmetric (two-pass) node-to-segment contact
+//   conservative_penalty = false  # the penalty force is the exact gradient of its energy
+//                               # ½ ε g² A, the change of the node's tributary area A with
+//                               # its surface neighbours' positions (and its radius in RZ)
+//                               # included, so a spring does no net work over a closed
+//                               # contact (contact.cpp)
 //   erosion = true              # element erosion (cs/fem/erosion.hpp): an element goes when
 //                               # its corner folds, its stable step collapses or it still
 //                               # inverts after the Δt halvings; its mass and energy are
@@ -37,6 +42,7 @@ struct FemOptions {
   double q_linear = 0.06;            ///< C1
   double contact_penalty = 0.5;      ///< f_s, penalty ε = f_s K / h [-]
   bool two_pass = true;              ///< both bodies act as slave in turn
+  bool conservative_penalty = false; ///< include −½ ε g² ∂A/∂x in the penalty force
   bool erosion = true;               ///< element erosion (see above and cs/fem/erosion.hpp)
   double erosion_jacobian_ratio = 0.05;  ///< J_min/J_max threshold, [0, 1)
   double erosion_dt_ratio = 0.05;    ///< stable-step threshold relative to the initial one, [0, 1)
