@@ -21,7 +21,9 @@ Writes OUT/NAME.md, OUT/NAME.csv and OUT/NAME.png.
 Usage: agreement_table.py --ladder sph=DIR [--ladder fem=DIR ...]
          [--ensemble LABEL=DIR ...] [--variant LABEL=DIR ...] --out results [--name agreement]
 A ladder directory is a sweep directory (or several, repeated); ensemble and
-variant directories are sweeps of the same case with one change each.
+variant directories are sweeps of the same case with one change each. An
+ensemble label that begins with a method ("sph v±0.5%") takes only that
+method's runs from its directory.
 """
 import argparse
 import csv
@@ -170,9 +172,12 @@ def ensemble_spreads(ladders, items):
     of `items` (LABEL=DIR) and the unperturbed ladder run."""
     members = {}
     for item in items:
-        _, d = item.split("=", 1)
+        label, d = item.split("=", 1)
+        only = label.split()[0] if label.split()[0] in ("sph", "fem") else None  # "sph v±0.5%": SPH's runs only
         for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
             m = rec.get("method")
+            if only and m != only:
+                continue
             vels = sorted({v for v, _ in ladders.get(m, {})})
             v0 = nominal(rec["velocity_m_s"], vels) if vels else None
             if v0 is not None and rec.get("status") == "ok":

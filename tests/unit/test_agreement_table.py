@@ -97,6 +97,24 @@ class WholeTable(unittest.TestCase):
                 self.assertIn("| 700 | 1.5 | 1.5 | tangled‡ |", f.read())
 
 
+    def test_an_ensemble_label_with_a_method_takes_only_its_runs(self):
+        # One ensemble directory holds both methods' members (as
+        # agreement_conduction's do); "sph v" must not let the FEM member in.
+        with tempfile.TemporaryDirectory() as d:
+            for method, cor in (("sph", 0.052), ("fem", 0.080)):
+                run = os.path.join(d, "ens", f"{method}_v703.5_r20")
+                os.makedirs(run)
+                with open(os.path.join(run, "summary.json"), "w") as out:
+                    json.dump(record(method, 703.5, 20, 1.3, cor=cor), out)
+            ladders = {"sph": {(700.0, 20): (None, record("sph", 700.0, 20, 1.3, cor=0.048))},
+                       "fem": {(700.0, 20): (None, record("fem", 700.0, 20, 1.5, cor=0.060))}}
+            both = at.ensemble_spreads(ladders, [f"v={d}/ens"])
+            sph_only = at.ensemble_spreads(ladders, [f"sph v={d}/ens"])
+            self.assertIn(("fem", 700.0, 20, "cor"), both)
+            self.assertNotIn(("fem", 700.0, 20, "cor"), sph_only)
+            # half the range over the mean of 0.048 and 0.052
+            self.assertAlmostEqual(sph_only[("sph", 700.0, 20, "cor")], 0.002 / 0.050, places=12)
+
     def test_variants_only_marks_a_tangled_fem_variant_and_gives_the_error_ratio(self):
         # Ladder FEM r = 40 at 700 m/s, flattening 1.5; variant A 1.65 (+10 %),
         # COR 0.05 and energy error 0.001: 0.001 / 0.05² = 0.40; variant B ends
