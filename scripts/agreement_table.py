@@ -167,13 +167,19 @@ def nominal(v, velocities):
     return best if abs(best / v - 1.0) < 0.01 else None
 
 
+def label_method(label):
+    """The method an ensemble or variant label begins with ("sph v±0.5%"), or None."""
+    first = label.split()[0] if label.split() else ""
+    return first if first in ("sph", "fem") else None
+
+
 def ensemble_spreads(ladders, items):
     """{(method, velocity, resolution, key): relative spread} over the members
     of `items` (LABEL=DIR) and the unperturbed ladder run."""
     members = {}
     for item in items:
         label, d = item.split("=", 1)
-        only = label.split()[0] if label.split()[0] in ("sph", "fem") else None  # "sph v±0.5%": SPH's runs only
+        only = label_method(label)  # "sph v±0.5%": SPH's runs only
         for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
             m = rec.get("method")
             if only and m != only:
@@ -380,7 +386,9 @@ def cost_lines(ladders, extra):
                          f"{sum(walls) / len(walls):.0f} | {sum(walls) / 60:.1f} |")
     for item in extra:
         label, d = item.split("=", 1)
-        found = [rec for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None)]
+        only = label_method(label)
+        found = [rec for _, rec in csbench_runs.find_runs([d], on_error=lambda *_: None)
+                 if only is None or rec.get("method") == only]
         # A directory may hold runs of both methods and several resolutions: a row each.
         for m, r in sorted({(x.get("method"), x.get("resolution")) for x in found}):
             recs = [x for x in found if x.get("method") == m and x.get("resolution") == r]

@@ -9,20 +9,26 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   # stretches the springs give back more than they took. With
   # [fem] conservative_penalty the force is the exact gradient
   # (fem_reference/src/contact.cpp). RZ, no cohesion, conduction on, as in
-  # agreement_conduction: FEM at r = 12, 20, 40 (500, 700, 900 m/s) and r = 60
-  # (CS_FEM_R60_VELOCITIES, default 500,700); at r = 20 the perturbation
+  # agreement_conduction: FEM at r = 12, 20, 40 (500, 700, 900 m/s), and at
+  # r = 60 for CS_CONSERVATIVE_R60_VELOCITIES (default none: a 500 m/s run
+  # tangled by 135 ns and runs on to 300 ns, over 40 min); at r = 20 the perturbation
   # ensemble (velocity ±0.5 %, gap ±1 %) and the penalty factor f_s = 1 and 2
   # (0.5 in the ladders). Writes conservative_penalty.md (each run against the
   # agreement_conduction run of its resolution), agreement_conservative.{md,csv,png}
   # (SPH's agreement_conduction ladder against this FEM) and
-  # fem_interpenetration_conservative.md. Two chains side by side, 1 thread a
-  # run: FEM at r = 60, and everything else.
+  # fem_interpenetration_conservative.md. 1-thread runs; with r = 60 two chains
+  # side by side (r = 60, and everything else).
   local c=runs/agreement_conduction o=runs/conservative_penalty
   [[ -d $c/fem_r40 ]] || { echo "conservative_penalty: run agreement_conduction first" >&2; exit 2; }
   local on=(--methods fem --cohesion off --set case.geometry=axisymmetric --threads 1
             --set simulation.heat_conduction=true --set fem.conservative_penalty=true)
-  local v3=500,700,900 v60=${CS_FEM_R60_VELOCITIES:-500,700}
-  ( $B sweep "$DECK" "${on[@]}" --velocities "$v60" --resolutions 60 --out $o/fem_r60 ) & local a_pid=$!
+  local v3=500,700,900 v60=${CS_CONSERVATIVE_R60_VELOCITIES:-} fem60=() var60=() runs60=()
+  if [[ -n $v60 ]]; then
+    fem60=(--ladder fem=$o/fem_r60) var60=(--variant "FEM conservative penalty=$o/fem_r60") runs60=($o/fem_r60)
+  fi
+  ( if [[ -n $v60 ]]; then
+      $B sweep "$DECK" "${on[@]}" --velocities "$v60" --resolutions 60 --out $o/fem_r60
+    fi ) & local a_pid=$!
   ( $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 12,20 --out $o/fem
     $B sweep "$DECK" "${on[@]}" --velocities 497.5,502.5,696.5,703.5,895.5,904.5 --resolutions 20 --out $o/ens_v
     $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set "impact.gap=0.2475 um" --out $o/ens_gap-
@@ -40,17 +46,17 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   /usr/bin/python3 scripts/agreement_table.py --variants-only "${sph[@]}" \
      --ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60 \
      --variant "FEM conservative penalty=$o/fem" --variant "FEM conservative penalty=$o/fem_r40" \
-     --variant "FEM conservative penalty=$o/fem_r60" \
+     "${var60[@]}" \
      --title "$t" --step conservative_penalty --out results --name conservative_penalty
   # SPH's spread from its agreement_conduction members, the FEM's from its own.
   /usr/bin/python3 scripts/agreement_table.py "${sph[@]}" \
-     --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 \
+     --ladder fem=$o/fem --ladder fem=$o/fem_r40 "${fem60[@]}" \
      --variant "FEM conservative penalty, f_s 1=$o/fem_penalty1" \
      --variant "FEM conservative penalty, f_s 2=$o/fem_penalty2" \
      --ensemble "sph v±0.5%=$c/ens_v" --ensemble "sph gap-1%=$c/ens_gap-" --ensemble "sph gap+1%=$c/ens_gap+" \
      --ensemble "fem v±0.5%=$o/ens_v" --ensemble "fem gap-1%=$o/ens_gap-" --ensemble "fem gap+1%=$o/ens_gap+" \
      --title "$t; FEM with the conservative penalty" --step conservative_penalty \
      --out results --name agreement_conservative
-  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 "${runs60[@]}" \
      --title "the FEM runs of agreement_conservative.md" --out results/fem_interpenetration_conservative.md
 }
