@@ -12,8 +12,9 @@
 // shape functions. The spring's energy ½ ε g² A is the ledger's "contact".
 // That force is its gradient with A held fixed; A moves with the node's
 // surface neighbours (and, in RZ, with its radius), so over a contact whose
-// surface stretches the spring gives back more than it took (FEM, RZ, r = 20,
-// 500 m/s: +0.49 % of E0, five times the rebound energy COR² E0). With
+// surface stretches the spring gives back more than it took (RZ, r = 12,
+// 500 m/s, no erosion: +0.275 % of E0, about three times the rebound energy
+// COR² E0; FemEnergy.ConservativePenaltyDoesNoNetWorkOverTheContact). With
 // [fem] conservative_penalty the force also carries −½ ε g² ∂A/∂x on the node
 // and its surface neighbours (area_gradient_forces), and is the exact gradient.
 // With cohesion, a particle node that touched carries a bond

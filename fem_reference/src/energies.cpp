@@ -11,6 +11,9 @@
 // absorbing layer took (absorbing_layer.cpp). With these,
 // kinetic + internal + contact + cohesive + eroded + absorbed − external is conserved
 // to O(Δt²) (Belytschko, Liu & Moran 2000, §6.5 on energy balance checks).
+// The contact forces' own work (work.contact, contact.cpp) is not a term of
+// it: it checks the springs, being −(contact + cohesive) when the contact
+// forces are the gradient of what the ledger books ([fem] conservative_penalty).
 #include "solver_state.hpp"
 
 namespace cs::fem {
