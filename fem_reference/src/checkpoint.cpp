@@ -42,6 +42,7 @@ void checkpoint_state(Archive& ar, Solver& m) {
   ar("fem.element.mass", m.el_mass), ar("fem.element.length", m.el_length);
   ar("fem.element.dt", m.el_dt), ar("fem.element.node_mass", m.el_node_mass);
   ar("fem.element.heat", m.el_heat), ar("fem.element.jratio", m.el_jratio);
+  ar("fem.element.reweighted", m.el_reweighted);
   ar("fem.element.eroded", m.eroded), ar("fem.element.forces", m.f_el);
   ar("fem.point.state", m.state), ar("fem.point.sigma", m.sigma), ar("fem.point.mass", m.qp_mass);
   ar("fem.adjacency.start", m.adj_start), ar("fem.adjacency.item", m.adj_item);

@@ -200,6 +200,7 @@ double ExplicitSolver::Impl::element_forces(std::size_t e, double step_dt, doubl
     p_dV += p * g.dV[q];
     c_max = std::max(c_max, r.sound_speed);
     const double mq = rho * g.dV[q];
+    el_reweighted[e] += (mq - qp_mass[4 * e + q]) * st.e_int;  // not work: a shift of weights
     qp_mass[4 * e + q] = mq;
     w_plastic += mq * r.plastic_work;
     el_heat[e] += mq * r.plastic_work;

@@ -102,6 +102,7 @@ void ExplicitSolver::Impl::setup_system() {
   el_dt.assign(n_el, std::numeric_limits<double>::max());
   el_node_mass.assign(n_el, {0.0, 0.0, 0.0, 0.0});
   el_heat.assign(n_el, 0.0);
+  el_reweighted.assign(n_el, 0.0);
   el_work.assign(n_el, {0.0, 0.0});
   node_work_ext.assign(n_nodes, 0.0);
   el_jratio.assign(n_el, 1.0);

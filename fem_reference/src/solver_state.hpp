@@ -138,6 +138,10 @@ struct ExplicitSolver::Impl {
   std::vector<double> el_mass, el_length, el_dt;
   std::vector<std::array<double, 4>> el_node_mass;  // the element's share of each node's lumped mass
   std::vector<double> el_heat;                      // plastic + viscous work done in it, cumulative
+  // Σ over the steps of e_int Δm_q at its points: the points' masses are
+  // ρ̄ dV_q (the element's mean density, B-bar), so they shift as the element
+  // deforms, and Σ m_q e_int moves by this with no work done (energies.cpp).
+  std::vector<double> el_reweighted;
   std::vector<std::array<double, 2>> el_work;       // its plastic and viscous work of this step
   std::vector<double> node_work_ext;                // the support's work on a node this step
   std::vector<double> el_jratio;                    // J_min/J_max of its Gauss points at x^{n+1}

@@ -130,4 +130,32 @@ TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
   EXPECT_GT(closure[0], 1e-3);  // without it, the springs gave back more than they took
 }
 
+// The Gauss points' masses are ρ̄ dV_q with the element's mean density (B-bar),
+// so they shift between the points as the element deforms, and Σ m_q e_int
+// moves with no work done (energies.cpp). In the RZ impact above with the
+// conservative penalty that shift is the rest of the budget's error: the
+// budget less it closes.
+TEST(FemEnergy, ReweightedPointMassesCloseTheRzBudget) {
+  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  c.geometry = deck::Geometry::axisymmetric;
+  io::RunRequest req;
+  req.velocity = 500.0;
+  req.resolution = 12;
+  req.cohesion = false;
+  fem::Problem p = fem::make_problem(c, req);
+  p.threads = 1;
+  p.options.erosion = false;
+  p.options.conservative_penalty = true;
+  fem::ExplicitSolver s(p);
+  const double E0 = s.energies().total();
+  ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
+  const double error = (s.energies().total() - E0) / E0;
+  const double shift = s.reweighted_internal_energy() / E0;
+  std::printf("RZ, r = 12, 500 m/s: budget error %.4g %%, re-weighting %.4g %%, budget less it %.4g %%\n",
+              100.0 * error, 100.0 * shift, 100.0 * (error - shift));
+  cs::test::expect_bounded("fem_energy_rz_reweighted", "|E - E0 - re-weighting| / E0, RZ r = 12, no erosion",
+                           std::abs(error - shift), 4e-4, "energy conservation: exact zero");
+  EXPECT_LT(shift, -3e-3);  // the shift is most of the budget's error, not a rounding
+}
+
 }  // namespace

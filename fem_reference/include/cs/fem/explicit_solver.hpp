@@ -138,6 +138,9 @@ public:
   /// Work done by the contact forces (penalty and bonds) on the nodes, cumulative [J(/m)]:
   /// −(springs' energy + bonds' work) when the forces are their ledger's gradient.
   double contact_work() const;
+  /// What the re-weighting of the Gauss points' masses (ρ̄ dV_q) has moved Σ m_q e_int by,
+  /// with no work done, cumulative [J(/m)]: a check on the ledger's internal energy (energies.cpp).
+  double reweighted_internal_energy() const;
   /// Mass [kg/m or kg], centre of mass and its velocity of one body.
   double body_mass(int body) const;
   std::array<double, 2> body_com_position(int body) const;
