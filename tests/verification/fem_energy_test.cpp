@@ -102,20 +102,25 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
 // gradient, and once the springs are unloaded the contact forces have done no
 // net work. Seed particle, RZ, r = 12, 500 m/s, no erosion (the pure
 // Lagrangian budget), 40 ns (the particle is off by 35 ns).
-TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
+/// The seed particle in RZ at r = 12 and 500 m/s, no cohesion, no erosion.
+fem::Problem rz_impact_without_erosion(bool conservative_penalty) {
   deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
   c.geometry = deck::Geometry::axisymmetric;
+  io::RunRequest req;
+  req.velocity = 500.0;
+  req.resolution = 12;
+  req.cohesion = false;
+  fem::Problem p = fem::make_problem(c, req);
+  p.threads = 1;
+  p.options.erosion = false;
+  p.options.conservative_penalty = conservative_penalty;
+  return p;
+}
+
+TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
   double closure[2] = {0.0, 0.0};
   for (int conservative : {0, 1}) {
-    io::RunRequest req;
-    req.velocity = 500.0;
-    req.resolution = 12;
-    req.cohesion = false;
-    fem::Problem p = fem::make_problem(c, req);
-    p.threads = 1;
-    p.options.erosion = false;
-    p.options.conservative_penalty = conservative == 1;
-    fem::ExplicitSolver s(p);
+    fem::ExplicitSolver s(rz_impact_without_erosion(conservative == 1));
     const double E0 = s.energies().total();
     ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
     const fem::Energies E = s.energies();
@@ -136,17 +141,7 @@ TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
 // conservative penalty that shift is the rest of the budget's error: the
 // budget less it closes.
 TEST(FemEnergy, ReweightedPointMassesCloseTheRzBudget) {
-  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
-  c.geometry = deck::Geometry::axisymmetric;
-  io::RunRequest req;
-  req.velocity = 500.0;
-  req.resolution = 12;
-  req.cohesion = false;
-  fem::Problem p = fem::make_problem(c, req);
-  p.threads = 1;
-  p.options.erosion = false;
-  p.options.conservative_penalty = true;
-  fem::ExplicitSolver s(p);
+  fem::ExplicitSolver s(rz_impact_without_erosion(true));
   const double E0 = s.energies().total();
   ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
   const double error = (s.energies().total() - E0) / E0;
