@@ -169,8 +169,8 @@ def nominal(v, velocities):
 
 def label_method(label):
     """The method an ensemble or variant label begins with ("sph v±0.5%"), or None."""
-    first = label.split()[0] if label.split() else ""
-    return first if first in ("sph", "fem") else None
+    words = label.split()
+    return words[0] if words and words[0] in ("sph", "fem") else None
 
 
 def ensemble_spreads(ladders, items):

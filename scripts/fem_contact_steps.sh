@@ -16,31 +16,28 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   # (0.5 in the ladders). Writes conservative_penalty.md (each run against the
   # agreement_conduction run of its resolution), agreement_conservative.{md,csv,png}
   # (SPH's agreement_conduction ladder against this FEM) and
-  # fem_interpenetration_conservative.md. 1-thread runs; with r = 60 two chains
-  # side by side (r = 60, and everything else).
+  # fem_interpenetration_conservative.md. 1-thread runs, one at a time (the
+  # r = 60 sweep, if asked for, beside them).
   local c=runs/agreement_conduction o=runs/conservative_penalty
   [[ -d $c/fem_r40 ]] || { echo "conservative_penalty: run agreement_conduction first" >&2; exit 2; }
   local on=(--methods fem --cohesion off --set case.geometry=axisymmetric --threads 1
             --set simulation.heat_conduction=true --set fem.conservative_penalty=true)
   local v3=500,700,900 v60=${CS_CONSERVATIVE_R60_VELOCITIES:-} fem60=() var60=() runs60=()
-  if [[ -n $v60 ]]; then
+  if [[ -n $v60 ]]; then  # r = 60 in the background, beside the rest
+    $B sweep "$DECK" "${on[@]}" --velocities "$v60" --resolutions 60 --out $o/fem_r60 &
     fem60=(--ladder fem=$o/fem_r60) var60=(--variant "FEM conservative penalty=$o/fem_r60") runs60=($o/fem_r60)
   fi
-  ( if [[ -n $v60 ]]; then
-      $B sweep "$DECK" "${on[@]}" --velocities "$v60" --resolutions 60 --out $o/fem_r60
-    fi ) & local a_pid=$!
-  ( $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 12,20 --out $o/fem
-    $B sweep "$DECK" "${on[@]}" --velocities 497.5,502.5,696.5,703.5,895.5,904.5 --resolutions 20 --out $o/ens_v
-    $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set "impact.gap=0.2475 um" --out $o/ens_gap-
-    $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set "impact.gap=0.2525 um" --out $o/ens_gap+
-    $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 40 --out $o/fem_r40
-    local f
-    for f in 1 2; do
-      $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set fem.contact_penalty=$f \
-         --out $o/fem_penalty$f
-    done ) & local b_pid=$!
-  wait $a_pid
-  wait $b_pid
+  $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 12,20 --out $o/fem
+  $B sweep "$DECK" "${on[@]}" --velocities 497.5,502.5,696.5,703.5,895.5,904.5 --resolutions 20 --out $o/ens_v
+  $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set "impact.gap=0.2475 um" --out $o/ens_gap-
+  $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set "impact.gap=0.2525 um" --out $o/ens_gap+
+  $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 40 --out $o/fem_r40
+  local f
+  for f in 1 2; do
+    $B sweep "$DECK" "${on[@]}" --velocities $v3 --resolutions 20 --set fem.contact_penalty=$f \
+       --out $o/fem_penalty$f
+  done
+  wait  # the r = 60 sweep, if any
   local sph=(--ladder sph=$c/sph --ladder sph=$c/sph_r40 --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80)
   local t="the seed case in RZ, no cohesion, heat conduction on"
   /usr/bin/python3 scripts/agreement_table.py --variants-only "${sph[@]}" \

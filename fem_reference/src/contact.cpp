@@ -266,13 +266,17 @@ void ExplicitSolver::Impl::contact_forces() {
   }
 }
 
-/// f_con · (x^{n+1} − x^n), summed in node order (the same bits for any
-/// thread count): with the forces before and after the update, the
-/// trapezoid rule's two halves of the contact forces' work over the step.
+/// f_con · (x^{n+1} − x^n) over the surface nodes, the ones contact forces act
+/// on, summed in list order (the same bits for any thread count). A node an
+/// erosion has just taken off the surfaces drops its last force's half: an
+/// orphan has not moved, and one left only on an outer edge (the axis) is rare.
+/// with the forces before and after the update, the trapezoid rule's two
+/// halves of the contact forces' work over the step.
 double ExplicitSolver::Impl::contact_force_dot_displacement() const {
   double w = 0.0;
-  for (std::size_t i = 0; i < n_nodes; ++i)
-    w += f_con[i][0] * (x[i][0] - clock.x_save[i][0]) + f_con[i][1] * (x[i][1] - clock.x_save[i][1]);
+  for (const auto& nodes : contact.surface_nodes)
+    for (unsigned i : nodes)
+      w += f_con[i][0] * (x[i][0] - clock.x_save[i][0]) + f_con[i][1] * (x[i][1] - clock.x_save[i][1]);
   return w;
 }
 
