@@ -12,6 +12,7 @@ add_library(cs_fem STATIC
   src/explicit_solver.cpp
   src/element_kernel.cpp
   src/contact.cpp
+  src/contact_search.cpp
   src/erosion.cpp
   src/time_step.cpp
   src/energies.cpp

@@ -4,6 +4,7 @@
 # interface and flags come through cs_fem.
 cs_add_gtest(test_fem_unit
   SOURCES unit/fem_options_test.cpp unit/fem_mesh_test.cpp unit/fem_erosion_test.cpp
+          unit/fem_contact_geometry_test.cpp
   LIBS cs_fem LABELS unit)
 cs_add_gtest(test_fem_verification
   SOURCES verification/fem_wave_speed_test.cpp verification/fem_planar_impact_test.cpp

@@ -68,6 +68,7 @@ void ExplicitSolver::restore(io::CheckpointReader& ar, const std::filesystem::pa
     ar.fail("fem.node.x", "is of a mesh of " + std::to_string(m.x.size()) + " nodes and " +
                               std::to_string(m.eroded.size()) + " elements; this deck's has " +
                               std::to_string(nodes) + " and " + std::to_string(elements));
+  m.index_vertices();  // derived from the restored segments
   std::vector<double> times;
   ar("fem.frames.times", times);
   if (!frames_dir.empty()) m.mesh_io.resume_frames(frames_dir, times);

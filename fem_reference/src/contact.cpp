@@ -9,7 +9,8 @@
 // modulus over its segment's initial length, f_s = [fem] contact_penalty;
 // Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
 // tributary area; the reaction goes to the segment's nodes by the linear
-// shape functions. The spring's energy ½ ε g² A is the ledger's "contact".
+// shape functions. Which segment, and the node in the wedge behind a concave
+// vertex, is the search's (contact_search.cpp). The spring's energy ½ ε g² A is the ledger's "contact".
 // That force is its gradient with A held fixed; A moves with the node's
 // surface neighbours (and, in RZ, with its radius), so over a contact whose
 // surface stretches the spring gives back more than it took (RZ, r = 12,
@@ -80,46 +81,7 @@ void ExplicitSolver::Impl::setup_contact() {
     C.fresh_segment[pass].assign(C.segments[pass].size(), 0);
   }
   C.fresh_node.assign(n_nodes, 0);
-}
-
-/// Among the master's segments the node (px, py) projects onto: the
-/// penetrated one with the shallowest penetration, else the nearest one in
-/// front (for the cohesive bond). A node exactly on a segment's line is not
-/// inside. A node nearer to a face it is (strictly) in front of than to the
-/// one it is behind is outside: below a thin part of the other body (a
-/// flattened rim, a jet) it is behind that part's far face too. A node on a
-/// face's line (a block's corner) is not in front of it.
-internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px, double py) const {
-  const auto& segs = contact.segments[master];
-  const auto& h0s = contact.segment_h0[master];
-  internal::SegmentHit best, front;
-  for (std::size_t j = 0; j < segs.size(); ++j) {
-    const auto& s = segs[j];
-    if (orphan[s[0]] || orphan[s[1]]) continue;
-    const double ax = x[s[0]][0], ay = x[s[0]][1], bx = x[s[1]][0], by = x[s[1]][1];
-    const double h0 = h0s[j];
-    const double reach =
-        std::max(h0, problem.cohesion ? problem.cohesive_law.breaking_opening() : 0.0) * 1.5;
-    if (px < std::min(ax, bx) - reach || px > std::max(ax, bx) + reach ||
-        py < std::min(ay, by) - reach || py > std::max(ay, by) + reach)
-      continue;
-    const double tx = bx - ax, ty = by - ay, len2 = tx * tx + ty * ty;
-    if (len2 <= 0.0) continue;
-    const double xi = ((px - ax) * tx + (py - ay) * ty) / len2;
-    if (xi < 0.0 || xi > 1.0) continue;
-    const double len = std::sqrt(len2);
-    const double nx = ty / len, ny = -tx / len;
-    const double gap = (px - ax) * nx + (py - ay) * ny;
-    if (gap < -0.5 * h0 || gap > reach) continue;
-    if (gap < 0.0 && (best.segment < 0 || gap > best.gap))
-      best = {static_cast<long>(j), gap, xi, nx, ny};
-    else if (gap >= 0.0 && (front.segment < 0 || gap < front.gap))
-      front = {static_cast<long>(j), gap, xi, nx, ny};
-  }
-  const bool outside =
-      front.segment >= 0 && front.gap > 1e-6 * h0s[front.segment] && front.gap < -best.gap;
-  if (front.segment >= 0 && (best.segment < 0 || outside)) return front;
-  return best;
+  index_vertices();  // contact_search.cpp
 }
 
 // 4. Contact: penalty node-to-segment, both bodies as slave in turn.
@@ -204,7 +166,7 @@ void ExplicitSolver::Impl::contact_forces() {
       double fn = 0.0;  // force on the slave along +n
       if (best_g < 0.0) {
         if (g_pen < 0.0) {
-          const double eps = problem.options.contact_penalty * K / C.segment_h0[master][best];
+          const double eps = problem.options.contact_penalty * K / hit.penalty_length;
           fn = -eps * g_pen * A;
           C.energy += 0.5 * eps * g_pen * g_pen * A;
           if (conservative) spring_energy_density[n] = 0.5 * eps * g_pen * g_pen;
@@ -365,6 +327,7 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
       }
   }
   C.fresh_pending = true;
+  index_vertices();
   break_bonds_on_lost_faces();
 }
 

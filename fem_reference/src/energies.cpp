@@ -17,11 +17,16 @@
 // Nor is the re-weighting of the Gauss points' masses (el_reweighted): they
 // are ρ̄ dV_q with the element's mean density, so they shift between the
 // points of a deforming element and Σ m_q e_int moves with no work done. RZ,
-// r = 12, 500 m/s, no erosion, conservative penalty: −0.52 % of E0, and the
-// budget less it closes to 0.01 % (FemEnergy.ReweightedPointMassesCloseTheRzBudget).
-// It stays out of the ledger until the other errors of the eroding runs are
-// found: there, terms of the other sign make up much of it, and taking it out
-// alone would report a larger error than the ledger does now.
+// r = 12, 500 m/s, no erosion, conservative penalty, Courant 0.15: −0.66 % of
+// E0, and the budget less it closes to 0.004 % (FemEnergy.ReweightedPointMassesCloseTheRzBudget).
+// The budget's error is, to 0.013 % of E0, this re-weighting plus the
+// contact's non-conservation, work.contact + contact + cohesive (RZ, r = 12
+// and 20, 500–900 m/s, with erosion; results/README.md item 18). That holds
+// the area term (without conservative_penalty), the springs that appear or
+// vanish loaded when erosion rebuilds the surfaces, and, before
+// vertex_contact, the wedges behind concave vertices. The re-weighting stays
+// in the ledger while the erosion's jumps are not mended: out of it alone,
+// the eroding runs' errors would read larger than the scheme's.
 #include "solver_state.hpp"
 
 namespace cs::fem {

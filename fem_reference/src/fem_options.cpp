@@ -26,6 +26,7 @@ FemOptions parse_fem_options(const deck::Case& c) {
             "the penalty factor must lie in (0, 10]; larger values destabilise the explicit step");
   o.two_pass = r.boolean_or("two_pass", o.two_pass);
   o.conservative_penalty = r.boolean_or("conservative_penalty", o.conservative_penalty);
+  o.vertex_contact = r.boolean_or("vertex_contact", o.vertex_contact);
   o.erosion = r.boolean_or("erosion", o.erosion);
   o.erosion_jacobian_ratio =
       r.quantity_or("erosion_jacobian_ratio", Dimension::dimensionless, o.erosion_jacobian_ratio);

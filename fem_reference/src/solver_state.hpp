@@ -56,6 +56,9 @@ struct ContactState {
   std::array<std::vector<std::array<unsigned, 2>>, 2> segments;
   std::array<std::vector<unsigned>, 2> surface_nodes;
   std::array<std::vector<double>, 2> segment_h0;  // initial segment lengths
+  // Per body and node: the (up to two) segments it is a vertex of, −1 for
+  // none; derived from `segments` (index_vertices, contact_search.cpp).
+  std::array<std::vector<std::array<long, 2>>, 2> vertex_segments;
   // Outer edges of the initial mesh that are not contact surface (the
   // substrate's base and sides, the axis): they never join it after erosion.
   std::set<std::pair<unsigned, unsigned>> outer_edges;
@@ -102,6 +105,9 @@ struct Work {
 struct SegmentHit {
   long segment = -1;  // −1: none
   double gap = 0.0, xi = 0.0, nx = 0.0, ny = 0.0;
+  // The length of the penalty ε = f_s K/h: the face's initial length, or in
+  // a concave vertex's wedge the blend of its two faces' (contact_search.cpp).
+  double penalty_length = 0.0;
 };
 
 }  // namespace internal
@@ -196,7 +202,9 @@ struct ExplicitSolver::Impl {
   /// Courant number that choose_next_step applies.
   double heat_rates();
   void contact_forces();                            // 4. (contact.cpp)
-  internal::SegmentHit nearest_segment(int master, double px, double py) const;
+  internal::SegmentHit nearest_segment(int master, double px, double py) const;  // (contact_search.cpp)
+  internal::SegmentHit vertex_hit(int master, std::size_t j, double xi, double px, double py) const;
+  void index_vertices();
   /// −e_n ∂A_n/∂x of the penalty springs on the slave body's surface ([fem] conservative_penalty).
   void area_gradient_forces(int slave, const std::vector<double>& energy_density);
   double contact_force_dot_displacement() const;

@@ -42,6 +42,7 @@ TEST(FemOptions, DefaultsWithoutSection) {
   EXPECT_DOUBLE_EQ(o.erosion_eqps, 0.0);
   EXPECT_TRUE(o.two_pass);
   EXPECT_FALSE(o.conservative_penalty);
+  EXPECT_TRUE(o.vertex_contact);
   EXPECT_DOUBLE_EQ(o.fine_zone_half_width, 0.8 * 25e-6);
   EXPECT_DOUBLE_EQ(o.fine_zone_depth, 0.5 * 25e-6);
 }
@@ -55,6 +56,7 @@ q_linear = 0.1
 contact_penalty = 1.0
 two_pass = false
 conservative_penalty = true
+vertex_contact = false
 erosion = false
 erosion_jacobian_ratio = 0.02
 erosion_dt_ratio = 0.1
@@ -72,6 +74,7 @@ max_step_retries = 2
   EXPECT_DOUBLE_EQ(o.contact_penalty, 1.0);
   EXPECT_FALSE(o.two_pass);
   EXPECT_TRUE(o.conservative_penalty);
+  EXPECT_FALSE(o.vertex_contact);
   EXPECT_FALSE(o.erosion);
   EXPECT_DOUBLE_EQ(o.erosion_jacobian_ratio, 0.02);
   EXPECT_DOUBLE_EQ(o.erosion_dt_ratio, 0.1);

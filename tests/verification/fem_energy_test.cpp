@@ -100,10 +100,13 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
 // forces' own work (trapezoid rule over each step) then does not balance the
 // springs' energy. With [fem] conservative_penalty the force is the exact
 // gradient, and once the springs are unloaded the contact forces have done no
-// net work. Seed particle, RZ, r = 12, 500 m/s, no erosion (the pure
-// Lagrangian budget), 40 ns (the particle is off by 35 ns).
+// net work, to O(Δt²). That needs [fem] vertex_contact too: without it a node
+// in the wedge behind a concave vertex (here the particle's axis node below
+// the crater's floor) feels no force, sinks, and its spring comes back deeper
+// (contact_search.cpp). Seed particle, RZ, r = 12, 500 m/s, no erosion (the
+// pure Lagrangian budget), 40 ns (the particle is off by 35 ns).
 /// The seed particle in RZ at r = 12 and 500 m/s, no cohesion, no erosion.
-fem::Problem rz_impact_without_erosion(bool conservative_penalty) {
+fem::Problem rz_impact_without_erosion(bool conservative_penalty, bool vertex_contact, double cfl) {
   deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
   c.geometry = deck::Geometry::axisymmetric;
   io::RunRequest req;
@@ -114,43 +117,57 @@ fem::Problem rz_impact_without_erosion(bool conservative_penalty) {
   p.threads = 1;
   p.options.erosion = false;
   p.options.conservative_penalty = conservative_penalty;
+  p.options.vertex_contact = vertex_contact;
+  p.options.cfl = cfl;
   return p;
 }
 
+/// (W_contact + E_springs) / E0 once the particle is off, and the budget's
+/// error and the re-weighting (energies.cpp), both over E0.
+struct ContactClosure {
+  double closure = 0.0, error = 0.0, reweighting = 0.0;
+};
+
+ContactClosure run_closure(bool conservative_penalty, bool vertex_contact, double cfl) {
+  fem::ExplicitSolver s(rz_impact_without_erosion(conservative_penalty, vertex_contact, cfl));
+  const double E0 = s.energies().total();
+  EXPECT_TRUE(s.advance_to(40.0e-9)) << s.failure();
+  const fem::Energies E = s.energies();
+  const ContactClosure c{(s.contact_work() + E.contact) / E0, (E.total() - E0) / E0,
+                         s.reweighted_internal_energy() / E0};
+  std::printf("conservative_penalty %d, vertex_contact %d, Courant %.2f: contact forces' work %.4g %% "
+              "of E0, springs %.3g %%, closure %.3g %%; budget %.4g %%, re-weighting %.4g %%\n",
+              conservative_penalty, vertex_contact, cfl, 100.0 * s.contact_work() / E0,
+              100.0 * E.contact / E0, 100.0 * c.closure, 100.0 * c.error, 100.0 * c.reweighting);
+  return c;
+}
+
+// Courant 0.15 (a quarter of the default): the closure is then −1.6e-5 of E0,
+// against −5.3e-5 and −4.3e-4 at 0.3 and 0.6 (second order and better), while
+// the wedge's +2.0e-4 and the area term's +2.5e-3 do not shrink with Δt.
 TEST(FemEnergy, ConservativePenaltyDoesNoNetWorkOverTheContact) {
-  double closure[2] = {0.0, 0.0};
-  for (int conservative : {0, 1}) {
-    fem::ExplicitSolver s(rz_impact_without_erosion(conservative == 1));
-    const double E0 = s.energies().total();
-    ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
-    const fem::Energies E = s.energies();
-    closure[conservative] = (s.contact_work() + E.contact) / E0;
-    std::printf("conservative_penalty %d: contact forces' work %.4g %% of E0, springs %.3g %%, "
-                "closure %.3g %%, |dE|/E0 %.3g %%\n",
-                conservative, 100.0 * s.contact_work() / E0, 100.0 * E.contact / E0,
-                100.0 * closure[conservative], 100.0 * std::abs(E.total() - E0) / E0);
-  }
+  const double exact = run_closure(true, true, 0.15).closure;
+  const double without_vertices = run_closure(true, false, 0.15).closure;
+  const double without_area_term = run_closure(false, true, 0.6).closure;
   cs::test::expect_bounded("fem_conservative_penalty", "|W_contact + E_springs| / E0 after the contact, RZ r = 12",
-                           std::abs(closure[1]), 3e-4, "a conservative force's work: exact zero");
-  EXPECT_GT(closure[0], 1e-3);  // without it, the springs gave back more than they took
+                           std::abs(exact), 6e-5, "a conservative force's work: exact zero");
+  EXPECT_GT(without_vertices, 1e-4);   // the springs found again deeper in the wedge
+  EXPECT_GT(without_area_term, 1e-3);  // the springs gave back more than they took
 }
 
 // The Gauss points' masses are ρ̄ dV_q with the element's mean density (B-bar),
 // so they shift between the points as the element deforms, and Σ m_q e_int
 // moves with no work done (energies.cpp). In the RZ impact above with the
 // conservative penalty that shift is the rest of the budget's error: the
-// budget less it closes.
+// budget less it closes (to 3.9e-5 of E0, the contact's closure and the
+// scheme's O(Δt²), with the shift at −6.6e-3).
 TEST(FemEnergy, ReweightedPointMassesCloseTheRzBudget) {
-  fem::ExplicitSolver s(rz_impact_without_erosion(true));
-  const double E0 = s.energies().total();
-  ASSERT_TRUE(s.advance_to(40.0e-9)) << s.failure();
-  const double error = (s.energies().total() - E0) / E0;
-  const double shift = s.reweighted_internal_energy() / E0;
+  const ContactClosure c = run_closure(true, true, 0.15);
   std::printf("RZ, r = 12, 500 m/s: budget error %.4g %%, re-weighting %.4g %%, budget less it %.4g %%\n",
-              100.0 * error, 100.0 * shift, 100.0 * (error - shift));
+              100.0 * c.error, 100.0 * c.reweighting, 100.0 * (c.error - c.reweighting));
   cs::test::expect_bounded("fem_energy_rz_reweighted", "|E - E0 - re-weighting| / E0, RZ r = 12, no erosion",
-                           std::abs(error - shift), 4e-4, "energy conservation: exact zero");
-  EXPECT_LT(shift, -3e-3);  // the shift is most of the budget's error, not a rounding
+                           std::abs(c.error - c.reweighting), 1.5e-4, "energy conservation: exact zero");
+  EXPECT_LT(c.reweighting, -3e-3);  // the shift is most of the budget's error, not a rounding
 }
 
 }  // namespace

@@ -15,6 +15,10 @@
 //                               # its surface neighbours' positions (and its radius in RZ)
 //                               # included, so a spring does no net work over a closed
 //                               # contact (contact.cpp)
+//   vertex_contact = true       # a node in the wedge behind a concave vertex of the other
+//                               # body's surface (projecting onto neither of its faces) is
+//                               # pushed towards the vertex, its closest point; false: no
+//                               # force there, the rule before session 22 (contact_search.cpp)
 //   erosion = true              # element erosion (cs/fem/erosion.hpp): an element goes when
 //                               # its corner folds, its stable step collapses or it still
 //                               # inverts after the Δt halvings; its mass and energy are
@@ -43,6 +47,7 @@ struct FemOptions {
   double contact_penalty = 0.5;      ///< f_s, penalty ε = f_s K / h [-]
   bool two_pass = true;              ///< both bodies act as slave in turn
   bool conservative_penalty = false; ///< include −½ ε g² ∂A/∂x in the penalty force
+  bool vertex_contact = true;        ///< a node behind a concave vertex is pushed towards it
   bool erosion = true;               ///< element erosion (see above and cs/fem/erosion.hpp)
   double erosion_jacobian_ratio = 0.05;  ///< J_min/J_max threshold, [0, 1)
   double erosion_dt_ratio = 0.05;    ///< stable-step threshold relative to the initial one, [0, 1)
