@@ -5,7 +5,7 @@
 // E = kinetic + internal (elastic, EOS, plastic and viscous heat) + the
 // penalty springs' energy + what the substrate's absorbing layer took
 // (cs/impact/absorbing_layer.hpp; here D/2 wide on a 4 D substrate, which the
-// waves reach within 10 ns) must stay within 1 % of the
+// waves reach within 10 ns) must stay within 0.3 % of the
 // initial kinetic energy (the fixed base does no work), and its parts must be
 // consistent.
 #include "cs/deck/case_deck.hpp"
@@ -22,7 +22,13 @@ namespace {
 
 using namespace cs;
 
-TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
+/// The plane-strain 300 m/s impact over 40 ns: the worst |E(t) − E0| / E0,
+/// and the end's plastic work, internal energy and absorbed energy over E0.
+struct PlaneBudget {
+  double worst = 0.0, plastic = 0.0, internal = 0.0, absorbed = 0.0;
+};
+
+PlaneBudget plane_impact_budget(bool vertex_contact) {
   const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
   io::RunRequest req;
   req.velocity = 300.0;
@@ -33,30 +39,46 @@ TEST(FemEnergy, ImpactConservesEnergyWithinOnePercent) {
   p.absorbing.width = 0.5 * p.particle_diameter;                       // within the small block
   p.threads = 1;
   p.options.erosion = false;  // the pure Lagrangian budget (erosion would add a sink)
+  p.options.vertex_contact = vertex_contact;
   fem::ExplicitSolver s(p);
   const double E0 = s.energies().total();
   const double KE0 = 0.5 * s.body_mass(0) * 300.0 * 300.0;
   EXPECT_NEAR(E0 / KE0, 1.0, 1e-12);
-  double worst = 0.0;
+  PlaneBudget b;
   while (s.time() < 40.0e-9) {
-    ASSERT_TRUE(s.step()) << s.failure();
-    if (s.n_steps() % 20 == 0) {
-      const fem::Energies E = s.energies();
-      worst = std::max(worst, std::abs(E.total() - E0) / E0);
+    if (!s.step()) {
+      ADD_FAILURE() << s.failure();
+      break;
     }
+    if (s.n_steps() % 20 == 0) b.worst = std::max(b.worst, std::abs(s.energies().total() - E0) / E0);
   }
   const fem::Energies E = s.energies();
-  std::printf("energy: KE %.3g, internal %.3g (plastic %.3g, viscous %.3g), contact %.3g, "
+  std::printf("vertex_contact %d: KE %.3g, internal %.3g (plastic %.3g, viscous %.3g), contact %.3g, "
               "absorbed %.3g; worst |dE|/E0 = %.3g %% over %lld steps\n",
-              E.kinetic / E0, E.internal / E0, E.plastic / E0, E.viscous / E0, E.contact / E0,
-              E.absorbed / E0,
-              100.0 * worst, s.n_steps());
-  cs::test::expect_bounded("fem_energy_300", "max |E(t) - E0| / E0, no erosion", worst, 0.01,
-                           "energy conservation: exact zero");
-  EXPECT_GT(E.plastic, 0.3 * E0);  // a good part of the kinetic energy goes into plastic work
-  EXPECT_LT(E.plastic, E.internal);
+              vertex_contact, E.kinetic / E0, E.internal / E0, E.plastic / E0, E.viscous / E0,
+              E.contact / E0, E.absorbed / E0, 100.0 * b.worst, s.n_steps());
   EXPECT_DOUBLE_EQ(s.external_work(), 0.0);
-  EXPECT_GT(E.absorbed, 1e-3 * E0);  // the layer did work (0 would be no layer)
+  b.plastic = E.plastic / E0;
+  b.internal = E.internal / E0;
+  b.absorbed = E.absorbed / E0;
+  return b;
+}
+
+// What is left of the budget's error is the penalty's area term: with
+// [fem] conservative_penalty as well it falls to −0.034 % of E0 at Courant 0.6
+// and −0.005 % at 0.15 (the scheme's O(Δt²); the full seed deck's substrate).
+// Without [fem] vertex_contact the error is 0.9 % and does not fall
+// with Δt: nodes in the wedges behind the crater floor's concave vertices
+// sink unopposed and their springs come back deeper (contact_search.cpp).
+TEST(FemEnergy, PlaneImpactConservesEnergyWithinAThirdOfAPercent) {
+  const PlaneBudget b = plane_impact_budget(true);
+  const PlaneBudget without_vertices = plane_impact_budget(false);
+  cs::test::expect_bounded("fem_energy_300", "max |E(t) - E0| / E0, no erosion", b.worst, 3e-3,
+                           "energy conservation: exact zero");
+  EXPECT_GT(without_vertices.worst, 5e-3);  // the wedges' gain
+  EXPECT_GT(b.plastic, 0.3);  // a good part of the kinetic energy goes into plastic work
+  EXPECT_LT(b.plastic, b.internal);
+  EXPECT_GT(b.absorbed, 1e-3);  // the layer did work (0 would be no layer)
 }
 
 // With heat conduction and erosion (700 m/s): conduction does no work, so the
