@@ -57,3 +57,15 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 "${runs60[@]}" \
      --title "the FEM runs of agreement_conservative.md" --out results/fem_interpenetration_conservative.md
 }
+
+run_energy_audit() {  # what the FEM's energy error is made of (results/fem_energy_audit.md)
+  # The budget error of single seed impacts split into the re-weighting of the
+  # Gauss points' masses, the contact's non-conservation (at erosions and
+  # elsewhere) and the rest; with and without [fem] vertex_contact and
+  # conservative_penalty (benchmarks/audit/fem_energy_audit.cpp). 27 1-thread
+  # runs, two at a time, a few minutes.
+  local audit=${CS_AUDIT:-build/release/benchmarks/fem_energy_audit}
+  [[ -n "${CS_BENCH:-}" && -z "${CS_AUDIT:-}" ]] && bash scripts/build.sh
+  /usr/bin/python3 scripts/fem_energy_audit.py --audit "$audit" --jobs "${CS_JOBS:-$(nproc)}" \
+     --out results/fem_energy_audit.md
+}

@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -346,11 +346,12 @@ case "$step" in
   agreement_numerics) run_agreement_numerics ;;
   segment_contact) run_segment_contact ;;
   conservative_penalty) run_conservative_penalty ;;
+  energy_audit) run_energy_audit ;;
   all)  # every step, each after the ones it reads (many hours on two cores)
     run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold
     run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
     run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_plane; run_mixed_mode_plane_fem
     run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics; run_segment_contact
-    run_conservative_penalty ;;
-  *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|all]" >&2; exit 2 ;;
+    run_conservative_penalty; run_energy_audit ;;
+  *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|all]" >&2; exit 2 ;;
 esac

@@ -5,3 +5,10 @@ add_executable(bench_fem_step micro/bench_fem_step.cpp)
 target_link_libraries(bench_fem_step PRIVATE cs_fem benchmark::benchmark cs_warnings)
 target_compile_options(bench_fem_step PRIVATE -Wno-missing-braces)
 target_compile_definitions(bench_fem_step PRIVATE CS_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The FEM's energy error split into its terms (benchmarks/audit/; the
+# energy_audit step of scripts/make_results.sh).
+add_executable(fem_energy_audit audit/fem_energy_audit.cpp)
+target_link_libraries(fem_energy_audit PRIVATE cs_fem CLI11::CLI11 cs_warnings)
+target_compile_options(fem_energy_audit PRIVATE -Wno-missing-braces)
+target_compile_definitions(fem_energy_audit PRIVATE CS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
