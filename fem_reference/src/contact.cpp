@@ -9,13 +9,14 @@
 // modulus over its segment's initial length, f_s = [fem] contact_penalty;
 // Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
 // tributary area; the reaction goes to the segment's nodes by the linear
-// shape functions. Which segment, and the node in the wedge behind a concave
-// vertex, is the search's (contact_search.cpp). The spring's energy ½ ε g² A is the ledger's "contact".
-// That force is its gradient with A held fixed; A moves with the node's
-// surface neighbours (and, in RZ, with its radius), so over a contact whose
-// surface stretches the spring gives back more than it took (RZ, r = 12,
-// 500 m/s, no erosion: +0.275 % of E0, about three times the rebound energy
-// COR² E0; FemEnergy.ConservativePenaltyDoesNoNetWorkOverTheContact). With
+// shape functions. Which segment (or, in the wedge behind a concave vertex,
+// which vertex) is the search's answer (contact_search.cpp). The spring's
+// energy ½ ε g² A is the ledger's "contact". That force is its gradient with
+// A held fixed; A moves with the node's surface neighbours (and, in RZ, with
+// its radius), so over a contact whose surface stretches the spring gives
+// back more than it took (RZ, r = 12, 500 m/s, no erosion: +0.25 % of E0,
+// about three times the rebound energy COR² E0;
+// FemEnergy.ConservativePenaltyDoesNoNetWorkOverTheContact). With
 // [fem] conservative_penalty the force also carries −½ ε g² ∂A/∂x on the node
 // and its surface neighbours (area_gradient_forces), and is the exact gradient.
 // With cohesion, a particle node that touched carries a bond
