@@ -3,7 +3,7 @@
 // a half-space, t_c = 2.87 (m²/(R E*² V))^(1/5), E* = E/(2(1 − ν²)), is
 // 39.0 ns (docs/design.md); the FEM contact time (first to last step with a
 // pair in compression, cs/impact/impact_monitor.hpp) must be within 4.6 %
-// (3 × the −1.54 % achieved at 48 elements across) and the COR above 0.95. The deck is
+// (3 × the −1.55 % achieved at 48 elements across) and the COR above 0.95. The deck is
 // benchmarks/cases/fem_hertz_elastic.toml, run through cs::fem::run().
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/run.hpp"
@@ -49,8 +49,10 @@ TEST(FemHertz, ElasticSphereContactTimeAndRestitution) {
   EXPECT_GT(r.cor, 0.95);
   EXPECT_LT(r.cor, 1.01);
   EXPECT_LT(r.max_eqps, 1e-12);  // plasticity off
+  // 2.3e-5 of E0; 0.95 % before [fem] vertex_contact, the gain of nodes
+  // sinking unopposed in the wedges behind concave vertices (contact_search.cpp).
   cs::test::expect_bounded("fem_hertz_energy", "energy budget error", r.energy.total_error_rel,
-                           0.01, "energy conservation: exact zero");
+                           1e-4, "energy conservation: exact zero");
 }
 
 }  // namespace
