@@ -32,6 +32,9 @@
 
 namespace cs::fem {
 
+// A node on more than two faces (where an erosion pinched a surface into two
+// loops) keeps its first and its last; its wedge test may then pair faces of
+// different loops, which only decides whether that one node is pushed.
 void ExplicitSolver::Impl::index_vertices() {
   for (int b = 0; b < 2; ++b) {
     auto& by_node = contact.vertex_segments[b];
