@@ -64,8 +64,10 @@ run_energy_audit() {  # what the FEM's energy error is made of (results/fem_ener
   # elsewhere) and the rest; with and without [fem] vertex_contact and
   # conservative_penalty (benchmarks/audit/fem_energy_audit.cpp). 27 1-thread
   # runs, two at a time, a few minutes.
+  # CS_AUDIT names an existing audit binary; else build/release's, built here
+  # when CS_BENCH kept make_results.sh from building.
   local audit=${CS_AUDIT:-build/release/benchmarks/fem_energy_audit}
-  [[ -n "${CS_BENCH:-}" && -z "${CS_AUDIT:-}" ]] && bash scripts/build.sh
+  if [[ -z "${CS_AUDIT:-}" && -n "${CS_BENCH:-}" ]]; then bash scripts/build.sh; fi
   /usr/bin/python3 scripts/fem_energy_audit.py --audit "$audit" --jobs "${CS_JOBS:-$(nproc)}" \
      --out results/fem_energy_audit.md
 }

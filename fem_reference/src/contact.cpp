@@ -230,11 +230,11 @@ void ExplicitSolver::Impl::contact_forces() {
 }
 
 /// f_con · (x^{n+1} − x^n) over the surface nodes, the ones contact forces act
-/// on, summed in list order (the same bits for any thread count). A node an
-/// erosion has just taken off the surfaces drops its last force's half: an
-/// orphan has not moved, and one left only on an outer edge (the axis) is rare.
-/// with the forces before and after the update, the trapezoid rule's two
-/// halves of the contact forces' work over the step.
+/// on, summed in list order (the same bits for any thread count). Called with
+/// the forces before and after the update, it gives the trapezoid rule's two
+/// halves of the contact forces' work over the step. A node an erosion has
+/// just taken off the surfaces drops its last force's half: an orphan has not
+/// moved, and one left only on an outer edge (the axis) is rare.
 double ExplicitSolver::Impl::contact_force_dot_displacement() const {
   double w = 0.0;
   for (const auto& nodes : contact.surface_nodes)

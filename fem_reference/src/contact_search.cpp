@@ -110,17 +110,19 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
     const double tx = bx - ax, ty = by - ay, len2 = tx * tx + ty * ty;
     if (len2 <= 0.0) continue;
     const double xi = ((px - ax) * tx + (py - ay) * ty) / len2;
-    const double len = std::sqrt(len2);
-    const double nx = ty / len, ny = -tx / len;
-    const double gap = (px - ax) * nx + (py - ay) * ny;
     if (xi < 0.0 || xi > 1.0) {
-      if (vertices && gap < 0.0) {
+      // Beyond the face's end: only a node behind its line (the sign of
+      // t × (p − a), no root needed) can be in a concave vertex's wedge.
+      if (vertices && (px - ax) * ty - (py - ay) * tx < 0.0) {
         const internal::SegmentHit corner = vertex_hit(master, j, xi, px, py);
         if (corner.segment >= 0 && corner.gap >= -0.5 * h0 && (best.segment < 0 || corner.gap > best.gap))
           best = corner;
       }
       continue;
     }
+    const double len = std::sqrt(len2);
+    const double nx = ty / len, ny = -tx / len;
+    const double gap = (px - ax) * nx + (py - ay) * ny;
     if (gap < -0.5 * h0 || gap > reach) continue;
     if (gap < 0.0 && (best.segment < 0 || gap > best.gap))
       best = {static_cast<long>(j), gap, xi, nx, ny, h0};
