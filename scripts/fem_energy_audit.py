@@ -7,7 +7,8 @@ table of its split of the budget error (results/README.md item 18):
   N  the contact's non-conservation (the contact forces' work plus the springs'
      energy), at the steps right after an erosion and elsewhere,
   Q  the rest (the scheme's own error),
-all in % of E0, with and without [fem] vertex_contact and conservative_penalty.
+all in % of E0, with and without [fem] vertex_contact and conservative_penalty,
+and N split by what each penalty pair did (the contact audit, --pairs).
 
   scripts/fem_energy_audit.py --audit build/release/benchmarks/fem_energy_audit \
       --out results/fem_energy_audit.md
@@ -31,9 +32,18 @@ CASES = [
     ("axisymmetric", 500, 20, ["--conduction"], "with erosion and heat conduction (agreement_conduction)"),
     ("axisymmetric", 700, 20, ["--conduction"], ""),
     ("axisymmetric", 900, 20, ["--conduction"], ""),
+    ("axisymmetric", 500, 40, ["--conduction"], "the ladders' finer rungs, default contact only"),
+    ("axisymmetric", 700, 40, ["--conduction"], ""),
+    ("axisymmetric", 500, 60, ["--conduction"], ""),
 ]
-VARIANTS = [([], "default (vertex contact)"), (["--no-vertex-contact"], "no vertex contact (before session 22)"),
+VARIANTS = [([], "default (vertex contact)"), (["--no-vertex-contact"], "no vertex contact"),
             (["--conservative-penalty"], "vertex contact + conservative penalty")]
+FINE = 40  # from this resolution on, the default variant only (r = 60 costs 12 min)
+
+# The contact audit's classes (cs/fem/contact_audit.hpp), as fem_energy_audit --pairs prints them.
+PAIR_CLASSES = ["steady on a face", "steady at a vertex", "face to face", "face to vertex", "vertex to face",
+                "vertex to vertex", "appeared loaded", "vanished loaded", "after an erosion"]
+PAIR_LINE = re.compile(r"^  (?P<name>[a-z ]+?)\s+(?P<value>[-+\d.]+)  \(", re.M)
 
 LINE = re.compile(r": (?P<status>.*?) at (?P<t>[\d.]+) ns; error (?P<err>[-+\d.]+) %, R (?P<R>[-+\d.]+) %, "
                   r"N (?P<N>[-+\d.]+) % \(at erosions (?P<Ne>[-+\d.]+) %, elsewhere (?P<No>[-+\d.]+) %\), "
@@ -43,13 +53,15 @@ LINE = re.compile(r": (?P<status>.*?) at (?P<t>[\d.]+) ns; error (?P<err>[-+\d.]
 
 def run(audit, case, variant):
     geometry, v, r, flags, _ = case
-    cmd = [audit, "--geometry", geometry, "--velocity", str(v), "--resolution", str(r)] + flags + variant
+    cmd = [audit, "--geometry", geometry, "--velocity", str(v), "--resolution", str(r), "--pairs"] + flags + variant
     t0 = time.time()
     p = subprocess.run(cmd, capture_output=True, text=True)
     m = LINE.search(p.stdout)
     if not m:
         return None, p.stdout + p.stderr, time.time() - t0
-    return m.groupdict(), p.stdout.strip(), time.time() - t0
+    res = m.groupdict()
+    res["pairs"] = {q.group("name"): float(q.group("value")) for q in PAIR_LINE.finditer(p.stdout)}
+    return res, p.stdout.strip(), time.time() - t0
 
 
 def main():
@@ -58,9 +70,12 @@ def main():
     ap.add_argument("--out", required=True, help="the markdown table to write")
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args()
-    jobs = [(c, v) for c in CASES for v in VARIANTS]
+    jobs = [(c, v) for c in CASES for v in (VARIANTS[:1] if c[2] >= FINE else VARIANTS)]
+    jobs.sort(key=lambda cv: -cv[0][2])  # the costly fine runs first, so the two workers finish together
     with ThreadPoolExecutor(a.jobs) as pool:
         results = list(pool.map(lambda cv: run(a.audit, cv[0], cv[1][0]), jobs))
+    order = sorted(range(len(jobs)), key=lambda k: (CASES.index(jobs[k][0]), VARIANTS.index(jobs[k][1])))
+    jobs, results = [jobs[k] for k in order], [results[k] for k in order]
     lines = [
         "# What the FEM's energy error is made of",
         "",
@@ -78,6 +93,7 @@ def main():
         "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     failed = 0
+    pair_rows = []
     for (case, (flags, name)), (res, text, wall) in zip(jobs, results):
         geometry, v, r, extra, _ = case
         label = f"{'RZ' if geometry == 'axisymmetric' else 'plane strain'}, {v} m/s, r = {r}"
@@ -87,6 +103,14 @@ def main():
             label += ", conduction"
         if "0.15" in extra:
             label += ", Courant 0.15"
+        if res is not None and res["pairs"]:
+            c = res["pairs"]
+            steady = c.get(PAIR_CLASSES[0], 0.0) + c.get(PAIR_CLASSES[1], 0.0)
+            switches = sum(c.get(k, 0.0) for k in PAIR_CLASSES[2:6])
+            rest = float(res["N"]) - sum(c.get(k, 0.0) for k in PAIR_CLASSES)
+            pair_rows.append(f"| {label} | {name} | {res['N']} | {steady:+.4f} | {switches:+.4f} | "
+                             f"{c.get('appeared loaded', 0.0):+.4f} | {c.get('vanished loaded', 0.0):+.4f} | "
+                             f"{c.get('after an erosion', 0.0):+.4f} | {rest:+.4f} |")
         if res is None:
             failed += 1
             lines.append(f"| {label} | {name} | no result: {text.strip().splitlines()[-1] if text.strip() else '?'} |"
@@ -95,6 +119,22 @@ def main():
         status = "ok" if res["status"] == "ok" else "failed at " + res["t"] + " ns"
         lines.append(f"| {label} | {name} | {status} | {res['err']} | {res['R']} | {res['N']} | {res['Ne']} | "
                      f"{res['No']} | {res['Q']} | {float(res['eroded']):.3g} | {res['steps']} | {wall:.1f} |")
+    lines += [
+        "",
+        "## N by what each penalty pair did",
+        "",
+        "`fem_energy_audit --pairs` (`ExplicitSolver::enable_contact_audit`, cs/fem/contact_audit.hpp) books",
+        "each pass's slave node's pair per step: the trapezoid-rule work of its push, at its own face",
+        "and ξ, plus the change of its spring's energy ½ ε g² A. Steady: the same face (or concave",
+        "vertex) both steps, where N is the quadrature's O(Δt²) and, without the conservative",
+        "penalty, the area term. Switches: to another face or vertex. Appeared and vanished: loaded",
+        "in one step and not in the other. After an erosion: any pair over the step whose surfaces",
+        "an erosion rebuilt. The rest is what acts beside the pairs' pushes: the conservative",
+        "penalty's area forces. All in % of E0.",
+        "",
+        "| case | variant | N | steady | switches | appeared | vanished | after an erosion | rest |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ] + pair_rows
     tmp = a.out + ".tmp"  # written whole, then moved over the old table
     with open(tmp, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -11,7 +11,7 @@ cs_add_gtest(test_fem_verification
           verification/fem_hertz_test.cpp verification/fem_energy_test.cpp
           verification/fem_seed_case_test.cpp verification/fem_cohesion_test.cpp
           verification/fem_erosion_impact_test.cpp verification/fem_taylor_bar_test.cpp
-          verification/fem_heat_conduction_test.cpp
+          verification/fem_heat_conduction_test.cpp verification/fem_contact_audit_test.cpp
   LIBS cs_fem LABELS verification)
 # fem_erosion_impact_test.cpp reads frames.h5 with the (parallel) HDF5 C API,
 # whose header includes mpi.h.

@@ -20,6 +20,37 @@
 #include <cstdio>
 #include <string>
 
+namespace {
+
+/// The contact audit's classes (% of E0), per time bin, and its top nodes.
+void print_pair_audit(const cs::fem::ContactAudit& a, double E0, double N_percent) {
+  using cs::fem::PairChange;
+  double sum = 0.0;
+  std::printf("N by what the pair did [%% of E0]:\n");
+  for (int k = 0; k < cs::fem::n_pair_changes; ++k) {
+    sum += a.non_conservation[static_cast<std::size_t>(k)];
+    std::printf("  %-20s %+9.4f  (%lld pair-steps)\n", to_string(static_cast<PairChange>(k)).c_str(),
+                100.0 * a.non_conservation[static_cast<std::size_t>(k)] / E0,
+                a.pair_steps[static_cast<std::size_t>(k)]);
+  }
+  std::printf("  %-20s %+9.4f  (area term, bonds, nodes off the surfaces)\n", "rest", N_percent - 100.0 * sum / E0);
+  std::printf("per %g ns [%% of E0], columns as above:\n", a.bin_width * 1e9);
+  for (std::size_t b = 0; b < a.by_time.size(); ++b) {
+    std::printf("  %5.0f", static_cast<double>(b) * a.bin_width * 1e9);
+    for (double v : a.by_time[b]) std::printf(" %+8.4f", 100.0 * v / E0);
+    std::printf("\n");
+  }
+  std::printf("nodes [%% of E0]: node body total | largest gain at t [ns] (x, y) [um] by, gap/h\n");
+  for (const auto& n : a.nodes)
+    std::printf("  %6u %d %+8.4f | %+8.4f at %6.2f (%7.3f, %7.3f) %s, %.3f\n", n.node, n.slave_body,
+                100.0 * n.total / E0, 100.0 * n.largest_gain / E0, n.time_of_largest * 1e9,
+                n.position_of_largest[0] * 1e6, n.position_of_largest[1] * 1e6,
+                to_string(n.change_of_largest).c_str(),
+                n.penalty_length_of_largest > 0.0 ? n.gap_of_largest / n.penalty_length_of_largest : 0.0);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace cs;
   CLI::App app{"Splits the FEM reference's energy error of one seed impact into its terms",
@@ -27,7 +58,8 @@ int main(int argc, char** argv) {
   double velocity = 700.0, end_ns = 80.0, cfl = 0.6, penalty = 0.5;
   int resolution = 12;
   std::string geometry = "axisymmetric";
-  bool conduction = false, conservative = false, no_vertex = false, no_erosion = false;
+  bool conduction = false, conservative = false, no_vertex = false, no_erosion = false, pairs = false;
+  double bin_ns = 10.0;
   app.add_option("--velocity", velocity, "impact velocity [m/s]");
   app.add_option("--resolution", resolution, "points across the particle's diameter");
   app.add_option("--geometry", geometry, "axisymmetric or plane_strain")
@@ -39,6 +71,10 @@ int main(int argc, char** argv) {
   app.add_flag("--conservative-penalty", conservative, "[fem] conservative_penalty = true");
   app.add_flag("--no-vertex-contact", no_vertex, "[fem] vertex_contact = false");
   app.add_flag("--no-erosion", no_erosion, "[fem] erosion = false");
+  app.add_flag("--pairs", pairs,
+               "also split N by what each penalty pair did (cs/fem/contact_audit.hpp), per time bin, "
+               "and list the nodes that made most of it");
+  app.add_option("--bin", bin_ns, "the time bins of --pairs [ns]");
   CLI11_PARSE(app, argc, argv);
 
   deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
@@ -56,6 +92,7 @@ int main(int argc, char** argv) {
   p.options.vertex_contact = !no_vertex;
   p.options.erosion = !no_erosion;
   fem::ExplicitSolver s(p);
+  if (pairs) s.enable_contact_audit(bin_ns * 1e-9);
 
   const double E0 = s.energies().total();
   const auto budget_error = [&] { return (s.energies().total() - E0 - s.external_work()) / E0; };
@@ -93,5 +130,6 @@ int main(int argc, char** argv) {
               s.time() * 1e9, 100.0 * err, 100.0 * R, 100.0 * N, 100.0 * N_at_erosions,
               100.0 * (N - N_at_erosions), 100.0 * (err - R - N), s.n_eroded(),
               100.0 * s.energies().eroded / E0, s.n_steps());
+  if (pairs) print_pair_audit(s.contact_audit(15), E0, 100.0 * N);
   return ok ? 0 : 1;
 }

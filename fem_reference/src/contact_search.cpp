@@ -81,7 +81,7 @@ internal::SegmentHit ExplicitSolver::Impl::vertex_hit(int master, std::size_t j,
   const double w_face = at_b ? 1.0 - push.weight : push.weight;  // j's share of the blend
   const double inverse_length = w_face / h0s[j] + (1.0 - w_face) / h_other;
   return {static_cast<long>(j), push.gap, at_b ? 1.0 : 0.0, push.normal[0], push.normal[1],
-          1.0 / inverse_length};
+          1.0 / inverse_length, true};
 }
 
 /// Among the master's segments the node (px, py) projects onto: the

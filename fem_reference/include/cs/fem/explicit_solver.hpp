@@ -11,6 +11,7 @@
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
+#include "cs/fem/contact_audit.hpp"
 #include "cs/fem/fem_options.hpp"
 #include "cs/impact/absorbing_layer.hpp"
 #include "cs/impact/material_points.hpp"
@@ -141,6 +142,12 @@ public:
   /// What the re-weighting of the Gauss points' masses (ρ̄ dV_q) has moved Σ m_q e_int by,
   /// with no work done, cumulative [J(/m)]: a check on the ledger's internal energy (energies.cpp).
   double reweighted_internal_energy() const;
+  /// The contact audit (cs/fem/contact_audit.hpp), a diagnostic that changes
+  /// no result: from now on, books each penalty pair's non-conservation by
+  /// what the pair did, per class, per node and per time bin [s] of bin_width.
+  void enable_contact_audit(double bin_width);
+  /// Its accounts so far, with the `top_nodes` nodes of the largest |total|.
+  ContactAudit contact_audit(std::size_t top_nodes) const;
   /// Mass [kg/m or kg], centre of mass and its velocity of one body.
   double body_mass(int body) const;
   std::array<double, 2> body_com_position(int body) const;

@@ -1,0 +1,65 @@
+// The contact audit (cs/fem/contact_audit.hpp) books each penalty pair's
+// non-conservation by what the pair did. Two properties make it an account
+// and not an estimate: it changes nothing of the run (a diagnostic), and
+// its classes sum to the contact's non-conservation, the contact forces'
+// work plus the springs' energy, whenever nothing but the pairs' pushes acts
+// (no conservative_penalty area term, no cohesion). Seed particle, RZ,
+// r = 12, 700 m/s with erosion to 30 ns: springs appear, vanish, switch
+// faces and vertices, and an erosion rebuilds the surfaces.
+#include "cs/deck/case_deck.hpp"
+#include "cs/fem/explicit_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+using namespace cs;
+
+fem::Problem rz_impact_700() {
+  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
+  c.geometry = deck::Geometry::axisymmetric;
+  io::RunRequest req;
+  req.velocity = 700.0;
+  req.resolution = 12;
+  req.cohesion = false;
+  fem::Problem p = fem::make_problem(c, req);
+  p.threads = 1;
+  return p;
+}
+
+TEST(FemContactAudit, ItsClassesSumToTheContactsNonConservationAndChangeNothing) {
+  fem::ExplicitSolver plain(rz_impact_700()), audited(rz_impact_700());
+  audited.enable_contact_audit(10.0e-9);
+  const double E0 = audited.energies().total();
+  ASSERT_TRUE(plain.advance_to(30.0e-9)) << plain.failure();
+  ASSERT_TRUE(audited.advance_to(30.0e-9)) << audited.failure();
+  // The same run, bit for bit.
+  EXPECT_EQ(plain.n_steps(), audited.n_steps());
+  EXPECT_EQ(plain.energies().total(), audited.energies().total());
+  EXPECT_EQ(plain.contact_work(), audited.contact_work());
+  for (std::size_t n = 0; n < plain.n_nodes(); n += 7) EXPECT_EQ(plain.node_position(n), audited.node_position(n));
+
+  const fem::ContactAudit a = audited.contact_audit(5);
+  double sum = 0.0, binned = 0.0;
+  for (double w : a.non_conservation) sum += w;
+  for (const auto& bin : a.by_time)
+    for (double w : bin) binned += w;
+  const double N = audited.contact_work() + audited.energies().contact;
+  std::printf("N %.4g %% of E0, the classes' sum %.4g %%, after erosions %.4g %% (%lld pair-steps)\n",
+              100.0 * N / E0, 100.0 * sum / E0,
+              100.0 * a.non_conservation[static_cast<int>(fem::PairChange::after_erosion)] / E0,
+              a.pair_steps[static_cast<int>(fem::PairChange::after_erosion)]);
+  EXPECT_GT(std::abs(N), 1e-4 * E0);        // something to account for
+  EXPECT_NEAR(sum, N, 1e-9 * E0);           // to rounding: the same trapezoid rule
+  EXPECT_NEAR(binned, sum, 1e-9 * E0);
+  EXPECT_GT(audited.n_eroded(), 0u);
+  EXPECT_GT(a.pair_steps[static_cast<int>(fem::PairChange::after_erosion)], 0);
+  EXPECT_GT(a.pair_steps[static_cast<int>(fem::PairChange::steady_vertex)], 0);
+  ASSERT_EQ(a.nodes.size(), 5u);
+  EXPECT_GE(std::abs(a.nodes[0].total), std::abs(a.nodes[4].total));
+}
+
+}  // namespace
