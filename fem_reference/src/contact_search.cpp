@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cs::fem {
 
@@ -97,6 +98,7 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
   const auto& h0s = contact.segment_h0[master];
   const bool vertices = problem.options.vertex_contact;
   internal::SegmentHit best, front;
+  double front_vertex = std::numeric_limits<double>::infinity();  // the nearest convex vertex in front
   for (std::size_t j = 0; j < segs.size(); ++j) {
     const auto& s = segs[j];
     if (orphan[s[0]] || orphan[s[1]]) continue;
@@ -113,10 +115,17 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
     if (xi < 0.0 || xi > 1.0) {
       // Beyond the face's end: only a node behind its line (the sign of
       // t × (p − a), no root needed) can be in a concave vertex's wedge.
-      if (vertices && (px - ax) * ty - (py - ay) * tx < 0.0) {
+      const double side = (px - ax) * ty - (py - ay) * tx;
+      if (vertices && side < 0.0) {
         const internal::SegmentHit corner = vertex_hit(master, j, xi, px, py);
         if (corner.segment >= 0 && corner.gap >= -0.5 * h0 && (best.segment < 0 || corner.gap > best.gap))
           best = corner;
+      } else if (vertices && side > 0.0) {
+        // In front of the line beyond its end: the end vertex is the face's
+        // closest point, at distance d. Round a convex vertex that is the
+        // surface's closest point, and the node is outside by d.
+        const double d = xi > 1.0 ? std::hypot(px - bx, py - by) : std::hypot(px - ax, py - ay);
+        if (d <= reach) front_vertex = std::min(front_vertex, d);
       }
       continue;
     }
@@ -132,6 +141,16 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
   const bool outside =
       front.segment >= 0 && front.gap > 1e-6 * h0s[front.segment] && front.gap < -best.gap;
   if (front.segment >= 0 && (best.segment < 0 || outside)) return front;
+  // A node round a convex vertex of the master, nearer to it than to the
+  // face it is behind, is outside too: that face is the far side of a thin
+  // part (a jet, a lip). Measured: a particle node sliding off a substrate
+  // face's end 6 nm in front of it met, with no face in front left, the far
+  // face of the jet's lip 0.24 µm behind, and its spring appeared with 1 % of
+  // E0 (FEM, RZ, r = 40, 500 m/s, t = 21.3 ns; results/README.md item 18).
+  if (best.segment >= 0 && front_vertex > 1e-6 * h0s[best.segment] && front_vertex < -best.gap) {
+    if (front.segment >= 0) return front;
+    return {};
+  }
   return best;
 }
 

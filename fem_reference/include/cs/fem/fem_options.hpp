@@ -15,10 +15,12 @@
 //                               # its surface neighbours' positions (and its radius in RZ)
 //                               # included, so a spring does no net work over a closed
 //                               # contact (contact.cpp)
-//   vertex_contact = true       # a node in the wedge behind a concave vertex of the other
-//                               # body's surface (projecting onto neither of its faces) is
-//                               # pushed towards the vertex, its closest point; false: no
-//                               # force there, the rule before session 22 (contact_search.cpp)
+//   vertex_contact = true       # the surface's vertices are closest points too: a node in
+//                               # the wedge behind a concave vertex of the other body's
+//                               # surface (projecting onto neither of its faces) is pushed
+//                               # towards the vertex, and one round a convex vertex, nearer
+//                               # to it than to a face it is behind (a thin part's far
+//                               # side), is outside; false: faces only (contact_search.cpp)
 //   erosion = true              # element erosion (cs/fem/erosion.hpp): an element goes when
 //                               # its corner folds, its stable step collapses or it still
 //                               # inverts after the Δt halvings; its mass and energy are
