@@ -83,8 +83,8 @@ TEST(FemEnergy, PlaneImpactConservesEnergyWithinAThirdOfAPercent) {
 
 // With heat conduction and erosion (700 m/s): conduction does no work, so the
 // budget, with the eroded elements' energy as a sink, closes as without it
-// (0.47 % against 0.45 % adiabatic; 1 % allows 2 ×), and the hottest point
-// is cooler (470 K against 597 K).
+// (0.23 % against 0.27 % adiabatic; 0.6 % allows 2.6 ×), and the hottest
+// point is cooler (468 K against 598 K).
 TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
   deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
   double worst[2] = {0.0, 0.0}, max_T[2] = {0.0, 0.0};
@@ -111,7 +111,7 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
                 s.n_eroded());
   }
   cs::test::expect_bounded("fem_energy_700_conduction", "max |E(t) - E0| / E0, with erosion",
-                           worst[1], 0.01, "energy conservation: exact zero");
+                           worst[1], 0.006, "energy conservation: exact zero");
   EXPECT_LT(max_T[1], max_T[0] - 10.0);
 }
 
