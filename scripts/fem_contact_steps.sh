@@ -62,8 +62,9 @@ run_energy_audit() {  # what the FEM's energy error is made of (results/fem_ener
   # The budget error of single seed impacts split into the re-weighting of the
   # Gauss points' masses, the contact's non-conservation (at erosions and
   # elsewhere) and the rest; with and without [fem] vertex_contact and
-  # conservative_penalty (benchmarks/audit/fem_energy_audit.cpp). 27 1-thread
-  # runs, two at a time, a few minutes.
+  # conservative_penalty, and the contact's part split by what each penalty
+  # pair did (benchmarks/audit/fem_energy_audit.cpp --pairs). 30 1-thread
+  # runs, two at a time: about 15 min (the r = 60 run alone takes 8).
   # CS_AUDIT names an existing audit binary; else build/release's, built here
   # when CS_BENCH kept make_results.sh from building.
   local audit=${CS_AUDIT:-build/release/benchmarks/fem_energy_audit}

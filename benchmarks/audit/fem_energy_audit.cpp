@@ -8,10 +8,12 @@
 //      split into the steps right after an erosion (the surfaces rebuilt:
 //      springs that appear or vanish loaded) and all the others;
 //   Q  the rest, err − R − N: the scheme's own error.
-// All as % of E0, at the end time. Used for results/fem_energy_audit.md
+// All as % of E0, at the end time. With --pairs, N split by what each
+// penalty pair did (the contact audit, cs/fem/contact_audit.hpp), per time
+// bin, and the nodes that made most of it. Used for results/fem_energy_audit.md
 // (scripts/make_results.sh energy_audit).
 //
-//   fem_energy_audit --velocity 700 --resolution 20 --geometry axisymmetric --conduction
+//   fem_energy_audit --velocity 700 --resolution 20 --geometry axisymmetric --conduction --pairs
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
 

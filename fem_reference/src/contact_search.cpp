@@ -23,6 +23,10 @@
 // and +0.4 to +0.7 % at r = 20, 500 and 700 m/s with heat conduction, most of
 // the FEM's contact non-conservation there (results/README.md item 18). The
 // geometry is cs/fem/contact_geometry.hpp (FemContactGeometry tests).
+// Likewise a node beyond a face's end and in front of its line has the end
+// vertex as that face's closest point: round a convex vertex of the master,
+// a node nearer to the vertex than to a face it is behind is outside (that
+// face is the far side of a thin part), as one nearer to a face in front is.
 #include "solver_state.hpp"
 
 #include "cs/fem/contact_geometry.hpp"
@@ -122,8 +126,8 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
           best = corner;
       } else if (vertices && side > 0.0) {
         // In front of the line beyond its end: the end vertex is the face's
-        // closest point, at distance d. Round a convex vertex that is the
-        // surface's closest point, and the node is outside by d.
+        // closest point, at distance d; round a convex vertex it is the
+        // surface's, and the node is outside by d.
         const double d = xi > 1.0 ? std::hypot(px - bx, py - by) : std::hypot(px - ax, py - ay);
         if (d <= reach) front_vertex = std::min(front_vertex, d);
       }
@@ -146,7 +150,7 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
   // part (a jet, a lip). Measured: a particle node sliding off a substrate
   // face's end 6 nm in front of it met, with no face in front left, the far
   // face of the jet's lip 0.24 µm behind, and its spring appeared with 1 % of
-  // E0 (FEM, RZ, r = 40, 500 m/s, t = 21.3 ns; results/README.md item 18).
+  // E0 (FEM, RZ, r = 40, 500 m/s, t = 21.3 ns; results/README.md item 19).
   if (best.segment >= 0 && front_vertex > 1e-6 * h0s[best.segment] && front_vertex < -best.gap) {
     if (front.segment >= 0) return front;
     return {};

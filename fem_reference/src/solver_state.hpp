@@ -110,7 +110,7 @@ struct SegmentHit {
   // The length of the penalty ε = f_s K/h: the face's initial length, or in
   // a concave vertex's wedge the blend of its two faces' (contact_search.cpp).
   double penalty_length = 0.0;
-  bool at_vertex = false;  // a concave vertex's wedge: the vertex is segment's end ξ
+  bool at_vertex = false;  // in a concave vertex's wedge: the vertex is the segment's end at ξ (0 or 1)
 };
 
 /// A slave node's loaded penalty pair in one step, as the contact audit

@@ -145,6 +145,7 @@ public:
   /// The contact audit (cs/fem/contact_audit.hpp), a diagnostic that changes
   /// no result: from now on, books each penalty pair's non-conservation by
   /// what the pair did, per class, per node and per time bin [s] of bin_width.
+  /// Enable it before the first step: a spring loaded then books as appeared.
   void enable_contact_audit(double bin_width);
   /// Its accounts so far, with the `top_nodes` nodes of the largest |total|.
   ContactAudit contact_audit(std::size_t top_nodes) const;
