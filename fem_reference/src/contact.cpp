@@ -322,7 +322,7 @@ void ExplicitSolver::Impl::rebuild_surfaces() {
       // The edge's length in the initial mesh, as for the first surfaces: not
       // its length now, which a jet stretches to 4 × and a crushed element
       // shrinks to a tenth; a penalty length that jumps with each rebuild
-      // made the springs' stiffness jump with it (results/README.md item 18).
+      // made the springs' stiffness jump with it (results/README.md item 19).
       C.segment_h0[b].push_back(std::hypot(mesh.x[q][0] - mesh.x[p][0], mesh.x[q][1] - mesh.x[p][1]));
       C.fresh_segment[b].push_back(old_segments.count(key) ? 0 : 1);
       on[p] = on[q] = 1;

@@ -40,10 +40,6 @@ void ExplicitSolver::enable_contact_audit(double bin_width) {
     A.last_loaded[pass].clear();
     A.now_loaded[pass].clear();
     A.per_node[pass].assign(impl_->n_nodes, {});
-    for (std::size_t i = 0; i < impl_->n_nodes; ++i) {
-      A.per_node[pass][i].node = static_cast<unsigned>(i);
-      A.per_node[pass][i].slave_body = pass == 0 ? 0 : 1;
-    }
   }
 }
 
@@ -51,9 +47,13 @@ ContactAudit ExplicitSolver::contact_audit(std::size_t top) const {
   const internal::ContactAuditState& A = impl_->audit;
   ContactAudit report = A.totals;
   std::vector<ContactAuditNode> all;
-  for (const auto& nodes : A.per_node)
-    for (const auto& n : nodes)
-      if (n.total != 0.0) all.push_back(n);
+  for (int pass = 0; pass < 2; ++pass)  // pass 0: particle nodes as slaves, pass 1: substrate nodes
+    for (std::size_t i = 0; i < A.per_node[pass].size(); ++i)
+      if (A.per_node[pass][i].total != 0.0) {
+        all.push_back(A.per_node[pass][i]);
+        all.back().node = static_cast<unsigned>(i);
+        all.back().slave_body = pass;
+      }
   const auto larger = [](const ContactAuditNode& p, const ContactAuditNode& q) {
     return std::abs(p.total) > std::abs(q.total);
   };

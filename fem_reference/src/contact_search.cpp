@@ -102,7 +102,9 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
   const auto& h0s = contact.segment_h0[master];
   const bool vertices = problem.options.vertex_contact;
   internal::SegmentHit best, front;
-  double front_vertex = std::numeric_limits<double>::infinity();  // the nearest convex vertex in front
+  // The squared distance to the nearest end vertex of a face the node is in
+  // front of and beyond (a convex vertex of the surface there).
+  double front_vertex2 = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < segs.size(); ++j) {
     const auto& s = segs[j];
     if (orphan[s[0]] || orphan[s[1]]) continue;
@@ -128,8 +130,9 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
         // In front of the line beyond its end: the end vertex is the face's
         // closest point, at distance d; round a convex vertex it is the
         // surface's, and the node is outside by d.
-        const double d = xi > 1.0 ? std::hypot(px - bx, py - by) : std::hypot(px - ax, py - ay);
-        if (d <= reach) front_vertex = std::min(front_vertex, d);
+        const double vx = xi > 1.0 ? px - bx : px - ax, vy = xi > 1.0 ? py - by : py - ay;
+        const double d2 = vx * vx + vy * vy;
+        if (d2 <= reach * reach) front_vertex2 = std::min(front_vertex2, d2);
       }
       continue;
     }
@@ -142,19 +145,19 @@ internal::SegmentHit ExplicitSolver::Impl::nearest_segment(int master, double px
     else if (gap >= 0.0 && (front.segment < 0 || gap < front.gap))
       front = {static_cast<long>(j), gap, xi, nx, ny, h0};
   }
-  const bool outside =
-      front.segment >= 0 && front.gap > 1e-6 * h0s[front.segment] && front.gap < -best.gap;
-  if (front.segment >= 0 && (best.segment < 0 || outside)) return front;
-  // A node round a convex vertex of the master, nearer to it than to the
-  // face it is behind, is outside too: that face is the far side of a thin
-  // part (a jet, a lip). Measured: a particle node sliding off a substrate
+  // Outside, in front of a face or round a convex vertex nearer than the
+  // face it is behind: that face is the far side of a thin part (a jet, a
+  // lip). Measured for the vertex: a particle node sliding off a substrate
   // face's end 6 nm in front of it met, with no face in front left, the far
   // face of the jet's lip 0.24 µm behind, and its spring appeared with 1 % of
   // E0 (FEM, RZ, r = 40, 500 m/s, t = 21.3 ns; results/README.md item 19).
-  if (best.segment >= 0 && front_vertex > 1e-6 * h0s[best.segment] && front_vertex < -best.gap) {
-    if (front.segment >= 0) return front;
-    return {};
-  }
+  // Outside, the answer is the face in front, if any (for a bond's opening).
+  const bool outside_of_face =
+      front.segment >= 0 && front.gap > 1e-6 * h0s[front.segment] && front.gap < -best.gap;
+  const double front_vertex = std::sqrt(front_vertex2);
+  const bool outside_of_vertex =
+      best.segment >= 0 && front_vertex > 1e-6 * h0s[best.segment] && front_vertex < -best.gap;
+  if (best.segment < 0 || outside_of_face || outside_of_vertex) return front;
   return best;
 }
 

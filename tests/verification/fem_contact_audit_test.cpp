@@ -8,6 +8,7 @@
 // faces and vertices, and an erosion rebuilds the surfaces.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "fem_seed_impact.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,7 @@ namespace {
 
 using namespace cs;
 
-fem::Problem rz_impact_700() {
-  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
-  c.geometry = deck::Geometry::axisymmetric;
-  io::RunRequest req;
-  req.velocity = 700.0;
-  req.resolution = 12;
-  req.cohesion = false;
-  fem::Problem p = fem::make_problem(c, req);
-  p.threads = 1;
-  return p;
-}
+fem::Problem rz_impact_700() { return cs::test::fem_seed_impact(deck::Geometry::axisymmetric, 700.0, 12); }
 
 TEST(FemContactAudit, ItsClassesSumToTheContactsNonConservationAndChangeNothing) {
   fem::ExplicitSolver plain(rz_impact_700()), audited(rz_impact_700());

@@ -10,6 +10,7 @@
 // consistent.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "fem_seed_impact.hpp"
 #include "verification_record.hpp"
 
 #include <gtest/gtest.h>
@@ -29,15 +30,9 @@ struct PlaneBudget {
 };
 
 PlaneBudget plane_impact_budget(bool vertex_contact) {
-  const deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
-  io::RunRequest req;
-  req.velocity = 300.0;
-  req.resolution = 12;
-  req.cohesion = false;
-  fem::Problem p = fem::make_problem(c, req);
+  fem::Problem p = cs::test::fem_seed_impact(deck::Geometry::plane_strain, 300.0, 12);
   p.substrate_width = p.substrate_depth = 4.0 * p.particle_diameter;  // coarse and quick
   p.absorbing.width = 0.5 * p.particle_diameter;                       // within the small block
-  p.threads = 1;
   p.options.erosion = false;  // the pure Lagrangian budget (erosion would add a sink)
   p.options.vertex_contact = vertex_contact;
   fem::ExplicitSolver s(p);
@@ -129,14 +124,7 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
 // pure Lagrangian budget), 40 ns (the particle is off by 35 ns).
 /// The seed particle in RZ at r = 12 and 500 m/s, no cohesion, no erosion.
 fem::Problem rz_impact_without_erosion(bool conservative_penalty, bool vertex_contact, double cfl) {
-  deck::Case c = deck::load_case(CS_SOURCE_DIR "/benchmarks/cases/al_on_al_seed.toml");
-  c.geometry = deck::Geometry::axisymmetric;
-  io::RunRequest req;
-  req.velocity = 500.0;
-  req.resolution = 12;
-  req.cohesion = false;
-  fem::Problem p = fem::make_problem(c, req);
-  p.threads = 1;
+  fem::Problem p = cs::test::fem_seed_impact(deck::Geometry::axisymmetric, 500.0, 12);
   p.options.erosion = false;
   p.options.conservative_penalty = conservative_penalty;
   p.options.vertex_contact = vertex_contact;
