@@ -129,6 +129,9 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
   # Whether each FEM run stayed two solid bodies in contact (the table's tangled‡).
   /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
      --title "the FEM runs of agreement_conduction.md" --out results/fem_interpenetration_conduction.md
+  # How thin the FEM's interface elements get against the penalty's depth.
+  /usr/bin/python3 scripts/fem_interface_sheets.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+     --title "the FEM runs of agreement_conduction.md" --out results/fem_interface_sheets_conduction.md
 }
 
 run_agreement_numerics() {  # issue 17: the numerical parameters that hold the methods apart

@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""How thin the FEM's elements at the contact interface get (issue 17: why
+its fine runs tangle and its rebound follows the contact; results/README.md
+item 20).
+
+A penalty spring holds a contact pressure p at a depth g = p h/(f_s K) behind
+a face ([fem] contact_penalty f_s, K the master's bulk modulus, h the face's
+initial length, about D/r): 0.1 h at the Hugoniot pressure of the seed
+impact at 500 m/s (3.9 GPa, K = 79 GPa, f_s = 0.5). An element crushed
+thinner than 2 g along the interface is a sheet the spring cannot see
+through: a node past its middle is nearer to its far face and is pushed on
+through (contact_search.cpp). This reads each frame of each FEM run
+(frame_NNNN.h5, the live elements) and finds the interface elements: those
+with a boundary edge (an edge of one live element) whose midpoint lies
+within 0.5 D/r of the other body's boundary. Their thickness is the area over
+the longest edge. Per run: the thinnest over the run (in units of D/r), when
+an interface element first got thinner than --sheet × D/r, and the most such
+sheets in one frame, per body.
+
+Usage: fem_interface_sheets.py --runs DIR [DIR ...] [--sheet 0.2] [--diameter 25] --out FILE.md [--title T]
+Each DIR is a sweep directory (its FEM run directories are read) or a run directory.
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
+import csbench_runs  # noqa: E402
+from fem_interpenetration import SEED_DIAMETER_UM, frames  # noqa: E402
+
+SHEET_FRACTION = 0.2  # of D/r: twice the penalty's depth at 500 m/s (module docstring)
+NEAR_FRACTION = 0.5   # of D/r: how near the other body an interface edge lies
+
+
+def boundary_edges(quads):
+    """(element index, edge number) of the edges that belong to one quad only.
+    quads: (n, 4, 2) corner coordinates, rounded so that shared corners match."""
+    a = quads
+    b = np.roll(quads, -1, axis=1)
+    lo = np.where((a[..., 0] < b[..., 0]) | ((a[..., 0] == b[..., 0]) & (a[..., 1] <= b[..., 1])), 1, 0)
+    first = np.where(lo[..., None] == 1, a, b)
+    second = np.where(lo[..., None] == 1, b, a)
+    keys = np.concatenate([first, second], axis=-1).reshape(-1, 4)
+    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    once = counts[inverse.ravel()] == 1
+    idx = np.nonzero(once)[0]
+    return idx // 4, idx % 4
+
+
+def thickness(quads):
+    """Area over the longest edge of each quad (its height across that edge)."""
+    x, y = quads[..., 0], quads[..., 1]
+    area = 0.5 * np.abs(np.sum(x * np.roll(y, -1, axis=1) - np.roll(x, -1, axis=1) * y, axis=1))
+    edges = np.linalg.norm(np.roll(quads, -1, axis=1) - quads, axis=2)
+    return area / edges.max(axis=1)
+
+
+def measure_frame(path, h):
+    """{body: (thinnest interface element / h, number thinner than the sheet limit)}."""
+    with h5py.File(path, "r") as f:
+        x = np.round(f["nodes"][:] * 1e6, 6)  # µm; DataOut repeats a vertex per cell
+        cells = f["cells"][:]
+        body = f["body"][:, 0]
+        eroded = f["eroded"][:, 0]
+    live = cells[eroded[cells[:, 0]] < 0.5]
+    quads = x[live]
+    owner = body[live[:, 0]] > 0.5  # True: substrate
+    el, k = boundary_edges(quads)
+    ends_a, ends_b = quads[el, k], quads[el, (k + 1) % 4]
+    mid = 0.5 * (ends_a + ends_b)
+    side = owner[el]
+    out = {}
+    for b, name in ((False, "particle"), (True, "substrate")):
+        mine = mid[side == b]
+        a, ab = ends_a[side != b], ends_b[side != b] - ends_a[side != b]
+        if not len(mine) or not len(a):
+            out[name] = (float("nan"), 0)
+            continue
+        # Distance to the nearest boundary edge of the other body, in blocks (memory).
+        len2 = np.maximum((ab ** 2).sum(-1), 1e-30)
+        near = np.zeros(len(mine), bool)
+        for s in range(0, len(mine), 256):
+            p = mine[s:s + 256, None, :]
+            t = np.clip(((p - a[None]) * ab[None]).sum(-1) / len2[None], 0.0, 1.0)
+            d2 = ((a[None] + t[..., None] * ab[None] - p) ** 2).sum(-1).min(1)
+            near[s:s + 256] = d2 < (NEAR_FRACTION * h) ** 2
+        elements = np.unique(el[side == b][near])
+        if not len(elements):
+            out[name] = (float("nan"), 0)
+            continue
+        t = thickness(quads[elements]) / h
+        out[name] = (float(t.min()), int((t < SHEET_FRACTION).sum()))
+    return out
+
+
+def run_dirs(dirs):
+    for d, rec in csbench_runs.find_runs(dirs):
+        if rec.get("method") == "fem":
+            yield d, rec
+
+
+def main():
+    global SHEET_FRACTION
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs", nargs="+", required=True)
+    ap.add_argument("--sheet", type=float, default=SHEET_FRACTION, help="sheet limit, × D/r")
+    ap.add_argument("--diameter", type=float, default=SEED_DIAMETER_UM, help="particle diameter [µm]")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--title", default="")
+    a = ap.parse_args()
+    SHEET_FRACTION = a.sheet
+    lines = [f"# FEM interface sheets{': ' + a.title if a.title else ''}", "",
+             f"`scripts/fem_interface_sheets.py --sheet {a.sheet:g}` over each FEM run's frames. Interface "
+             f"elements: those with a boundary edge within {NEAR_FRACTION:g} D/r of the other body's "
+             f"boundary; thickness: area over the longest edge, in units of D/r. A sheet is thinner than "
+             f"{a.sheet:g} D/r, twice the depth at which a penalty spring holds the Hugoniot pressure of a "
+             "500 m/s impact (0.1 D/r): a node pressed past its middle is nearer to its far face and is "
+             "pushed on through (results/README.md item 20). The frames are those the run wrote (every "
+             "5 ns in the ladders), so a sheet that formed and eroded between two is missed.", "",
+             "| v [m/s] | r | COR | particle: thinnest | particle: first sheet t [ns] | particle: most sheets | "
+             "substrate: thinnest | substrate: first sheet t [ns] | substrate: most sheets |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    rows = []
+    for d, rec in run_dirs(a.runs):
+        h = a.diameter / rec["resolution"]
+        per = {"particle": [1e9, None, 0], "substrate": [1e9, None, 0]}
+        for t, path in frames(d):
+            for name, (thin, n) in measure_frame(path, h).items():
+                p = per[name]
+                if thin == thin:  # not NaN
+                    p[0] = min(p[0], thin)
+                if n and p[1] is None:
+                    p[1] = t
+                p[2] = max(p[2], n)
+        cor = f"{rec.get('cor', 0.0):.4g}" if rec.get("status") == "ok" else "failed"
+        rows.append((rec["velocity_m_s"], rec["resolution"], cor, per))
+    for v, r, cor, per in sorted(rows, key=lambda x: (x[1], x[0])):
+        cells = [f"{v:.0f}", f"{r}", cor]
+        for name in ("particle", "substrate"):
+            thin, first, most = per[name]
+            cells += [f"{thin:.3f}" if thin < 1e9 else "–",
+                      f"{first * 1e9:.0f}" if first is not None else "none", f"{most}"]
+        lines.append("| " + " | ".join(cells) + " |")
+    with open(a.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {a.out}")
+
+
+if __name__ == "__main__":
+    main()
