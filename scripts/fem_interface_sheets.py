@@ -24,12 +24,11 @@ import argparse
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
-from fem_interpenetration import SEED_DIAMETER_UM, frames  # noqa: E402
+from fem_interpenetration import SEED_DIAMETER_UM, frames, read_frame  # noqa: E402
 
 SHEET_FRACTION = 0.2  # of D/r: twice the penalty's depth at 500 m/s (module docstring)
 NEAR_FRACTION = 0.5   # of D/r: how near the other body an interface edge lies
@@ -60,11 +59,7 @@ def thickness(quads):
 
 def measure_frame(path, h):
     """{body: (thinnest interface element / h, number thinner than the sheet limit)}."""
-    with h5py.File(path, "r") as f:
-        x = np.round(f["nodes"][:] * 1e6, 6)  # µm; DataOut repeats a vertex per cell
-        cells = f["cells"][:]
-        body = f["body"][:, 0]
-        eroded = f["eroded"][:, 0]
+    x, cells, body, eroded = read_frame(path)
     live = cells[eroded[cells[:, 0]] < 0.5]
     quads = x[live]
     owner = body[live[:, 0]] > 0.5  # True: substrate

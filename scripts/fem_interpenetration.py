@@ -83,12 +83,16 @@ def boundary_distance(quads, pts):
     return segment_distance(pts, edges[:, 0], edges[:, 1])
 
 
-def measure_frame(path, threshold):
+def read_frame(path):
+    """(x [µm], cells, body, eroded) of one frame: x rounded so that the vertex
+    DataOut repeats for each cell matches across cells; body and eroded per
+    cell vertex (0/1)."""
     with h5py.File(path, "r") as f:
-        x = np.round(f["nodes"][:] * 1e6, 6)  # µm; DataOut repeats a vertex per cell
-        cells = f["cells"][:]
-        body = f["body"][:, 0]
-        eroded = f["eroded"][:, 0]
+        return (np.round(f["nodes"][:] * 1e6, 6), f["cells"][:], f["body"][:, 0], f["eroded"][:, 0])
+
+
+def measure_frame(path, threshold):
+    x, cells, body, eroded = read_frame(path)
     live = [c for c in cells if eroded[c[0]] < 0.5]
     sub = [x[c] for c in live if body[c[0]] > 0.5]
     par = [x[c] for c in live if body[c[0]] < 0.5]
