@@ -172,7 +172,8 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
 
 run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both methods
   # The exponential law (Xu & Needleman) with shear weight 1 and measured SPH
-  # bond areas, in axisymmetry; 500, 700, 900 m/s at r = 12 and 20; brackets
+  # bond areas, in axisymmetry; 500-1000 m/s in steps of 100 at r = 12 and 20,
+  # 500, 700, 900 m/s at SPH's finest (r = 30, 40; issue 15); brackets
   # <= 12.5 MPa, first run at 100 MPa, x1.5 steps within 15-500 MPa until
   # bracketed, then bisection (about 6 runs a point; the threshold in RZ is
   # several times the plane-strain one).
@@ -186,10 +187,10 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
              --set "simulation.max_end_time=450 ns")
   local common=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --range 15:500
                 --start 100 --tolerance 12.5 "${law[@]}")
-  local m o
+  local m o v6=500,600,700,800,900,1000
   for m in sph fem; do
     o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities 500,700,900 --out $o
+    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities $v6 --out $o
     # SPH r = 30 and 40 (1-5 min a run by machine): the two finest resolutions
     # the issue's 5 % is judged on.
     [[ $m == sph ]] && /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30,40 \
@@ -209,7 +210,7 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
   /usr/bin/python3 $T "${seed_law[@]}" --method sph --out runs/seed_law_rz
   /usr/bin/python3 $T "${seed_law[@]}" --method fem --out runs/seed_law_rz_fem
   local nc=(--methods sph,fem --cohesion off --set case.geometry=axisymmetric)
-  $B sweep "$DECK" "${nc[@]}" --velocities 500,700,900 --resolutions 12,20 --out runs/mixed_mode_rz_off
+  $B sweep "$DECK" "${nc[@]}" --velocities $v6 --resolutions 12,20 --out runs/mixed_mode_rz_off
   $B sweep "$DECK" --methods sph --cohesion off --set case.geometry=axisymmetric --velocities 500,700,900 \
      --resolutions 30,40 --out runs/mixed_mode_rz_off.r30
   # The same impacts with SPH's Balsara switch and segment backstop (results/README.md
@@ -286,15 +287,16 @@ run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two soft
 
 run_mixed_mode_plane_fem() {  # issue 15: the FEM's sigma_c*(v) in plane strain, exponential law
   # As mixed_mode_plane's exponential ladder (shear weight 1, bracket <= 1 MPa,
-  # first run at 20 MPa, max_end_time 450 ns) with the FEM at r = 12 and 20, then
-  # the same impacts without cohesion; 1 thread, one run at a time.
+  # first run at 20 MPa, max_end_time 450 ns) with the FEM at r = 12 and 20,
+  # 500-1000 m/s in steps of 100, then the same impacts without cohesion; each
+  # run 1 thread, CS_JOBS at once.
   local T=scripts/traction_threshold.py
-  /usr/bin/python3 $T --csbench "$B" --deck "$DECK" --jobs 1 --method fem --range 2:200 --start 20 \
-     --set cohesion.shear_weight=1 --set sph.bond_area=tributary --set "simulation.max_end_time=450 ns" \
-     --velocities 500,700,900 --tolerance 1 --set cohesion.law=exponential --resolutions 12,20 \
-     --out runs/mixed_mode_plane_fem_exp
-  $B sweep "$DECK" --methods fem --cohesion off --velocities 500,700,900 --resolutions 12,20 --threads 1 \
-     --out runs/mixed_mode_plane_fem_off
+  /usr/bin/python3 $T --csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method fem --range 2:200 \
+     --start 20 --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
+     --set "simulation.max_end_time=450 ns" --velocities 500,600,700,800,900,1000 --tolerance 1 \
+     --set cohesion.law=exponential --resolutions 12,20 --out runs/mixed_mode_plane_fem_exp
+  $B sweep "$DECK" --methods fem --cohesion off --velocities 500,600,700,800,900,1000 --resolutions 12,20 \
+     --threads 1 --out runs/mixed_mode_plane_fem_off
   /usr/bin/python3 scripts/mixed_mode_table.py --ladder "fem exponential=runs/mixed_mode_plane_fem_exp" \
      --no-cohesion deck=runs/mixed_mode_plane_fem_off --name mixed_mode_plane_fem --out results
 }

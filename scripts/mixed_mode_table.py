@@ -5,13 +5,15 @@ sigma_c*(v) per method and resolution from the bisection directories of
 resolutions and between the methods, the spread of a small perturbation
 ensemble (gap +-1 %, velocity +-0.5 %) at one resolution and velocity, the
 no-cohesion COR with the ratio of each run's energy error to its rebound
-energy COR^2 E0, and the cost of every ladder. Writes results/mixed_mode.md.
+energy COR^2 E0, the deposition window each sigma_c*(v) gives at a few
+tractions, and the cost of every ladder. Writes results/mixed_mode.{md,png}.
 
 Usage: mixed_mode_table.py --ladder sph=runs/mixed_mode_rz --ladder fem=DIR
          [--ensemble sph:gap-1%=DIR ...] [--no-cohesion LABEL=DIR ...]
          [--no-cohesion-variant LABEL=DIR ...] --out results
 """
 import argparse
+import math
 import os
 import sys
 
@@ -167,6 +169,118 @@ def threshold_table(ladders):
     return lines
 
 
+def window_value(row):
+    """σc* of a row for reading a window: the bracket's estimate, or the range's
+    end the bisection stopped at (bonded at its low end: σc* is below it; rebounds
+    at its high end: above it)."""
+    e, _ = estimate(row)
+    if e is None and row["lo_MPa"] is None:
+        lo, hi = row["range_MPa"]
+        if row["state"].startswith("always bonded"):
+            return lo
+        if row["state"].startswith("never bonded"):
+            return hi
+    return e
+
+
+def window_text(curve, sigma):
+    """The velocities of a σc*(v) curve [(v, estimate)] where it lies below
+    sigma (the particle stays), as intervals with their edges interpolated
+    linearly between grid velocities; "<" / ">" mark an interval open at the
+    grid's end, "" none (rebounds at every v)."""
+    pts = [(v, e) for v, e in sorted(curve) if e is not None]
+    if not pts:
+        return "n/a"
+    pieces, start = [], None
+    for i, (v, e) in enumerate(pts):
+        below = e <= sigma * (1.0 + 1e-4)  # the bracket's midpoint, rounded, on σc holds
+        if below and start is None:
+            if i == 0:
+                start = f"< {v:g}"
+            else:
+                v0, e0 = pts[i - 1]
+                start = f"{v0 + (sigma - e0) * (v - v0) / (e - e0):.0f}"
+        if not below and start is not None:
+            v0, e0 = pts[i - 1]
+            pieces.append(f"{start} to {v0 + (sigma - e0) * (v - v0) / (e - e0):.0f}")
+            start = None
+    if start is not None:
+        pieces.append(f"{start} to > {pts[-1][0]:g}")
+    return ", ".join(pieces) if pieces else "none"
+
+
+def default_tractions(ladders):
+    """Half, once and twice the median σc* of all the ladders' brackets [MPa],
+    each rounded to a 1-1.5-2-2.5-3-4-5-6-8 step of its decade."""
+    values = sorted(e for _, rows in ladders.values() for row in rows.values()
+                    if (e := estimate(row)[0]) is not None)
+    if not values:
+        return []
+    median = values[len(values) // 2]
+
+    def nice(x):
+        decade = 10.0 ** math.floor(math.log10(x))
+        return decade * min((1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10), key=lambda m: abs(m * decade - x))
+
+    return [nice(0.5 * median), nice(median), nice(2.0 * median)]
+
+
+def window_lines(ladders, tractions):
+    """Markdown lines: the deposition window [m/s] each ladder's σc*(v) gives at
+    the tractions asked for (issue 15: the critical and maximum velocity at a
+    given σc)."""
+    head = ["ladder"] + [f"σc = {t:g} MPa" for t in tractions]
+    lines = ["", "## The deposition window at a given traction", "",
+             "Where σc*(v) < σc the particle stays: the window [m/s] of each ladder at half, once and "
+             "twice the ladders' median σc* (rounded), "
+             "its edges (the critical and maximum velocity) interpolated linearly in v between the grid's "
+             "velocities; \"< 500\" and \"> 1000\": open at the grid's end. A point bonded at the bisection's "
+             "lowest traction counts as σc* = that traction; a σc* equal to σc counts as "
+             "holding.", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for m, (_, rows) in ladders.items():
+        for r in sorted({k[0] for k in rows}):
+            curve = [(v, window_value(row)) for (rr, v), row in rows.items() if rr == r]
+            if len(curve) < 4:
+                continue  # the finest rungs (three velocities) are too coarse in v for a window
+            lines.append(f"| {m} r = {r} | " + " | ".join(window_text(curve, t) for t in tractions) + " |")
+    return lines
+
+
+def plot(ladders, contrast, path):
+    """σc*(v) of every ladder (the bracket as an error bar), the seed's law dashed."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    markers = {"sph": "o", "fem": "s"}
+    for group, style in ((ladders, "-"), (contrast, "--")):
+        for m, (_, rows) in group.items():
+            for r in sorted({k[0] for k in rows}):
+                pts = sorted((v, row) for (rr, v), row in rows.items() if rr == r and row["lo_MPa"] is not None)
+                if not pts:
+                    continue
+                v = [p[0] for p in pts]
+                est = [csbench_runs.bracket_estimate(p[1]["lo_MPa"], p[1]["hi_MPa"]) for p in pts]
+                err = [[e - p[1]["lo_MPa"] for e, p in zip(est, pts)], [p[1]["hi_MPa"] - e for e, p in zip(est, pts)]]
+                label = f"{m} r = {r}" + (" (seed law)" if style == "--" else "")
+                line = ax.errorbar(v, est, yerr=err, linestyle=style, marker=markers.get(m.split()[0], "^"),
+                                   capsize=2, label=label)
+                # Bonded at the bisection's lowest traction: σc* is below it (a downward triangle).
+                below = [(vv, row["range_MPa"][0]) for (rr, vv), row in rows.items()
+                         if rr == r and row["lo_MPa"] is None and row["state"].startswith("always bonded")]
+                if below:
+                    ax.plot(*zip(*sorted(below)), "v", color=line[0].get_color(), markersize=8)
+    ax.set_xlabel("impact velocity [m/s]")
+    ax.set_ylabel("threshold traction σc* [MPa]")
+    ax.set_yscale("log")
+    ax.set_title("σc*(v), bracket as error bar; ▼ bonded at the lowest traction tried", fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ladder", action="append", default=[], metavar="LABEL=DIR",
@@ -183,6 +297,9 @@ def main():
     ap.add_argument("--delta-c", type=float, default=0.2e-6, help="the deck's critical opening [m]")
     ap.add_argument("--out", default="results")
     ap.add_argument("--name", default="mixed_mode", help="the table's file name, without .md")
+    ap.add_argument("--window-tractions", default="",
+                    help="tractions [MPa] at which to read the deposition window off each σc*(v) "
+                         "(default: half, once and twice the ladders' median σc*, rounded)")
     a = ap.parse_args()
 
     ladders = {}
@@ -198,8 +315,11 @@ def main():
               + ", ".join(f"`{s}`" for s in sets) + ".", ""]
 
     lines += threshold_table(ladders)
+    tractions = ([float(t) for t in a.window_tractions.split(",")] if a.window_tractions
+                 else default_tractions(ladders))
+    lines += window_lines(ladders, tractions)
+    contrast = {}
     if a.contrast:
-        contrast = {}
         for item in a.contrast:
             method, d = item.split("=", 1)
             contrast[method] = (d, rows_of(d))
@@ -278,7 +398,8 @@ def main():
     path = os.path.join(a.out, a.name + ".md")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
-    print(f"wrote {path}")
+    plot(ladders, contrast, os.path.join(a.out, a.name + ".png"))
+    print(f"wrote {path} and {a.name}.png")
 
 
 if __name__ == "__main__":
