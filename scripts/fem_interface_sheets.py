@@ -58,7 +58,8 @@ def thickness(quads):
 
 
 def measure_frame(path, h):
-    """{body: (thinnest interface element / h, number thinner than the sheet limit)}."""
+    """{body: (thinnest interface element / h, number thinner than the sheet
+    limit, how many of those have all four corners on the body's boundary)}."""
     x, cells, body, eroded = read_frame(path)
     live = cells[eroded[cells[:, 0]] < 0.5]
     quads = x[live]
@@ -72,7 +73,7 @@ def measure_frame(path, h):
         mine = mid[side == b]
         a, ab = ends_a[side != b], ends_b[side != b] - ends_a[side != b]
         if not len(mine) or not len(a):
-            out[name] = (float("nan"), 0)
+            out[name] = (float("nan"), 0, 0)
             continue
         # Distance to the nearest boundary edge of the other body, in blocks (memory).
         len2 = np.maximum((ab ** 2).sum(-1), 1e-30)
@@ -84,10 +85,16 @@ def measure_frame(path, h):
             near[s:s + 256] = d2 < (NEAR_FRACTION * h) ** 2
         elements = np.unique(el[side == b][near])
         if not len(elements):
-            out[name] = (float("nan"), 0)
+            out[name] = (float("nan"), 0, 0)
             continue
         t = thickness(quads[elements]) / h
-        out[name] = (float(t.min()), int((t < SHEET_FRACTION).sum()))
+        sheets = elements[t < SHEET_FRACTION]
+        # A sheet with a corner inside its body can be thickened by moving interior
+        # nodes; one whose four corners are all on the boundary (a part one element
+        # thick) only by moving boundary nodes.
+        on_boundary = {tuple(c) for c in np.concatenate([ends_a[side == b], ends_b[side == b]])}
+        pinned = sum(all(tuple(c) in on_boundary for c in quads[e]) for e in sheets)
+        out[name] = (float(t.min()), int(len(sheets)), int(pinned))
     return out
 
 
@@ -115,29 +122,38 @@ def main():
              "500 m/s impact (0.1 D/r): a node pressed past its middle is nearer to its far face and is "
              "pushed on through (results/README.md item 20). The frames are those the run wrote (every "
              "5 ns in the ladders), so a sheet that formed and eroded between two is missed.", "",
+             "Pinned: of the sheets summed over the frames, those whose four corners all lie on their body's "
+             "boundary (a part one element thick): a rezone that moves only interior nodes cannot thicken "
+             "them.", "",
              "| v [m/s] | r | COR | particle: thinnest | particle: first sheet t [ns] | particle: most sheets | "
-             "substrate: thinnest | substrate: first sheet t [ns] | substrate: most sheets |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "particle: pinned | substrate: thinnest | substrate: first sheet t [ns] | substrate: most sheets | "
+             "substrate: pinned |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     rows = []
     for d, rec in run_dirs(a.runs):
         h = a.diameter / rec["resolution"]
-        per = {"particle": [1e9, None, 0], "substrate": [1e9, None, 0]}
+        # per body: thinnest, first sheet's time, most sheets in a frame, and over all
+        # frames the sheets and those of them pinned (all corners on the boundary)
+        per = {"particle": [1e9, None, 0, 0, 0], "substrate": [1e9, None, 0, 0, 0]}
         for t, path in frames(d):
-            for name, (thin, n) in measure_frame(path, h).items():
+            for name, (thin, n, pinned) in measure_frame(path, h).items():
                 p = per[name]
                 if thin == thin:  # not NaN
                     p[0] = min(p[0], thin)
                 if n and p[1] is None:
                     p[1] = t
                 p[2] = max(p[2], n)
+                p[3] += n
+                p[4] += pinned
         cor = f"{rec.get('cor', 0.0):.4g}" if rec.get("status") == "ok" else "failed"
         rows.append((rec["velocity_m_s"], rec["resolution"], cor, per))
     for v, r, cor, per in sorted(rows, key=lambda x: (x[1], x[0])):
         cells = [f"{v:.0f}", f"{r}", cor]
         for name in ("particle", "substrate"):
-            thin, first, most = per[name]
+            thin, first, most, total, pinned = per[name]
             cells += [f"{thin:.3f}" if thin < 1e9 else "–",
-                      f"{first * 1e9:.0f}" if first is not None else "none", f"{most}"]
+                      f"{first * 1e9:.0f}" if first is not None else "none", f"{most}",
+                      f"{pinned} / {total}" if total else "–"]
         lines.append("| " + " | ".join(cells) + " |")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")
