@@ -36,6 +36,7 @@ import csbench_runs  # noqa: E402
 from sweep_figures import richardson  # noqa: E402
 sys.path.insert(0, os.path.dirname(__file__))
 import fem_interpenetration  # noqa: E402
+import fem_interface_sheets  # noqa: E402
 
 # (record key, label, unit scale, unit, target relative difference or None)
 METRICS = [
@@ -62,6 +63,8 @@ def load_ladders(items):
             if rec.get("method") == method and not rec.get("cohesion"):
                 rec["_tangled"] = (fem_interpenetration.deep_nodes_at_end(run_dir, rec)
                                    if method == "fem" else 0)
+                if rec["_tangled"]:  # why: how thin its interface elements got
+                    rec["_thinnest"] = fem_interface_sheets.thinnest_interface(run_dir, rec)
                 out.setdefault(method, {})[(rec["velocity_m_s"], rec["resolution"])] = (run_dir, rec)
     return out
 
@@ -252,7 +255,9 @@ def why_apart(ladders, v, key, fin):
             estimate[m] = f
         finer = [r for (vv, r) in ladders[m] if vv == v and r > r_used]
         if finer and all(ladders[m][(v, r)][1].get("_tangled") for r in finer):
-            notes.append(f"{m.upper()} r = {', '.join(map(str, sorted(finer)))} tangled‡")
+            thin = [t for r in finer if (t := ladders[m][(v, r)][1].get("_thinnest")) is not None]
+            sheets = f", interface elements crushed to {min(thin):.2f} D/r" if thin else ""
+            notes.append(f"{m.upper()} r = {', '.join(map(str, sorted(finer)))} tangled‡{sheets}")
         if key in ("cor", "contact_time_s"):
             x = energy_error_ratio(ladders[m][(v, r_used)][1])
             if x is not None and 1.0 < x < math.inf:  # no rebound: nothing to resolve
@@ -507,7 +512,10 @@ def main():
               "substrate, where its node-to-segment contact no longer sees them "
               "(scripts/fem_interpenetration.py): the bodies are no longer two solids in contact, so "
               "none of the run's metrics is one of the impact, and the finest run that is not tangled "
-              "stands for the method."]
+              "stands for the method. The verdict gives a tangled run's thinnest interface element "
+              "(scripts/fem_interface_sheets.py): a penalty spring holding the impact's pressure sits "
+              "about 0.1 D/r deep, and a node pressed past the middle of a thinner sheet is pushed on "
+              "through it (results/README.md item 20)."]
     lines += ladder_tables(ladders, velocities)
     lines += driver_lines(ladders, velocities)
     lines += variant_lines(ladders, a.variant)

@@ -98,6 +98,16 @@ def measure_frame(path, h):
     return out
 
 
+def thinnest_interface(run, rec, diameter_um=SEED_DIAMETER_UM):
+    """The thinnest interface element of either body over an FEM run's frames,
+    in units of D/r (None without frames): the agreement table's note on a
+    tangled run."""
+    h = diameter_um / rec["resolution"]
+    values = [thin for _, path in frames(run) for thin, _, _ in measure_frame(path, h).values()
+              if thin == thin]
+    return min(values) if values else None
+
+
 def run_dirs(dirs):
     for d, rec in csbench_runs.find_runs(dirs):
         if rec.get("method") == "fem":
