@@ -163,5 +163,7 @@ cs_add_python_unit_test(SphInterpenetration.ThroughTheSurface test_sph_interpene
 cs_add_python_unit_test(CraterStudy.VolumesAndProfile test_crater_study.py)
 # The FEM interpenetration count (scripts/fem_interpenetration.py).
 cs_add_python_unit_test(FemInterpenetration.DeepNodesAndFolds test_fem_interpenetration.py)
+# How thin the FEM's interface elements get (scripts/fem_interface_sheets.py).
+cs_add_python_unit_test(FemInterfaceSheets.ThicknessAndPinnedSheets test_fem_interface_sheets.py)
 # A contact time's tail of a few lingering pairs.
 cs_add_python_unit_test(ContactTail.BulkAndTail test_contact_tail.py)
