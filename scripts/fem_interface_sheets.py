@@ -28,25 +28,11 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
-from fem_interpenetration import SEED_DIAMETER_UM, frames, read_frame  # noqa: E402
+from fem_interpenetration import (SEED_DIAMETER_UM, boundary_edges, frames, read_frame,  # noqa: E402
+                                  segment_distance)
 
 SHEET_FRACTION = 0.2  # of D/r: twice the penalty's depth at 500 m/s (module docstring)
 NEAR_FRACTION = 0.5   # of D/r: how near the other body an interface edge lies
-
-
-def boundary_edges(quads):
-    """(element index, edge number) of the edges that belong to one quad only.
-    quads: (n, 4, 2) corner coordinates, rounded so that shared corners match."""
-    a = quads
-    b = np.roll(quads, -1, axis=1)
-    lo = np.where((a[..., 0] < b[..., 0]) | ((a[..., 0] == b[..., 0]) & (a[..., 1] <= b[..., 1])), 1, 0)
-    first = np.where(lo[..., None] == 1, a, b)
-    second = np.where(lo[..., None] == 1, b, a)
-    keys = np.concatenate([first, second], axis=-1).reshape(-1, 4)
-    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
-    once = counts[inverse.ravel()] == 1
-    idx = np.nonzero(once)[0]
-    return idx // 4, idx % 4
 
 
 def thickness(quads):
@@ -57,9 +43,9 @@ def thickness(quads):
     return area / edges.max(axis=1)
 
 
-def measure_frame(path, h):
-    """{body: (thinnest interface element / h, number thinner than the sheet
-    limit, how many of those have all four corners on the body's boundary)}."""
+def measure_frame(path, h, sheet=SHEET_FRACTION):
+    """{body: (thinnest interface element / h, number thinner than sheet × h,
+    how many of those have all four corners on the body's boundary)}."""
     x, cells, body, eroded = read_frame(path)
     live = cells[eroded[cells[:, 0]] < 0.5]
     quads = x[live]
@@ -71,24 +57,16 @@ def measure_frame(path, h):
     out = {}
     for b, name in ((False, "particle"), (True, "substrate")):
         mine = mid[side == b]
-        a, ab = ends_a[side != b], ends_b[side != b] - ends_a[side != b]
-        if not len(mine) or not len(a):
+        if not len(mine) or not (side != b).any():
             out[name] = (float("nan"), 0, 0)
             continue
-        # Distance to the nearest boundary edge of the other body, in blocks (memory).
-        len2 = np.maximum((ab ** 2).sum(-1), 1e-30)
-        near = np.zeros(len(mine), bool)
-        for s in range(0, len(mine), 256):
-            p = mine[s:s + 256, None, :]
-            t = np.clip(((p - a[None]) * ab[None]).sum(-1) / len2[None], 0.0, 1.0)
-            d2 = ((a[None] + t[..., None] * ab[None] - p) ** 2).sum(-1).min(1)
-            near[s:s + 256] = d2 < (NEAR_FRACTION * h) ** 2
+        near = segment_distance(mine, ends_a[side != b], ends_b[side != b]) < NEAR_FRACTION * h
         elements = np.unique(el[side == b][near])
         if not len(elements):
             out[name] = (float("nan"), 0, 0)
             continue
         t = thickness(quads[elements]) / h
-        sheets = elements[t < SHEET_FRACTION]
+        sheets = elements[t < sheet]
         # A sheet with a corner inside its body can be thickened by moving interior
         # nodes; one whose four corners are all on the boundary (a part one element
         # thick) only by moving boundary nodes.
@@ -115,7 +93,6 @@ def run_dirs(dirs):
 
 
 def main():
-    global SHEET_FRACTION
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", nargs="+", required=True)
     ap.add_argument("--sheet", type=float, default=SHEET_FRACTION, help="sheet limit, × D/r")
@@ -123,7 +100,6 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
     a = ap.parse_args()
-    SHEET_FRACTION = a.sheet
     lines = [f"# FEM interface sheets{': ' + a.title if a.title else ''}", "",
              f"`scripts/fem_interface_sheets.py --sheet {a.sheet:g}` over each FEM run's frames. Interface "
              f"elements: those with a boundary edge within {NEAR_FRACTION:g} D/r of the other body's "
@@ -146,7 +122,7 @@ def main():
         # frames the sheets and those of them pinned (all corners on the boundary)
         per = {"particle": [1e9, None, 0, 0, 0], "substrate": [1e9, None, 0, 0, 0]}
         for t, path in frames(d):
-            for name, (thin, n, pinned) in measure_frame(path, h).items():
+            for name, (thin, n, pinned) in measure_frame(path, h, a.sheet).items():
                 p = per[name]
                 if thin == thin:  # not NaN
                     p[0] = min(p[0], thin)

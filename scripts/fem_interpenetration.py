@@ -23,7 +23,6 @@ import argparse
 import os
 import re
 import sys
-from collections import Counter
 
 import h5py
 import numpy as np
@@ -70,17 +69,25 @@ def segment_distance(points, a, b):
     return out
 
 
+def boundary_edges(quads):
+    """(element index, edge number k: corner k to k + 1) of the edges that
+    belong to one quad only. quads: (n, 4, 2) corners, rounded so that the
+    corners quads share match (read_frame)."""
+    a = quads
+    b = np.roll(quads, -1, axis=1)
+    a_first = (a[..., 0] < b[..., 0]) | ((a[..., 0] == b[..., 0]) & (a[..., 1] <= b[..., 1]))
+    keys = np.concatenate([np.where(a_first[..., None], a, b), np.where(a_first[..., None], b, a)],
+                          axis=-1).reshape(-1, 4)
+    _, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
+    idx = np.nonzero(counts[inverse.ravel()] == 1)[0]
+    return idx // 4, idx % 4
+
+
 def boundary_distance(quads, pts):
     """Distance of each point to the edges that belong to one quad only."""
-    count, ends = Counter(), {}
-    for q in quads:
-        for i in range(4):
-            a, b = tuple(q[i]), tuple(q[(i + 1) % 4])
-            key = (min(a, b), max(a, b))
-            count[key] += 1
-            ends[key] = (a, b)
-    edges = np.array([ends[k] for k, n in count.items() if n == 1])
-    return segment_distance(pts, edges[:, 0], edges[:, 1])
+    quads = np.asarray(quads)
+    el, k = boundary_edges(quads)
+    return segment_distance(pts, quads[el, k], quads[el, (k + 1) % 4])
 
 
 def read_frame(path):

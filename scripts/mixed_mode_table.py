@@ -261,7 +261,7 @@ def plot(ladders, contrast, path):
                 if not pts:
                     continue
                 v = [p[0] for p in pts]
-                est = [csbench_runs.bracket_estimate(p[1]["lo_MPa"], p[1]["hi_MPa"]) for p in pts]
+                est = [estimate(p[1])[0] for p in pts]
                 err = [[e - p[1]["lo_MPa"] for e, p in zip(est, pts)], [p[1]["hi_MPa"] - e for e, p in zip(est, pts)]]
                 label = f"{m} r = {r}" + (" (seed law)" if style == "--" else "")
                 line = ax.errorbar(v, est, yerr=err, linestyle=style, marker=markers.get(m.split()[0], "^"),
