@@ -19,6 +19,7 @@ add_library(cs_fem STATIC
   src/energies.cpp
   src/absorbing_layer.cpp
   src/heat_conduction.cpp
+  src/rezone.cpp
   src/solver_queries.cpp
   src/solver_output.cpp
   src/checkpoint.cpp

@@ -51,6 +51,10 @@ void checkpoint_state(Archive& ar, Solver& m) {
   ar("fem.work.plastic", m.work.plastic), ar("fem.work.viscous", m.work.viscous);
   ar("fem.work.external", m.work.external), ar("fem.work.contact", m.work.contact);
   ar("fem.erosion.ledger", m.ledger);
+  ar("fem.rezone.passes", m.rezone_totals.passes), ar("fem.rezone.node_moves", m.rezone_totals.node_moves);
+  ar("fem.rezone.max_move", m.rezone_totals.max_move);
+  ar("fem.rezone.kinetic_change", m.rezone_totals.kinetic_change);
+  ar("fem.rezone.internal_change", m.rezone_totals.internal_change);
 }
 
 }  // namespace

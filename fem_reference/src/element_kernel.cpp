@@ -236,4 +236,29 @@ double ExplicitSolver::Impl::element_forces(std::size_t e, double step_dt, doubl
   return el_dt[e];
 }
 
+/// After a rezone (rezone.cpp): the forces of the remapped stresses at the
+/// moved nodes, with the element mean of the points' pressure (which holds
+/// the step's bulk viscosity) as in step 5.
+void ExplicitSolver::Impl::stress_forces(std::size_t e) {
+  double ex[4], ey[4];
+  gather(e, x, ex, ey);
+  const ElementGeometry g = internal::element_geometry(ex, ey, axi);
+  double s_loc[4][4], p_dV = 0.0, vol = 0.0;
+  for (int q = 0; q < 4; ++q) {
+    const auto& sg = sigma[4 * e + q];  // xx, yy, xy, zz
+    const double p = -(sg[0] + sg[1] + sg[3]) / 3.0;
+    s_loc[q][0] = sg[0] + p;
+    s_loc[q][1] = sg[1] + p;
+    s_loc[q][2] = sg[2];
+    s_loc[q][3] = sg[3] + p;
+    p_dV += p * g.dV[q];
+    vol += g.dV[q];
+  }
+  bbar_forces(g, s_loc, p_dV / vol, axi, f_el[e]);
+  const double l = internal::characteristic_length(ex, ey, g.min_det);
+  if (el_length[e] > 0.0) el_dt[e] *= l / el_length[e];  // the sound speed of the last step
+  el_length[e] = l;
+  el_jratio[e] = g.max_det > 0.0 ? g.min_det / g.max_det : 0.0;
+}
+
 }  // namespace cs::fem

@@ -44,6 +44,10 @@
 //                         the overlap it was created with (LS-DYNA's IGNORE = 1),
 //                         otherwise its penalty spring would start loaded and
 //                         inject energy. (erosion.cpp)
+//   7. rezone():          with [fem] rezone, every rezone_interval steps, the
+//                         interior nodes of crushed elements move towards the
+//                         mean of their neighbours and the state is remapped
+//                         conservatively onto the moved mesh (rezone.cpp)
 //
 // The energy ledger is energies.cpp, the output (field frames, the material
 // points of the outcome layer) solver_output.cpp; the data all of them share
@@ -126,6 +130,7 @@ void ExplicitSolver::Impl::setup_system() {
   erosion_criterion.max_eqps = problem.options.erosion_eqps;
   erosion_criterion.damage = problem.model.damage_mode == mat::DamageMode::degrade;
   setup_heat_conduction();
+  if (conducting || problem.options.rezone) setup_edge_neighbors();
   setup_time_step();  // time_step.cpp
   setup_absorbing_layer();
 }
@@ -222,6 +227,8 @@ bool ExplicitSolver::Impl::step() {
   clock.t += clock.dt;
   ++clock.steps;
   if (problem.options.erosion) erode_elements(dt_stable);  // 6.
+  if (problem.options.rezone && clock.steps % problem.options.rezone_interval == 0)
+    rezone(dt_stable);  // 7.
   dt_stable = std::min(dt_stable, dt_heat);
   if (!state_is_finite(dt_stable)) return false;
   return choose_next_step(dt_stable);

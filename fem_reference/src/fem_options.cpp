@@ -37,6 +37,12 @@ FemOptions parse_fem_options(const deck::Case& c) {
             "a ratio of time steps must lie in [0, 1)");
   o.erosion_eqps = r.quantity_or("erosion_eqps", Dimension::dimensionless, o.erosion_eqps);
   r.require("erosion_eqps", o.erosion_eqps >= 0.0, "a plastic strain cannot be negative");
+  o.rezone = r.boolean_or("rezone", o.rezone);
+  o.rezone_interval = r.integer_or("rezone_interval", o.rezone_interval);
+  r.require("rezone_interval", o.rezone_interval >= 1, "must be at least 1 step");
+  o.rezone_quality = r.quantity_or("rezone_quality", Dimension::dimensionless, o.rezone_quality);
+  r.require("rezone_quality", o.rezone_quality > 0.0 && o.rezone_quality <= 1.0,
+            "a shape quality must lie in (0, 1]");
   o.fine_zone_half_width =
       r.quantity_or("fine_zone_half_width", Dimension::length, o.fine_zone_half_width);
   r.require("fine_zone_half_width", o.fine_zone_half_width > 0.0, "must be positive");

@@ -71,6 +71,10 @@ void ExplicitSolver::Impl::setup_heat_conduction() {
   conducting = false;
   for (const auto& m : models) conducting = conducting || m.conductivity() > 0.0;
   if (!conducting) return;
+  qp_heat_rate.assign(4 * n_el, 0.0);
+}
+
+void ExplicitSolver::Impl::setup_edge_neighbors() {
   // Each element's neighbour across each of its edges (same body), −1 on the
   // boundary, and the neighbour's local indices of the edge's two nodes.
   el_edge_neighbor.assign(n_el, {-1, -1, -1, -1});
@@ -99,7 +103,6 @@ void ExplicitSolver::Impl::setup_heat_conduction() {
         link(other, it->second.second, e);
       }
     }
-  qp_heat_rate.assign(4 * n_el, 0.0);
 }
 
 double ExplicitSolver::Impl::heat_rates() {

@@ -39,6 +39,14 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
     if (problem.options.erosion)
       std::fprintf(stderr, "fem: %.0f m/s: eroded %s\n", rec.velocity_m_s,
                    solver.erosion_summary(e0).c_str());
+    if (problem.options.rezone) {
+      const RezoneSummary z = solver.rezone_summary();
+      std::fprintf(stderr,
+                   "fem: %.0f m/s: rezoned %lld times, %lld node moves (largest %.3g um), "
+                   "kinetic energy %+.3g %% of E0, internal %+.2g %% of E0\n",
+                   rec.velocity_m_s, z.passes, z.node_moves, 1e6 * z.max_move,
+                   100.0 * z.kinetic_change / e0, 100.0 * z.internal_change / e0);
+    }
   } catch (const std::exception& ex) {
     rec.status = std::string("failed: ") + ex.what();
   }

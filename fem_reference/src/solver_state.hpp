@@ -13,6 +13,7 @@
 //                        failure diagnoses
 //   absorbing_layer.cpp  the substrate's absorbing layer (its damping, its sink)
 //   heat_conduction.cpp  Fourier conduction inside each body (deck option)
+//   rezone.cpp           the rezone of crushed elements (deck option)
 //   energies.cpp         the energy ledger (Energies)
 //   contact_audit.cpp    which springs make the contact's energy error (diagnostic)
 //   solver_queries.cpp   the public accessors
@@ -24,6 +25,7 @@
 #include "cs/fem/contact_audit.hpp"
 #include "cs/fem/erosion.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "cs/fem/rezone.hpp"
 #include "mesh_io.hpp"
 
 #include "cs/mat/cohesive_law.hpp"
@@ -190,14 +192,18 @@ struct ExplicitSolver::Impl {
   // Node → (element, local node) adjacency for the force gather.
   std::vector<unsigned> adj_start, adj_item;
 
+  // Each element's neighbour across each of its edges (same body; −1: none)
+  // and, per edge, the neighbour's local indices of the edge's two nodes
+  // (q1_edges order): the subcell faces of heat conduction and of the rezone.
+  // Built when either is on (setup_edge_neighbors, heat_conduction.cpp).
+  std::vector<std::array<long, 4>> el_edge_neighbor;
+  std::vector<std::array<std::array<unsigned char, 2>, 4>> el_edge_neighbor_local;
   // Heat conduction between the Gauss points' subcells (heat_conduction.cpp):
   // on when a body conducts. The flows are rebuilt from the point
   // temperatures every step, so none is checkpointed.
   bool conducting = false;
-  std::vector<std::array<long, 4>> el_edge_neighbor;  // across each edge, same body; −1: none
-  // Per edge, the neighbour's local indices of the edge's two nodes (q1_edges order).
-  std::vector<std::array<std::array<unsigned char, 2>, 4>> el_edge_neighbor_local;
   std::vector<double> qp_heat_rate;                   // Σ_j Q_qj into each point [W(/m)]
+  RezoneSummary rezone_totals;                        // what the rezones did (rezone.cpp)
 
   internal::ContactState contact;
   internal::ContactAuditState audit;  // off unless enabled (contact_audit.cpp)
@@ -217,6 +223,7 @@ struct ExplicitSolver::Impl {
   void setup_time_step();
   void setup_absorbing_layer();                     // (absorbing_layer.cpp)
   void setup_heat_conduction();                     // (heat_conduction.cpp)
+  void setup_edge_neighbors();                      // (heat_conduction.cpp)
 
   // ---- one step (explicit_solver.cpp) and its parts
   bool step();
@@ -245,6 +252,14 @@ struct ExplicitSolver::Impl {
   void finish_step();                               // 5. a^{n+1}, v^{n+1}
   void absorb();                                    // 5b. the absorbing layer (absorbing_layer.cpp)
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
+  /// 7. With [fem] rezone, every rezone_interval steps (rezone.cpp).
+  void rezone(double& dt_stable);
+  long long smooth_nodes(NodeVectors& x_new, std::vector<char>& moved);
+  Point2 velocity_at(std::size_t n, const Point2& p) const;
+  std::array<Point2, 4> element_points(std::size_t e, const NodeVectors& pos) const;
+  /// Element e's nodal forces from its stresses (sigma) at x, without a
+  /// material update; its length, quality and stable step at x (element_kernel.cpp).
+  void stress_forces(std::size_t e);
   void erode(std::size_t e, ErosionCause cause);
   void rebuild_surfaces();                          // (contact.cpp)
   /// Breaks node n's bond (its work so far stays booked).

@@ -43,6 +43,9 @@ TEST(FemOptions, DefaultsWithoutSection) {
   EXPECT_TRUE(o.two_pass);
   EXPECT_FALSE(o.conservative_penalty);
   EXPECT_TRUE(o.vertex_contact);
+  EXPECT_FALSE(o.rezone);
+  EXPECT_EQ(o.rezone_interval, 10);
+  EXPECT_DOUBLE_EQ(o.rezone_quality, 0.3);
   EXPECT_DOUBLE_EQ(o.fine_zone_half_width, 0.8 * 25e-6);
   EXPECT_DOUBLE_EQ(o.fine_zone_depth, 0.5 * 25e-6);
 }
@@ -61,6 +64,9 @@ erosion = false
 erosion_jacobian_ratio = 0.02
 erosion_dt_ratio = 0.1
 erosion_eqps = 5.0
+rezone = true
+rezone_interval = 5
+rezone_quality = 0.2
 fine_zone_half_width = "10 um"
 fine_zone_depth = "5 um"
 grading = 1.1
@@ -79,6 +85,9 @@ max_step_retries = 2
   EXPECT_DOUBLE_EQ(o.erosion_jacobian_ratio, 0.02);
   EXPECT_DOUBLE_EQ(o.erosion_dt_ratio, 0.1);
   EXPECT_DOUBLE_EQ(o.erosion_eqps, 5.0);
+  EXPECT_TRUE(o.rezone);
+  EXPECT_EQ(o.rezone_interval, 5);
+  EXPECT_DOUBLE_EQ(o.rezone_quality, 0.2);
   EXPECT_DOUBLE_EQ(o.fine_zone_half_width, 10e-6);
   EXPECT_DOUBLE_EQ(o.fine_zone_depth, 5e-6);
   EXPECT_DOUBLE_EQ(o.grading, 1.1);
@@ -118,6 +127,21 @@ TEST(FemOptions, ErosionThresholdOutOfRangeIsAnError) {
     FAIL() << "no error for a Jacobian ratio above 1";
   } catch (const deck::DeckError& e) {
     EXPECT_NE(std::string(e.what()).find("fem.erosion_jacobian_ratio"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FemOptions, RezoneValuesOutOfRangeAreErrors) {
+  for (const std::string& bad : {std::string("rezone_interval = 0"), std::string("rezone_quality = 1.5"),
+                                 std::string("rezone_quality = 0")}) {
+    const deck::Case c = deck::parse_case(deck_with("[fem]\n" + bad + "\n"), "t.toml");
+    const std::string key = "fem." + bad.substr(0, bad.find(' '));
+    try {
+      fem::parse_fem_options(c);
+      FAIL() << "no error for " << bad;
+    } catch (const deck::DeckError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("t.toml"), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -13,6 +13,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/contact_audit.hpp"
 #include "cs/fem/fem_options.hpp"
+#include "cs/fem/rezone.hpp"
 #include "cs/impact/absorbing_layer.hpp"
 #include "cs/impact/material_points.hpp"
 #include "cs/io/checkpoint.hpp"
@@ -149,6 +150,12 @@ public:
   void enable_contact_audit(double bin_width);
   /// Its accounts so far, with the `top_nodes` nodes of the largest |total|.
   ContactAudit contact_audit(std::size_t top_nodes) const;
+  /// What the rezones ([fem] rezone) did so far (cs/fem/rezone.hpp).
+  RezoneSummary rezone_summary() const;
+  /// One rezone pass now, whatever the interval and the [fem] rezone switch
+  /// (for tests and diagnostics); returns the nodes it moved. Needs the
+  /// edge neighbours: a solver built with rezone or heat conduction on.
+  long long rezone_now();
   /// Mass [kg/m or kg], centre of mass and its velocity of one body.
   double body_mass(int body) const;
   std::array<double, 2> body_com_position(int body) const;

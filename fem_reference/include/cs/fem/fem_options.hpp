@@ -32,6 +32,13 @@
 //   erosion_jacobian_ratio = 0.05 # erode when J_min/J_max of the Gauss points falls below
 //   erosion_dt_ratio = 0.05     # erode when the element's l/c_L0 < this × the initial min
 //   erosion_eqps = 0            # erode when the mean εp exceeds this (0: off)
+//   rezone = false              # every rezone_interval steps, move the interior nodes of
+//                               # the elements whose shape quality (cs/fem/rezone.hpp) is
+//                               # below rezone_quality towards the mean of their
+//                               # neighbours, and remap the state conservatively (mass,
+//                               # momentum, Σ m e_int; src/rezone.cpp). Surfaces stay
+//   rezone_interval = 10        # steps between rezones, >= 1
+//   rezone_quality = 0.3        # in (0, 1]: a square is 1, a 0.1 × 1 sheet 0.1
 //   fine_zone_half_width = "20 um"  # substrate zone meshed at the particle's size
 //   fine_zone_depth = "12.5 um"     #   (defaults: 0.8 D and 0.5 D)
 //   grading = 1.15              # geometric growth of the substrate elements outside it
@@ -54,6 +61,9 @@ struct FemOptions {
   double erosion_jacobian_ratio = 0.05;  ///< J_min/J_max threshold, [0, 1)
   double erosion_dt_ratio = 0.05;    ///< stable-step threshold relative to the initial one, [0, 1)
   double erosion_eqps = 0.0;         ///< mean εp threshold, 0 = off
+  bool rezone = false;               ///< smooth and remap crushed elements (see above)
+  int rezone_interval = 10;          ///< steps between rezones
+  double rezone_quality = 0.3;       ///< elements below this shape quality are rezoned
   double fine_zone_half_width = 0.0; ///< [m]; 0 = 0.8 D
   double fine_zone_depth = 0.0;      ///< [m]; 0 = 0.5 D
   double grading = 1.15;             ///< growth ratio of substrate element sizes [-]

@@ -1,0 +1,437 @@
+// The rezone ([fem] rezone, cs/fem/rezone.hpp): every rezone_interval steps,
+// the interior nodes of the elements whose shape quality fell below
+// rezone_quality move towards the mean of their neighbours, and the state is
+// carried across by the volumes the moving faces sweep.
+//
+//   1. Which nodes move: the corners of poor live elements that lie on no
+//      boundary edge (a contact surface, an eroded neighbour, the base, sides
+//      or axis) and are held in no component. The surfaces do not move, so
+//      the contact pairs, their offsets and the bonds are untouched.
+//   2. Smoothing (Laplacian, one Gauss–Seidel sweep in node order, so the
+//      same for any thread count): x ← x + ω (x̄ − x), ω = 1/2, x̄ the mean of
+//      the node's edge neighbours; the move is capped at 0.3 of the thinnest
+//      adjacent element and halved until no adjacent element inverts or gets
+//      a worse quality than its worst before (else the node stays).
+//   3. Remap (first-order donor cell on the subcells of the Gauss points,
+//      Benson 1992, CMAME 99, §4.3): each element is cut into the quarters
+//      that hold its Gauss points (as heat_conduction.cpp does); a subcell
+//      face that moves sweeps a volume ΔV out of the subcell behind it, which
+//      takes ρ ΔV of mass (ρ the element's: the kernel's density is the
+//      element mean, B-bar, so a uniform density stays exactly uniform) and
+//      ρ ΔV φ of every point quantity φ (deviatoric
+//      stress, pressure, the stress array, εp, T, D, e_int) with it. The sums
+//      over the faces are exact (cs/fem/rezone.hpp), so Σ m_q and Σ m_q e_int
+//      are conserved to round-off. The element's heat of plastic work moves
+//      with its mass. The lumped nodal masses follow their Gauss points'.
+//   4. Velocity: a moved node takes the velocity the mesh's Q1 field has at
+//      its new place (exact for a linear field). A donor cell on the nodes'
+//      dual cells was tried first: it smoothed away 1.7 % of E0 of kinetic
+//      energy at RZ r = 20, 700 m/s, more than the rebound's 0.55 %. The
+//      lumped masses change with their points', so the momentum left over
+//      (second order in the move) is restored by one uniform shift per body
+//      over the nodes whose mass changed: momentum is conserved exactly, and
+//      a uniform velocity stays uniform. The kinetic energy the remap changes
+//      is reported (RezoneSummary), not booked: it shows in the budget's
+//      error.
+//   5. The moved elements' forces are rebuilt from their remapped stresses
+//      at the new positions, and their accelerations from those, so that
+//      the next half step starts from the rezoned state.
+#include "cs/fem/rezone.hpp"
+
+#include "solver_state.hpp"
+
+#include "q1_element.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cs::fem {
+
+using internal::q1;
+
+// ---- geometry ---------------------------------------------------------------
+
+double polygon_volume(const Point2* p, int n, bool axisymmetric) {
+  // Green's theorem: 2A = Σ x_i × x_{i+1}, 6 ∫ r dA = Σ (r_i + r_{i+1}) (x_i × x_{i+1}).
+  double twice_area = 0.0, six_moment = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Point2& u = p[i];
+    const Point2& w = p[(i + 1) % n];
+    const double c = u[0] * w[1] - w[0] * u[1];
+    twice_area += c;
+    six_moment += (u[0] + w[0]) * c;
+  }
+  return axisymmetric ? internal::two_pi * six_moment / 6.0 : 0.5 * twice_area;
+}
+
+double swept_volume(const Point2& a, const Point2& b, const Point2& a1, const Point2& b1,
+                    bool axisymmetric) {
+  const Point2 region[4] = {a, a1, b1, b};
+  return polygon_volume(region, 4, axisymmetric);
+}
+
+namespace {
+
+// The element's vertices round its boundary: 0 → 1 → 3 → 2.
+constexpr int next_vertex[4] = {1, 3, 0, 2};
+constexpr int prev_vertex[4] = {2, 0, 3, 1};
+// The faces inside an element: from the centre to the midpoint of the edge
+// (a, b), between the subcells of a and b.
+constexpr int inner_faces[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+
+Point2 mid(const Point2& a, const Point2& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
+Point2 centre(const std::array<Point2, 4>& x) {
+  return {0.25 * (x[0][0] + x[1][0] + x[2][0] + x[3][0]), 0.25 * (x[0][1] + x[1][1] + x[2][1] + x[3][1])};
+}
+double cross(const Point2& o, const Point2& a, const Point2& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+/// Area over the longest edge: the element's thickness across its long side.
+double thickness(const std::array<Point2, 4>& x) {
+  const Point2 cycle[4] = {x[0], x[1], x[3], x[2]};
+  double longest = 0.0;
+  for (int i = 0; i < 4; ++i)
+    longest = std::max(longest, std::hypot(cycle[(i + 1) % 4][0] - cycle[i][0], cycle[(i + 1) % 4][1] - cycle[i][1]));
+  return longest > 0.0 ? std::abs(polygon_volume(cycle, 4, false)) / longest : 0.0;
+}
+
+// The point quantities the remap carries, packed: s (xx, yy, zz, xy), p, εp,
+// T, D, e_int, σ (xx, yy, xy, zz).
+constexpr int n_fields = 13;
+using Fields = std::array<double, n_fields>;
+
+Fields pack(const mat::PointState& s, const std::array<double, 4>& sigma) {
+  return {s.s(0, 0), s.s(1, 1), s.s(2, 2), s.s(0, 1), s.p,        s.eqps,    s.T,
+          s.damage,  s.e_int,   sigma[0],  sigma[1],  sigma[2], sigma[3]};
+}
+
+void unpack(const Fields& f, mat::PointState& s, std::array<double, 4>& sigma) {
+  s.s = mat::Mat3::Zero();
+  s.s(0, 0) = f[0], s.s(1, 1) = f[1], s.s(2, 2) = f[2], s.s(0, 1) = s.s(1, 0) = f[3];
+  s.p = f[4], s.eqps = f[5], s.T = f[6], s.damage = f[7], s.e_int = f[8];
+  s.failed = s.damage >= 1.0;
+  sigma = {f[9], f[10], f[11], f[12]};
+}
+
+// The smoothing's relaxation and the cap of one move (× the thinnest
+// adjacent element): the swept regions then stay inside the subcells they
+// leave, which the first-order remap assumes.
+constexpr double relaxation = 0.5;
+constexpr double max_move_of_thickness = 0.3;
+constexpr int move_halvings = 3;
+
+}  // namespace
+
+double shape_quality(const std::array<Point2, 4>& x) {
+  const Point2 cycle[4] = {x[0], x[1], x[3], x[2]};
+  const double orientation = polygon_volume(cycle, 4, false) >= 0.0 ? 1.0 : -1.0;
+  double corner = std::numeric_limits<double>::max(), longest2 = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Point2& v = cycle[i];
+    const Point2& n = cycle[(i + 1) % 4];
+    const Point2& p = cycle[(i + 3) % 4];
+    corner = std::min(corner, orientation * cross(v, n, p));
+    longest2 = std::max(longest2, (n[0] - v[0]) * (n[0] - v[0]) + (n[1] - v[1]) * (n[1] - v[1]));
+  }
+  return longest2 > 0.0 ? corner / longest2 : 0.0;
+}
+
+// ---- the solver's rezone ------------------------------------------------------
+
+std::array<Point2, 4> ExplicitSolver::Impl::element_points(std::size_t e, const NodeVectors& pos) const {
+  return {pos[conn[e][0]], pos[conn[e][1]], pos[conn[e][2]], pos[conn[e][3]]};
+}
+
+/// 1.–2. The nodes that move and where to: x_new, the moved flags; returns the moves.
+long long ExplicitSolver::Impl::smooth_nodes(NodeVectors& x_new, std::vector<char>& moved) {
+  std::vector<char> boundary(n_nodes, 0), candidate(n_nodes, 0);
+  bool any = false;
+  for (std::size_t e = 0; e < n_el; ++e) {
+    if (eroded[e]) continue;
+    for (int ed = 0; ed < 4; ++ed) {
+      const long nb = el_edge_neighbor[e][ed];
+      if (nb < 0 || eroded[static_cast<std::size_t>(nb)])
+        boundary[conn[e][internal::q1_edges[ed][0]]] = boundary[conn[e][internal::q1_edges[ed][1]]] = 1;
+    }
+  }
+  for (std::size_t e = 0; e < n_el; ++e)
+    if (!eroded[e] && shape_quality(element_points(e, x)) < problem.options.rezone_quality)
+      for (unsigned n : conn[e])
+        if (!boundary[n] && !fixed[n][0] && !fixed[n][1] && !orphan[n]) candidate[n] = 1, any = true;
+  if (!any) return 0;
+
+  x_new = x;
+  moved.assign(n_nodes, 0);
+  long long moves = 0;
+  // The worst quality and the smallest det J of node n's live elements at x_new.
+  auto worst_around = [&](std::size_t n, double& min_det) {
+    double worst = std::numeric_limits<double>::max();
+    min_det = std::numeric_limits<double>::max();
+    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
+      const std::size_t e = adj_item[k] / 4;
+      if (eroded[e]) continue;
+      double ex[4], ey[4];
+      gather(e, x_new, ex, ey);
+      min_det = std::min(min_det, internal::min_det_j(ex, ey));
+      worst = std::min(worst, shape_quality(element_points(e, x_new)));
+    }
+    return worst;
+  };
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (!candidate[n]) continue;
+    double sx = 0.0, sy = 0.0, t_min = std::numeric_limits<double>::max();
+    int count = 0;
+    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
+      const std::size_t e = adj_item[k] / 4;
+      const int local = static_cast<int>(adj_item[k] % 4);
+      if (eroded[e]) continue;
+      for (int nb : {next_vertex[local], prev_vertex[local]}) {
+        sx += x_new[conn[e][nb]][0];
+        sy += x_new[conn[e][nb]][1];
+        ++count;
+      }
+      t_min = std::min(t_min, thickness(element_points(e, x_new)));
+    }
+    if (count == 0) continue;
+    double dx = relaxation * (sx / count - x_new[n][0]), dy = relaxation * (sy / count - x_new[n][1]);
+    const double length = std::hypot(dx, dy), cap = max_move_of_thickness * t_min;
+    if (!(length > 0.0)) continue;
+    if (length > cap) dx *= cap / length, dy *= cap / length;
+    double det_before;
+    const double worst_before = worst_around(n, det_before);
+    const Point2 start = x_new[n];
+    for (int h = 0; h <= move_halvings; ++h, dx *= 0.5, dy *= 0.5) {
+      x_new[n] = {start[0] + dx, start[1] + dy};
+      double det_after;
+      const double worst_after = worst_around(n, det_after);
+      if (det_after > 0.0 && worst_after >= worst_before) {
+        moved[n] = 1;
+        ++moves;
+        rezone_totals.max_move = std::max(rezone_totals.max_move, std::hypot(dx, dy));
+        break;
+      }
+      x_new[n] = start;
+    }
+  }
+  return moves;
+}
+
+/// The velocity field of the mesh as it is (x, v) at point p near node n:
+/// the Q1 interpolant in the adjacent element that holds p (its natural
+/// coordinates by Newton's method), or in the one it is nearest to.
+Point2 ExplicitSolver::Impl::velocity_at(std::size_t n, const Point2& p) const {
+  Point2 best_v = v[n];
+  double best_reach = std::numeric_limits<double>::max();
+  for (unsigned j = adj_start[n]; j < adj_start[n + 1]; ++j) {
+    const std::size_t e = adj_item[j] / 4;
+    if (eroded[e]) continue;
+    double xi = 0.0, eta = 0.0, N[4];
+    for (int it = 0; it < 8; ++it) {
+      double fx = -p[0], fy = -p[1], x_xi = 0, x_eta = 0, y_xi = 0, y_eta = 0;
+      for (int k = 0; k < 4; ++k) {
+        const auto& xa = x[conn[e][k]];
+        const double na = 0.25 * (1 + internal::node_xi[k] * xi) * (1 + internal::node_eta[k] * eta);
+        const double dxi = 0.25 * internal::node_xi[k] * (1 + internal::node_eta[k] * eta);
+        const double deta = 0.25 * internal::node_eta[k] * (1 + internal::node_xi[k] * xi);
+        fx += na * xa[0], fy += na * xa[1];
+        x_xi += dxi * xa[0], x_eta += deta * xa[0], y_xi += dxi * xa[1], y_eta += deta * xa[1];
+      }
+      const double det = x_xi * y_eta - x_eta * y_xi;
+      if (!(std::abs(det) > 0.0)) break;
+      xi -= (y_eta * fx - x_eta * fy) / det;
+      eta -= (-y_xi * fx + x_xi * fy) / det;
+    }
+    const double reach = std::max(std::abs(xi), std::abs(eta));
+    if (!(reach < best_reach)) continue;
+    best_reach = reach;
+    xi = std::clamp(xi, -1.0, 1.0), eta = std::clamp(eta, -1.0, 1.0);
+    best_v = {0.0, 0.0};
+    for (int k = 0; k < 4; ++k) {
+      N[k] = 0.25 * (1 + internal::node_xi[k] * xi) * (1 + internal::node_eta[k] * eta);
+      best_v[0] += N[k] * v[conn[e][k]][0];
+      best_v[1] += N[k] * v[conn[e][k]][1];
+    }
+    if (reach <= 1.0) break;
+  }
+  return best_v;
+}
+
+void ExplicitSolver::Impl::rezone(double& dt_stable) {
+  NodeVectors x_new;
+  std::vector<char> moved;
+  const long long moves = smooth_nodes(x_new, moved);
+  if (moves == 0) return;
+
+  // The elements with a moved node, and their slots in the flux arrays.
+  std::vector<long> slot(n_el, -1);
+  std::vector<std::size_t> affected;
+  for (std::size_t e = 0; e < n_el; ++e) {
+    if (eroded[e]) continue;
+    for (unsigned n : conn[e])
+      if (moved[n]) {
+        slot[e] = static_cast<long>(affected.size());
+        affected.push_back(e);
+        break;
+      }
+  }
+  const std::size_t na = affected.size();
+  std::vector<std::array<double, 4>> d_mass(na, {0.0, 0.0, 0.0, 0.0});
+  std::vector<double> density(na);
+  std::vector<std::array<Fields, 4>> phi(na), d_phi(na);
+  std::vector<double> d_heat(na, 0.0);
+  std::vector<std::array<Point2, 4>> x_old_el(na), x_new_el(na);
+  for (std::size_t i = 0; i < na; ++i) {
+    const std::size_t e = affected[i];
+    x_old_el[i] = element_points(e, x);
+    x_new_el[i] = element_points(e, x_new);
+    const Point2 cycle[4] = {x_old_el[i][0], x_old_el[i][1], x_old_el[i][3], x_old_el[i][2]};
+    density[i] = el_mass[e] / std::abs(polygon_volume(cycle, 4, axi));
+    for (int q = 0; q < 4; ++q) {
+      phi[i][q] = pack(state[4 * e + q], sigma[4 * e + q]);
+      d_phi[i][q].fill(0.0);
+    }
+  }
+  // ΔV (> 0) from the donor subcell (slot i_d, point q_d) to the receiver's.
+  auto transfer = [&](std::size_t i_r, int q_r, std::size_t i_d, int q_d, double dV) {
+    const std::size_t e_d = affected[i_d], e_r = affected[i_r];
+    const double dm = density[i_d] * dV;
+    d_mass[i_r][q_r] += dm;
+    d_mass[i_d][q_d] -= dm;
+    for (int f = 0; f < n_fields; ++f) {
+      d_phi[i_r][q_r][f] += dm * phi[i_d][q_d][f];
+      d_phi[i_d][q_d][f] -= dm * phi[i_d][q_d][f];
+    }
+    if (e_r != e_d) {
+      const double dh = dm * el_heat[e_d] / el_mass[e_d];
+      d_heat[i_r] += dh;
+      d_heat[i_d] -= dh;
+    }
+  };
+  // The face p → q moved to p_to → q_to between (slot a, point qa), which lies on
+  // its left when left_is_a, and (slot b, point qb).
+  auto face = [&](const Point2& p, const Point2& q, const Point2& p_to, const Point2& q_to, bool left_is_a,
+                  std::size_t ia, int qa, std::size_t ib, int qb) {
+    const double gained_by_left = swept_volume(p, q, p_to, q_to, axi);
+    const double gained_by_a = left_is_a ? gained_by_left : -gained_by_left;
+    if (gained_by_a > 0.0) transfer(ia, qa, ib, qb, gained_by_a);
+    else if (gained_by_a < 0.0) transfer(ib, qb, ia, qa, -gained_by_a);
+  };
+  for (std::size_t i = 0; i < na; ++i) {
+    const std::size_t e = affected[i];
+    const auto& xo = x_old_el[i];
+    const auto& xn = x_new_el[i];
+    const Point2 co = centre(xo), cn = centre(xn);
+    for (const auto& f : inner_faces) {
+      const Point2 mo = mid(xo[f[0]], xo[f[1]]), mn = mid(xn[f[0]], xn[f[1]]);
+      face(co, mo, cn, mn, cross(co, mo, xo[f[0]]) > 0.0, i, f[0], i, f[1]);
+    }
+    for (int ed = 0; ed < 4; ++ed) {
+      const long nb = el_edge_neighbor[e][ed];
+      if (nb < 0 || eroded[static_cast<std::size_t>(nb)]) continue;  // a boundary edge: its nodes stay
+      const auto n = static_cast<std::size_t>(nb);
+      if (slot[n] < 0 || n < e) continue;  // unmoved, or counted from n
+      const auto j = static_cast<std::size_t>(slot[n]);
+      const int ka = internal::q1_edges[ed][0], kb = internal::q1_edges[ed][1];
+      const Point2 mo = mid(xo[ka], xo[kb]), mn = mid(xn[ka], xn[kb]);
+      for (int s = 0; s < 2; ++s) {  // the half edge at vertex k joins the subcells there
+        const int k = s == 0 ? ka : kb, kn = el_edge_neighbor_local[e][ed][s];
+        face(xo[k], mo, xn[k], mn, cross(xo[k], mo, co) > 0.0, i, k, j, kn);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < na; ++i)
+    for (int q = 0; q < 4; ++q)
+      if (!(qp_mass[4 * affected[i] + q] + d_mass[i][q] > 0.0)) return;  // a subcell emptied: no rezone
+
+  // 3. Commit the point states and the masses.
+  double ke_before = 0.0, ke_after = 0.0, ei_before = 0.0, ei_after = 0.0;
+  std::vector<char> touched(n_nodes, 0);
+  for (std::size_t i = 0; i < na; ++i) {
+    const std::size_t e = affected[i];
+    double m_el = 0.0;
+    for (int q = 0; q < 4; ++q) {
+      const std::size_t p = 4 * e + q;
+      ei_before += qp_mass[p] * state[p].e_int;
+      const double m_new = qp_mass[p] + d_mass[i][q];
+      Fields f;
+      for (int k = 0; k < n_fields; ++k) f[k] = (qp_mass[p] * phi[i][q][k] + d_phi[i][q][k]) / m_new;
+      unpack(f, state[p], sigma[p]);
+      qp_mass[p] = m_new;
+      ei_after += m_new * state[p].e_int;
+      m_el += m_new;
+      for (int k = 0; k < 4; ++k) el_node_mass[e][k] += d_mass[i][q] * q1.N[q][k];
+    }
+    el_mass[e] = m_el;
+    el_heat[e] += d_heat[i];
+    for (unsigned n : conn[e]) touched[n] = 1;
+  }
+
+  // 4. The nodes: masses, velocities, one uniform momentum shift per body.
+  NodeVectors moved_velocity(n_nodes, {0.0, 0.0});
+  for (std::size_t n = 0; n < n_nodes; ++n)
+    if (moved[n]) moved_velocity[n] = velocity_at(n, x_new[n]);
+  std::array<std::array<double, 2>, 2> p_old{}, p_new{}, m_new{};
+  NodeVectors v_new = v;
+  std::vector<double> mass_new = mass;
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (!touched[n] || orphan[n]) continue;
+    double m = 0.0;
+    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
+      const std::size_t e = adj_item[k] / 4;
+      if (!eroded[e]) m += el_node_mass[e][adj_item[k] % 4];
+    }
+    mass_new[n] = m;
+    const int b = node_body[n];
+    for (int c = 0; c < 2; ++c) {
+      if (fixed[n][c]) continue;
+      if (moved[n]) v_new[n][c] = moved_velocity[n][c];
+      p_old[b][c] += mass[n] * v[n][c];
+      p_new[b][c] += m * v_new[n][c];
+      m_new[b][c] += m;
+    }
+  }
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (!touched[n] || orphan[n]) continue;
+    const int b = node_body[n];
+    for (int c = 0; c < 2; ++c)
+      if (!fixed[n][c] && m_new[b][c] > 0.0) v_new[n][c] += (p_old[b][c] - p_new[b][c]) / m_new[b][c];
+    ke_before += 0.5 * mass[n] * (v[n][0] * v[n][0] + v[n][1] * v[n][1]);
+    ke_after += 0.5 * mass_new[n] * (v_new[n][0] * v_new[n][0] + v_new[n][1] * v_new[n][1]);
+    mass[n] = mass_new[n];
+    v[n] = v_new[n];
+    if (moved[n]) x[n] = x_new[n];
+  }
+
+  // 5. Forces and accelerations at the new positions.
+  for (std::size_t e : affected) stress_forces(e);
+  for (std::size_t n = 0; n < n_nodes; ++n) {
+    if (!touched[n] || orphan[n]) continue;
+    double fx = 0.0, fy = 0.0;
+    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
+      const unsigned item = adj_item[k];
+      fx += f_el[item / 4][2 * (item % 4)];
+      fy += f_el[item / 4][2 * (item % 4) + 1];
+    }
+    f_int[n] = {fx, fy};
+    for (int c = 0; c < 2; ++c) a[n][c] = fixed[n][c] ? 0.0 : (f_con[n][c] - f_int[n][c]) / mass[n];
+  }
+  dt_stable = *std::min_element(el_dt.begin(), el_dt.end());
+
+  ++rezone_totals.passes;
+  rezone_totals.node_moves += moves;
+  rezone_totals.kinetic_change += ke_after - ke_before;
+  rezone_totals.internal_change += ei_after - ei_before;
+}
+
+long long ExplicitSolver::rezone_now() {
+  const long long before = impl_->rezone_totals.node_moves;
+  double dt_stable = *std::min_element(impl_->el_dt.begin(), impl_->el_dt.end());
+  impl_->rezone(dt_stable);
+  impl_->choose_next_step(dt_stable);
+  return impl_->rezone_totals.node_moves - before;
+}
+
+RezoneSummary ExplicitSolver::rezone_summary() const { return impl_->rezone_totals; }
+
+}  // namespace cs::fem
