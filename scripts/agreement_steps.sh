@@ -330,3 +330,22 @@ run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop beh
      --title "SPH with the backstop (segment_contact/), SPH pairs only and FEM (agreement_conduction/)" \
      --out results/contact_tail.md
 }
+
+run_fem_rezone() {  # issue 17 item 4: the FEM's RZ ladder with its rezone ([fem] rezone)
+  # agreement_conduction's FEM runs again with [fem] rezone = true (interval 10
+  # steps, quality 0.3): r = 20 and 40 at 500, 700, 900 m/s, r = 60 at
+  # CS_FEM_R60_VELOCITIES (default 500). Then the table against the default
+  # runs (run agreement_conduction first), and the interface sheets and
+  # interpenetration of the rezoned runs. 1 thread a run, one after another.
+  local o=runs/rezone d=runs/agreement_conduction
+  local c=(--methods fem --cohesion off --set case.geometry=axisymmetric --threads 1
+           --set simulation.heat_conduction=true --set fem.rezone=true)
+  $B sweep "$DECK" "${c[@]}" --velocities 500,700,900 --resolutions 20,40 --out $o/fem
+  $B sweep "$DECK" "${c[@]}" --velocities "${CS_FEM_R60_VELOCITIES:-500}" --resolutions 60 --out $o/fem_r60
+  /usr/bin/python3 scripts/fem_rezone_table.py --default $d/fem $d/fem_r40 $d/fem_r60 \
+     --rezone $o/fem $o/fem_r60 --out results/fem_rezone.md
+  /usr/bin/python3 scripts/fem_interface_sheets.py --runs $o/fem $o/fem_r60 \
+     --title "with the rezone" --out results/fem_interface_sheets_rezone.md
+  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r60 \
+     --title "with the rezone" --out results/fem_interpenetration_rezone.md
+}

@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|fem_rezone|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -240,23 +240,27 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
 
 run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two softening laws
   # The exponential (Xu & Needleman) and the bilinear law, shear weight 1,
-  # measured (tributary) bond areas, at 500, 700, 900 m/s; brackets <= 1 MPa
+  # measured (tributary) bond areas; brackets <= 1 MPa
   # (exponential; its threshold is lowest, Gc = e sigma delta) and <= 2 MPa
   # (bilinear, Gc = sigma delta / 2), first run at 20 MPa, x1.5 steps within
   # 2-200 MPa until bracketed; max_end_time 450 ns as in RZ. The exponential
-  # ladder goes to r = 30 (CS_PLANE_FINEST, default 30). Then the same impacts
-  # without cohesion (COR, energy error over rebound energy). Each run 1
-  # thread, CS_JOBS at once.
+  # ladder runs 500-1000 m/s in steps of 100 at r = 12 and 20 and 500, 700,
+  # 900 m/s at r = 30 (CS_PLANE_FINEST, default 30; issue 15), the bilinear
+  # one 500, 700, 900 m/s at r = 12 and 20. Then the same impacts without
+  # cohesion (COR, energy error over rebound energy). Each run 1 thread,
+  # CS_JOBS at once.
   local T=scripts/traction_threshold.py finest=${CS_PLANE_FINEST:-30}
   local base=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method sph
               --range 2:200 --start 20 --set cohesion.shear_weight=1 --set sph.bond_area=tributary
               --set "simulation.max_end_time=450 ns" --velocities 500,700,900)
   /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
-     --resolutions 12,20 --out runs/mixed_mode_plane_exp
+     --resolutions 12,20 --velocities 500,600,700,800,900,1000 --out runs/mixed_mode_plane_exp
   /usr/bin/python3 $T "${base[@]}" --tolerance 2 --set cohesion.law=bilinear \
      --resolutions 12,20 --out runs/mixed_mode_plane_bilinear
-  $B sweep "$DECK" --methods sph --cohesion off --velocities 500,700,900 --resolutions "12,20,$finest" \
-     --out runs/mixed_mode_plane_off
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 500,600,700,800,900,1000 --resolutions 12,20 \
+     --threads 1 --out runs/mixed_mode_plane_off
+  $B sweep "$DECK" --methods sph --cohesion off --velocities 500,700,900 --resolutions "$finest" \
+     --threads 1 --out runs/mixed_mode_plane_off.r$finest
   /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
      --resolutions "$finest" --velocities "${CS_PLANE_FINEST_VELOCITIES:-500,700,900}" \
      --out runs/mixed_mode_plane_exp
@@ -281,7 +285,7 @@ run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two soft
      --ladder "sph bilinear=runs/mixed_mode_plane_bilinear" \
      --ensemble "$L:v-0.5%=$e.v-" --ensemble "$L:v+0.5%=$e.v+" \
      --ensemble "$L:gap-1%=$e.gap-" --ensemble "$L:gap+1%=$e.gap+" --ensemble-velocity 700 \
-     --no-cohesion deck=$o "v±0.5%=$o.v" "gap-1%=$o.gap-" "gap+1%=$o.gap+" \
+     --no-cohesion deck=$o "deck=$o.r$finest" "v±0.5%=$o.v" "gap-1%=$o.gap-" "gap+1%=$o.gap+" \
      --name mixed_mode_plane --out results
 }
 
@@ -349,11 +353,12 @@ case "$step" in
   segment_contact) run_segment_contact ;;
   conservative_penalty) run_conservative_penalty ;;
   energy_audit) run_energy_audit ;;
+  fem_rezone) run_fem_rezone ;;
   all)  # every step, each after the ones it reads (many hours on two cores)
     run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold
     run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
     run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_plane; run_mixed_mode_plane_fem
     run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics; run_segment_contact
-    run_conservative_penalty; run_energy_audit ;;
-  *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|all]" >&2; exit 2 ;;
+    run_conservative_penalty; run_energy_audit; run_fem_rezone ;;
+  *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|fem_rezone|all]" >&2; exit 2 ;;
 esac

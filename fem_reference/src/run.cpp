@@ -5,6 +5,7 @@
 // solver and wraps it in an ImpactProbe.
 //
 // Outputs of a run directory: summary.json (the record), series.h5/.csv,
+// rezone.json with [fem] rezone (what the rezones did, RezoneSummary),
 // frames.h5 + points.xdmf (the live nodes as material points, the layout the
 // SPH particles use) and the element frames frame_NNNN.h5 + frames.xdmf of
 // deal.II's DataOut for ParaView.
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 
 namespace cs::fem {
 
@@ -41,6 +43,12 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
                    solver.erosion_summary(e0).c_str());
     if (problem.options.rezone) {
       const RezoneSummary z = solver.rezone_summary();
+      if (!request.out_dir.empty()) {  // beside summary.json: the record has no rezone fields
+        std::ofstream f(request.out_dir / "rezone.json");
+        f << "{\"passes\": " << z.passes << ", \"node_moves\": " << z.node_moves
+          << ", \"max_move_m\": " << z.max_move << ", \"kinetic_change_of_E0\": " << z.kinetic_change / e0
+          << ", \"internal_change_of_E0\": " << z.internal_change / e0 << "}\n";
+      }
       std::fprintf(stderr,
                    "fem: %.0f m/s: rezoned %lld times, %lld node moves (largest %.3g um), "
                    "kinetic energy %+.3g %% of E0, internal %+.2g %% of E0\n",

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""The FEM with and without its rezone ([fem] rezone; issue 17 item 4,
+results/README.md item 21): per velocity and resolution, the outcome of the
+default run beside the rezoned one, and what the rezone did.
+
+The rezone's remap changes the kinetic energy (rezone.json of each rezoned
+run, RezoneSummary): that change is not booked in the energy ledger, so it is
+part of the budget's error, and it is set against the rebound energy
+COR² E0 that a COR measures. Usage:
+
+  scripts/fem_rezone_table.py --default runs/agreement_conduction/fem ... \\
+      --rezone runs/rezone/fem ... --out results/fem_rezone.md
+"""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
+import csbench_runs  # noqa: E402
+
+
+def key(rec):
+    return (round(rec["velocity_m_s"], 1), rec["resolution"])
+
+
+def summary(rec):
+    """COR, contact time [ns], flattening, crater [µm], energy error [% of E0],
+    steps, wall [s], or the failure."""
+    if rec.get("status") != "ok":
+        return None
+    return (rec["cor"], 1e9 * rec["contact_time_s"], rec["flattening_ratio"], 1e6 * rec["crater_depth_m"],
+            100.0 * rec["energy"]["total_error_rel"], rec["n_steps"], rec["wall_s"])
+
+
+def cell(s, k, fmt):
+    return fmt.format(s[k]) if s else "failed"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--default", nargs="+", required=True, help="sweep or run directories without the rezone")
+    ap.add_argument("--rezone", nargs="+", required=True, help="sweep or run directories with it")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    plain = {key(rec): rec for _, rec in csbench_runs.find_runs(a.default)}
+    rows = []
+    for d, rec in csbench_runs.find_runs(a.rezone):
+        z_path = os.path.join(d, "rezone.json")
+        z = json.load(open(z_path)) if os.path.isfile(z_path) else None
+        rows.append((key(rec), plain.get(key(rec)), rec, z))
+    rows.sort(key=lambda r: (r[0][1], r[0][0]))
+    lines = ["# The FEM with its rezone", "",
+             "RZ seed case, no cohesion, heat conduction on, 1 thread a run. \"default\": the runs of "
+             "`agreement_conduction`; \"rezone\": the same deck with `[fem] rezone = true` (interval 10 "
+             "steps, quality 0.3; step `fem_rezone`). The rezone's kinetic-energy change is what its remap "
+             "did to Σ ½ m v² (rezone.json); it is not booked in the ledger, so it is part of the "
+             "energy error. COR² E0 is the rebound energy of the rezoned run.", "",
+             "| v [m/s] | r | COR default | COR rezone | contact [ns] default / rezone | flattening default / rezone "
+             "| crater [µm] default / rezone | energy error [% E0] default / rezone | steps default / rezone "
+             "| node moves | kinetic change [% E0] | COR² E0 [% E0] | kinetic change / COR² E0 |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for (v, r), p, rec, z in rows:
+        sp, sz = summary(p) if p else None, summary(rec)
+        ke = 100.0 * z["kinetic_change_of_E0"] if z else float("nan")
+        cor2 = 100.0 * rec["cor"] ** 2 if sz else float("nan")
+        ratio = f"{ke / cor2:+.2f}" if sz and cor2 > 0 else "—"
+        lines.append(
+            f"| {v:g} | {r} | {cell(sp, 0, '{:.4f}')} | {cell(sz, 0, '{:.4f}')} | "
+            f"{cell(sp, 1, '{:.1f}')} / {cell(sz, 1, '{:.1f}')} | {cell(sp, 2, '{:.3f}')} / {cell(sz, 2, '{:.3f}')} | "
+            f"{cell(sp, 3, '{:.2f}')} / {cell(sz, 3, '{:.2f}')} | {cell(sp, 4, '{:.3f}')} / {cell(sz, 4, '{:.3f}')} | "
+            f"{cell(sp, 5, '{:d}')} / {cell(sz, 5, '{:d}')} | {z['node_moves'] if z else '—'} | {ke:+.3f} | "
+            f"{cor2:.3f} | {ratio} |")
+    failed = [(k, rec["status"]) for k, _, rec, _ in rows if rec.get("status") != "ok"]
+    failed += [(k, p["status"]) for k, p, _, _ in rows if p and p.get("status") != "ok"]
+    if failed:
+        lines += ["", "Failed runs:", ""] + [f"- {v:g} m/s, r = {r}: {why}" for (v, r), why in failed]
+    with open(a.out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
