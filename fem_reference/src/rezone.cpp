@@ -23,16 +23,21 @@
 //      over the faces are exact (cs/fem/rezone.hpp), so Σ m_q and Σ m_q e_int
 //      are conserved to round-off. The element's heat of plastic work moves
 //      with its mass. The lumped nodal masses follow their Gauss points'.
-//   4. Velocity: a moved node takes the velocity the mesh's Q1 field has at
-//      its new place (exact for a linear field). A donor cell on the nodes'
-//      dual cells was tried first: it smoothed away 1.7 % of E0 of kinetic
-//      energy at RZ r = 20, 700 m/s, more than the rebound's 0.55 %. The
-//      lumped masses change with their points', so the momentum left over
-//      (second order in the move) is restored by one uniform shift per body
-//      over the nodes whose mass changed: momentum is conserved exactly, and
-//      a uniform velocity stays uniform. The kinetic energy the remap changes
-//      is reported (RezoneSummary), not booked: it shows in the budget's
-//      error.
+//   4. Momentum: the faces inside an element are the boundaries of the
+//      nodes' dual cells, so the mass a flux across one moves carries
+//      momentum from the donor's node to the receiver's: ΔM v_face, v_face
+//      the Q1 field at the face's middle limited to the two nodes' range
+//      (central, so second order; the donor node's own velocity, first
+//      order, smoothed away 1.4–1.7 % of E0 of kinetic energy at RZ r = 20,
+//      700 and 900 m/s, more than the rebound's 0.3–0.7 %; the Q1 field at a
+//      moved node's new place, 0.26–0.45 %; this, 0.02–0.05 %). The node's
+//      velocity is then (m v + ΣΔM v_face)/(m + ΣΔM): a uniform velocity stays
+//      uniform. The lumped masses weigh the points by N_a, not by the dual
+//      cells, so the momentum left over (second order in the move) is
+//      restored by one uniform shift per body over the nodes whose mass
+//      changed: momentum is conserved exactly. The kinetic energy the remap
+//      changes is reported (RezoneSummary), not booked: it shows in the
+//      budget's error.
 //   5. The moved elements' forces are rebuilt from their remapped stresses
 //      at the new positions, and their accelerations from those, so that
 //      the next half step starts from the rezoned state.
@@ -217,44 +222,23 @@ long long ExplicitSolver::Impl::smooth_nodes(NodeVectors& x_new, std::vector<cha
   return moves;
 }
 
-/// The velocity field of the mesh as it is (x, v) at point p near node n:
-/// the Q1 interpolant in the adjacent element that holds p (its natural
-/// coordinates by Newton's method), or in the one it is nearest to.
-Point2 ExplicitSolver::Impl::velocity_at(std::size_t n, const Point2& p) const {
-  Point2 best_v = v[n];
-  double best_reach = std::numeric_limits<double>::max();
-  for (unsigned j = adj_start[n]; j < adj_start[n + 1]; ++j) {
-    const std::size_t e = adj_item[j] / 4;
-    if (eroded[e]) continue;
-    double xi = 0.0, eta = 0.0, N[4];
-    for (int it = 0; it < 8; ++it) {
-      double fx = -p[0], fy = -p[1], x_xi = 0, x_eta = 0, y_xi = 0, y_eta = 0;
-      for (int k = 0; k < 4; ++k) {
-        const auto& xa = x[conn[e][k]];
-        const double na = 0.25 * (1 + internal::node_xi[k] * xi) * (1 + internal::node_eta[k] * eta);
-        const double dxi = 0.25 * internal::node_xi[k] * (1 + internal::node_eta[k] * eta);
-        const double deta = 0.25 * internal::node_eta[k] * (1 + internal::node_xi[k] * xi);
-        fx += na * xa[0], fy += na * xa[1];
-        x_xi += dxi * xa[0], x_eta += deta * xa[0], y_xi += dxi * xa[1], y_eta += deta * xa[1];
-      }
-      const double det = x_xi * y_eta - x_eta * y_xi;
-      if (!(std::abs(det) > 0.0)) break;
-      xi -= (y_eta * fx - x_eta * fy) / det;
-      eta -= (-y_xi * fx + x_xi * fy) / det;
-    }
-    const double reach = std::max(std::abs(xi), std::abs(eta));
-    if (!(reach < best_reach)) continue;
-    best_reach = reach;
-    xi = std::clamp(xi, -1.0, 1.0), eta = std::clamp(eta, -1.0, 1.0);
-    best_v = {0.0, 0.0};
-    for (int k = 0; k < 4; ++k) {
-      N[k] = 0.25 * (1 + internal::node_xi[k] * xi) * (1 + internal::node_eta[k] * eta);
-      best_v[0] += N[k] * v[conn[e][k]][0];
-      best_v[1] += N[k] * v[conn[e][k]][1];
-    }
-    if (reach <= 1.0) break;
+/// The velocity a dual-cell flux across the face inside element e between
+/// the subcells of its vertices ka and kb carries: the Q1 field at the face's
+/// middle (central, second order), limited to the range of the two nodes'
+/// velocities, so that the remap makes no new extremum.
+Point2 ExplicitSolver::Impl::face_velocity(std::size_t e, int ka, int kb) const {
+  const double xi = 0.25 * (internal::node_xi[ka] + internal::node_xi[kb]);
+  const double eta = 0.25 * (internal::node_eta[ka] + internal::node_eta[kb]);
+  Point2 vf{0.0, 0.0};
+  for (int k = 0; k < 4; ++k) {
+    const double N = 0.25 * (1 + internal::node_xi[k] * xi) * (1 + internal::node_eta[k] * eta);
+    vf[0] += N * v[conn[e][k]][0];
+    vf[1] += N * v[conn[e][k]][1];
   }
-  return best_v;
+  const auto& va = v[conn[e][ka]];
+  const auto& vb = v[conn[e][kb]];
+  for (int c = 0; c < 2; ++c) vf[c] = std::clamp(vf[c], std::min(va[c], vb[c]), std::max(va[c], vb[c]));
+  return vf;
 }
 
 void ExplicitSolver::Impl::rezone(double& dt_stable) {
@@ -292,8 +276,12 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       d_phi[i][q].fill(0.0);
     }
   }
-  // ΔV (> 0) from the donor subcell (slot i_d, point q_d) to the receiver's.
-  auto transfer = [&](std::size_t i_r, int q_r, std::size_t i_d, int q_d, double dV) {
+  // The nodes' dual-cell mass and momentum fluxes (the faces inside an element).
+  std::vector<double> d_node_mass(n_nodes, 0.0);
+  NodeVectors d_node_momentum(n_nodes, {0.0, 0.0});
+  // ΔV (> 0) from the donor subcell (slot i_d, point q_d) to the receiver's;
+  // across a face inside an element, the velocity the mass carries is v_face.
+  auto transfer = [&](std::size_t i_r, int q_r, std::size_t i_d, int q_d, double dV, const Point2* v_face) {
     const std::size_t e_d = affected[i_d], e_r = affected[i_r];
     const double dm = density[i_d] * dV;
     d_mass[i_r][q_r] += dm;
@@ -306,16 +294,24 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       const double dh = dm * el_heat[e_d] / el_mass[e_d];
       d_heat[i_r] += dh;
       d_heat[i_d] -= dh;
+    } else if (v_face) {  // from the donor's node's dual cell into the receiver's
+      const unsigned nr = conn[e_r][q_r], nd = conn[e_d][q_d];
+      d_node_mass[nr] += dm;
+      d_node_mass[nd] -= dm;
+      for (int c = 0; c < 2; ++c) {
+        d_node_momentum[nr][c] += dm * (*v_face)[c];
+        d_node_momentum[nd][c] -= dm * (*v_face)[c];
+      }
     }
   };
   // The face p → q moved to p_to → q_to between (slot a, point qa), which lies on
   // its left when left_is_a, and (slot b, point qb).
   auto face = [&](const Point2& p, const Point2& q, const Point2& p_to, const Point2& q_to, bool left_is_a,
-                  std::size_t ia, int qa, std::size_t ib, int qb) {
+                  std::size_t ia, int qa, std::size_t ib, int qb, const Point2* v_face) {
     const double gained_by_left = swept_volume(p, q, p_to, q_to, axi);
     const double gained_by_a = left_is_a ? gained_by_left : -gained_by_left;
-    if (gained_by_a > 0.0) transfer(ia, qa, ib, qb, gained_by_a);
-    else if (gained_by_a < 0.0) transfer(ib, qb, ia, qa, -gained_by_a);
+    if (gained_by_a > 0.0) transfer(ia, qa, ib, qb, gained_by_a, v_face);
+    else if (gained_by_a < 0.0) transfer(ib, qb, ia, qa, -gained_by_a, v_face);
   };
   for (std::size_t i = 0; i < na; ++i) {
     const std::size_t e = affected[i];
@@ -324,7 +320,8 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
     const Point2 co = centre(xo), cn = centre(xn);
     for (const auto& f : inner_faces) {
       const Point2 mo = mid(xo[f[0]], xo[f[1]]), mn = mid(xn[f[0]], xn[f[1]]);
-      face(co, mo, cn, mn, cross(co, mo, xo[f[0]]) > 0.0, i, f[0], i, f[1]);
+      const Point2 vf = face_velocity(e, f[0], f[1]);
+      face(co, mo, cn, mn, cross(co, mo, xo[f[0]]) > 0.0, i, f[0], i, f[1], &vf);
     }
     for (int ed = 0; ed < 4; ++ed) {
       const long nb = el_edge_neighbor[e][ed];
@@ -336,7 +333,7 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       const Point2 mo = mid(xo[ka], xo[kb]), mn = mid(xn[ka], xn[kb]);
       for (int s = 0; s < 2; ++s) {  // the half edge at vertex k joins the subcells there
         const int k = s == 0 ? ka : kb, kn = el_edge_neighbor_local[e][ed][s];
-        face(xo[k], mo, xn[k], mn, cross(xo[k], mo, co) > 0.0, i, k, j, kn);
+        face(xo[k], mo, xn[k], mn, cross(xo[k], mo, co) > 0.0, i, k, j, kn, nullptr);
       }
     }
   }
@@ -368,9 +365,6 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
   }
 
   // 4. The nodes: masses, velocities, one uniform momentum shift per body.
-  NodeVectors moved_velocity(n_nodes, {0.0, 0.0});
-  for (std::size_t n = 0; n < n_nodes; ++n)
-    if (moved[n]) moved_velocity[n] = velocity_at(n, x_new[n]);
   std::array<std::array<double, 2>, 2> p_old{}, p_new{}, m_new{};
   NodeVectors v_new = v;
   std::vector<double> mass_new = mass;
@@ -385,7 +379,7 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
     const int b = node_body[n];
     for (int c = 0; c < 2; ++c) {
       if (fixed[n][c]) continue;
-      if (moved[n]) v_new[n][c] = moved_velocity[n][c];
+      v_new[n][c] = (mass[n] * v[n][c] + d_node_momentum[n][c]) / (mass[n] + d_node_mass[n]);
       p_old[b][c] += mass[n] * v[n][c];
       p_new[b][c] += m * v_new[n][c];
       m_new[b][c] += m;

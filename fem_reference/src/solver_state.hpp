@@ -255,7 +255,7 @@ struct ExplicitSolver::Impl {
   /// 7. With [fem] rezone, every rezone_interval steps (rezone.cpp).
   void rezone(double& dt_stable);
   long long smooth_nodes(NodeVectors& x_new, std::vector<char>& moved);
-  Point2 velocity_at(std::size_t n, const Point2& p) const;
+  Point2 face_velocity(std::size_t e, int ka, int kb) const;
   std::array<Point2, 4> element_points(std::size_t e, const NodeVectors& pos) const;
   /// Element e's nodal forces from its stresses (sigma) at x, without a
   /// material update; its length, quality and stable step at x (element_kernel.cpp).

@@ -6,7 +6,7 @@
 //     (a density off by 1e-3 would show as 80 MPa of pressure in the next
 //     step, K = ρ0 c0² = 79 GPa);
 //   - in an impact, mass, momentum and Σ m e_int are conserved to round-off,
-//     and the kinetic energy it changes is what it reports;
+//     and the kinetic energy it changes is what it reports, and small;
 //   - the run is the same, bit for bit, on one thread and on two.
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/fem/rezone.hpp"
@@ -78,6 +78,9 @@ TEST(FemRezone, ConservesMassMomentumAndInternalEnergyOfAnImpact) {
   }
   EXPECT_NEAR(after.internal, before.internal, 1e-12 * E0);
   EXPECT_NEAR(after.kinetic - before.kinetic, z.kinetic_change, 1e-12 * E0);
+  // The central momentum flux changes the kinetic energy by 1.0e-5 E0 here;
+  // taking the Q1 field at each moved node's new place changed it by 1.3e-4 E0.
+  EXPECT_LT(std::abs(z.kinetic_change), 3e-5 * E0);
   ASSERT_TRUE(s.advance_to(20.0e-9)) << s.failure();
 }
 
