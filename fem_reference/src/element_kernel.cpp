@@ -129,15 +129,7 @@ double ExplicitSolver::Impl::internal_forces() {
 #pragma omp barrier  // the gather reads every element's forces
     // Gather element forces to the nodes.
 #pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n_nodes; ++i) {
-      double fx = 0.0, fy = 0.0;
-      for (unsigned k = adj_start[i]; k < adj_start[i + 1]; ++k) {
-        const unsigned item = adj_item[k];
-        fx += f_el[item / 4][2 * (item % 4)];
-        fy += f_el[item / 4][2 * (item % 4) + 1];
-      }
-      f_int[i] = {fx, fy};
-    }
+    for (std::size_t i = 0; i < n_nodes; ++i) f_int[i] = gathered_force(i);
   }  // omp parallel
   // The works summed in element order, not by an OpenMP reduction (whose
   // association depends on the thread count): the same bits for any count.

@@ -401,13 +401,7 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
   for (std::size_t e : affected) stress_forces(e);
   for (std::size_t n = 0; n < n_nodes; ++n) {
     if (!touched[n] || orphan[n]) continue;
-    double fx = 0.0, fy = 0.0;
-    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
-      const unsigned item = adj_item[k];
-      fx += f_el[item / 4][2 * (item % 4)];
-      fy += f_el[item / 4][2 * (item % 4) + 1];
-    }
-    f_int[n] = {fx, fy};
+    f_int[n] = gathered_force(n);
     for (int c = 0; c < 2; ++c) a[n][c] = fixed[n][c] ? 0.0 : (f_con[n][c] - f_int[n][c]) / mass[n];
   }
   dt_stable = *std::min_element(el_dt.begin(), el_dt.end());

@@ -286,6 +286,16 @@ struct ExplicitSolver::Impl {
       ey[k] = pos[conn[e][k]][1];
     }
   }
+  /// Node n's internal force: its elements' forces, in adjacency order.
+  std::array<double, 2> gathered_force(std::size_t n) const {
+    double fx = 0.0, fy = 0.0;
+    for (unsigned k = adj_start[n]; k < adj_start[n + 1]; ++k) {
+      const unsigned item = adj_item[k];
+      fx += f_el[item / 4][2 * (item % 4)];
+      fy += f_el[item / 4][2 * (item % 4) + 1];
+    }
+    return {fx, fy};
+  }
   std::array<double, 2> centroid(std::size_t e) const {
     double cx = 0.0, cy = 0.0;
     for (unsigned n : conn[e]) cx += 0.25 * x[n][0], cy += 0.25 * x[n][1];
