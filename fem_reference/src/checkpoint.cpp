@@ -55,6 +55,7 @@ void checkpoint_state(Archive& ar, Solver& m) {
   ar("fem.rezone.max_move", m.rezone_totals.max_move);
   ar("fem.rezone.kinetic_change", m.rezone_totals.kinetic_change);
   ar("fem.rezone.internal_change", m.rezone_totals.internal_change);
+  ar("fem.rezone.shear_elastic_change", m.rezone_totals.shear_elastic_change);
 }
 
 }  // namespace

@@ -343,6 +343,14 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
 
   // 3. Commit the point states and the masses.
   double ke_before = 0.0, ke_after = 0.0, ei_before = 0.0, ei_after = 0.0;
+  double shear_before = 0.0, shear_after = 0.0;
+  // The elastic shear energy m s:s/(4 G ρ) of a point: what mixing the
+  // deviatoric stresses of two points lowers (Σ m e_int keeps it as heat).
+  auto density_of = [&](std::size_t e) { return density[static_cast<std::size_t>(slot[e])]; };
+  auto shear_energy = [&](std::size_t e, double m, const mat::Mat3& dev) {
+    const double G = problem.bodies[el_body[e]].material.shear_modulus;
+    return G > 0.0 ? m * (dev.array() * dev.array()).sum() / (4.0 * G * density_of(e)) : 0.0;
+  };
   std::vector<char> touched(n_nodes, 0);
   for (std::size_t i = 0; i < na; ++i) {
     const std::size_t e = affected[i];
@@ -353,7 +361,9 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       const double m_new = qp_mass[p] + d_mass[i][q];
       Fields f;
       for (int k = 0; k < n_fields; ++k) f[k] = (qp_mass[p] * phi[i][q][k] + d_phi[i][q][k]) / m_new;
+      shear_before += shear_energy(e, qp_mass[p], state[p].s);
       unpack(f, state[p], sigma[p]);
+      shear_after += shear_energy(e, m_new, state[p].s);
       qp_mass[p] = m_new;
       ei_after += m_new * state[p].e_int;
       m_el += m_new;
@@ -410,6 +420,7 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
   rezone_totals.node_moves += moves;
   rezone_totals.kinetic_change += ke_after - ke_before;
   rezone_totals.internal_change += ei_after - ei_before;
+  rezone_totals.shear_elastic_change += shear_after - shear_before;
 }
 
 long long ExplicitSolver::rezone_now() {

@@ -47,13 +47,15 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
         std::ofstream f(request.out_dir / "rezone.json");
         f << "{\"passes\": " << z.passes << ", \"node_moves\": " << z.node_moves
           << ", \"max_move_m\": " << z.max_move << ", \"kinetic_change_of_E0\": " << z.kinetic_change / e0
-          << ", \"internal_change_of_E0\": " << z.internal_change / e0 << "}\n";
+          << ", \"internal_change_of_E0\": " << z.internal_change / e0
+          << ", \"shear_elastic_change_of_E0\": " << z.shear_elastic_change / e0 << "}\n";
       }
       std::fprintf(stderr,
                    "fem: %.0f m/s: rezoned %lld times, %lld node moves (largest %.3g um), "
-                   "kinetic energy %+.3g %% of E0, internal %+.2g %% of E0\n",
+                   "kinetic energy %+.3g %% of E0, internal %+.2g %% of E0 (elastic shear %+.3g %%)\n",
                    rec.velocity_m_s, z.passes, z.node_moves, 1e6 * z.max_move,
-                   100.0 * z.kinetic_change / e0, 100.0 * z.internal_change / e0);
+                   100.0 * z.kinetic_change / e0, 100.0 * z.internal_change / e0,
+                   100.0 * z.shear_elastic_change / e0);
     }
   } catch (const std::exception& ex) {
     rec.status = std::string("failed: ") + ex.what();

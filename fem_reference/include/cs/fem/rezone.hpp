@@ -48,6 +48,10 @@ struct RezoneSummary {
   /// energy ledger: the kinetic change shows in the budget's error.
   double kinetic_change = 0.0;
   double internal_change = 0.0;
+  /// The change of the elastic shear energy Σ m s:s/(4 G ρ) of the remapped
+  /// points (mixing stresses lowers it, ≤ 0): elastic energy the remap turned
+  /// into heat, inside Σ m e_int. Cumulative [J(/m)].
+  double shear_elastic_change = 0.0;
 };
 
 }  // namespace cs::fem
