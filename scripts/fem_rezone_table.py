@@ -57,24 +57,25 @@ def main():
              "did to Σ ½ m v² (rezone.json); it is not booked in the ledger, so it is part of the "
              "energy error. The elastic shear change is what mixing the points' deviatoric stresses took "
              "from Σ m s:s/(4 G ρ): elastic energy the remap turned into heat (it stays in Σ m e_int). "
-             "COR² E0 is the rebound energy of the rezoned run.", "",
+             "COR² E0 is the rebound energy of the default run: what the remap's energy changes compete "
+             "with.", "",
              "| v [m/s] | r | COR default | COR rezone | contact [ns] default / rezone | flattening default / rezone "
              "| crater [µm] default / rezone | energy error [% E0] default / rezone | steps default / rezone "
-             "| node moves | kinetic change [% E0] | elastic shear change [% E0] | COR² E0 [% E0] "
-             "| kinetic change / COR² E0 |",
+             "| node moves | kinetic change [% E0] | elastic shear change [% E0] | COR² E0 default [% E0] "
+             "| (kinetic + shear) / COR² E0 default |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for (v, r), p, rec, z in rows:
         sp, sz = summary(p) if p else None, summary(rec)
         ke = 100.0 * z["kinetic_change_of_E0"] if z else float("nan")
         shear = 100.0 * z["shear_elastic_change_of_E0"] if z else float("nan")
-        cor2 = 100.0 * rec["cor"] ** 2 if sz else float("nan")
-        ratio = f"{ke / cor2:+.2f}" if sz and cor2 > 0 else "—"
+        cor2 = 100.0 * p["cor"] ** 2 if sp else float("nan")
+        ratio = f"{(ke + shear) / cor2:+.2f}" if sp and cor2 > 0 and z else "—"
         lines.append(
             f"| {v:g} | {r} | {cell(sp, 0, '{:.4f}')} | {cell(sz, 0, '{:.4f}')} | "
             f"{cell(sp, 1, '{:.1f}')} / {cell(sz, 1, '{:.1f}')} | {cell(sp, 2, '{:.3f}')} / {cell(sz, 2, '{:.3f}')} | "
             f"{cell(sp, 3, '{:.2f}')} / {cell(sz, 3, '{:.2f}')} | {cell(sp, 4, '{:.3f}')} / {cell(sz, 4, '{:.3f}')} | "
             f"{cell(sp, 5, '{:d}')} / {cell(sz, 5, '{:d}')} | {z['node_moves'] if z else '—'} | {ke:+.3f} | {shear:+.4f} | "
-            f"{cor2:.3f} | {ratio} |")
+            f"{cor2:.3f} | {ratio} |".replace("nan", "—"))
     failed = [(k, rec["status"]) for k, _, rec, _ in rows if rec.get("status") != "ok"]
     failed += [(k, p["status"]) for k, p, _, _ in rows if p and p.get("status") != "ok"]
     if failed:
