@@ -28,8 +28,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
-from fem_interpenetration import (SEED_DIAMETER_UM, boundary_edges, frames, read_frame,  # noqa: E402
-                                  segment_distance)
+from fem_interpenetration import (SEED_DIAMETER_UM, add_frame_script_arguments, boundary_edges,  # noqa: E402
+                                  frames, read_frame, segment_distance)
 
 SHEET_FRACTION = 0.2  # of D/r: twice the penalty's depth at 500 m/s (module docstring)
 NEAR_FRACTION = 0.5   # of D/r: how near the other body an interface edge lies
@@ -94,11 +94,8 @@ def run_dirs(dirs):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--runs", nargs="+", required=True)
+    add_frame_script_arguments(ap)
     ap.add_argument("--sheet", type=float, default=SHEET_FRACTION, help="sheet limit, × D/r")
-    ap.add_argument("--diameter", type=float, default=SEED_DIAMETER_UM, help="particle diameter [µm]")
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--title", default="")
     a = ap.parse_args()
     lines = [f"# FEM interface sheets{': ' + a.title if a.title else ''}", "",
              f"`scripts/fem_interface_sheets.py --sheet {a.sheet:g}` over each FEM run's frames. Interface "

@@ -144,13 +144,19 @@ def deep_nodes_at_end(run, rec):
     return measure_frame(fr[-1][1], threshold_um(rec["resolution"]))["deep"] if fr else 0
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def add_frame_script_arguments(ap):
+    """The arguments of a script that reads FEM runs' frames into one table:
+    --runs, --diameter, --out, --title (this one and fem_interface_sheets.py)."""
     ap.add_argument("--runs", nargs="+", required=True)
-    ap.add_argument("--depth", type=float, default=DEPTH_FRACTION, help="depth threshold in element sizes D/r")
     ap.add_argument("--diameter", type=float, default=SEED_DIAMETER_UM, help="particle diameter D [µm] (the seed deck's)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--title", default="")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_frame_script_arguments(ap)
+    ap.add_argument("--depth", type=float, default=DEPTH_FRACTION, help="depth threshold in element sizes D/r")
     a = ap.parse_args()
     lines = [f"# FEM interpenetration{': ' + a.title if a.title else ''}", "",
              f"`scripts/fem_interpenetration.py --depth {a.depth}` over each FEM run's frames. "

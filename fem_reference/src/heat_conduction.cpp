@@ -42,18 +42,17 @@ using internal::q1;
 
 namespace {
 
-using Point = std::array<double, 2>;
+using internal::midpoint;
 
-Point gauss_point(const double (&ex)[4], const double (&ey)[4], int q) {
-  Point p{0.0, 0.0};
+Point2 gauss_point(const double (&ex)[4], const double (&ey)[4], int q) {
+  Point2 p{0.0, 0.0};
   for (int k = 0; k < 4; ++k) p[0] += q1.N[q][k] * ex[k], p[1] += q1.N[q][k] * ey[k];
   return p;
 }
 
-Point midpoint(const Point& a, const Point& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
 
 /// k A / d of the segment (s0, s1) between points at p and p' (× 2π r in axisymmetry).
-double transmissibility(double k, const Point& s0, const Point& s1, const Point& p, const Point& pp,
+double transmissibility(double k, const Point2& s0, const Point2& s1, const Point2& p, const Point2& pp,
                         bool axi) {
   const double length = std::hypot(s1[0] - s0[0], s1[1] - s0[1]);
   const double area = axi ? length * internal::two_pi * 0.5 * (s0[0] + s1[0]) : length;
@@ -61,9 +60,6 @@ double transmissibility(double k, const Point& s0, const Point& s1, const Point&
   return d > 0.0 ? k * area / d : 0.0;
 }
 
-// The subcells' inner faces: the Gauss points (= the nodes they sit at) and
-// the edge whose midpoint the face reaches from the centre.
-constexpr int inner_faces[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
 
 }  // namespace
 
@@ -116,26 +112,26 @@ double ExplicitSolver::Impl::heat_rates() {
     if (eroded[e] || k <= 0.0) continue;
     double ex[4], ey[4];
     gather(e, x, ex, ey);
-    Point node[4], gp[4];
+    Point2 node[4], gp[4];
     for (int kk = 0; kk < 4; ++kk) node[kk] = {ex[kk], ey[kk]}, gp[kk] = gauss_point(ex, ey, kk);
-    const Point centre = {0.25 * (ex[0] + ex[1] + ex[2] + ex[3]), 0.25 * (ey[0] + ey[1] + ey[2] + ey[3])};
+    const Point2 centre = {0.25 * (ex[0] + ex[1] + ex[2] + ex[3]), 0.25 * (ey[0] + ey[1] + ey[2] + ey[3])};
     double conductance[4] = {0.0, 0.0, 0.0, 0.0};
     // A flux is computed in one canonical order (the lower point index first), so
     // that the two points it joins receive exactly opposite amounts.
-    auto flow = [&](int q, std::size_t j_global, const Point& pj, const Point& s0, const Point& s1) {
+    auto flow = [&](int q, std::size_t j_global, const Point2& pj, const Point2& s0, const Point2& s1) {
       const std::size_t i_global = 4 * e + static_cast<std::size_t>(q);
       const bool lower = i_global < j_global;
-      const Point& p_lo = lower ? gp[q] : pj;
-      const Point& p_hi = lower ? pj : gp[q];
+      const Point2& p_lo = lower ? gp[q] : pj;
+      const Point2& p_hi = lower ? pj : gp[q];
       const double t = transmissibility(k, s0, s1, p_lo, p_hi, axi);
       const double T_lo = state[lower ? i_global : j_global].T, T_hi = state[lower ? j_global : i_global].T;
       const double q_lo = t * (T_hi - T_lo);  // into the lower point
       rate[q] += lower ? q_lo : -q_lo;
       conductance[q] += t;
     };
-    for (const auto& f : inner_faces) {
+    for (const auto& f : internal::q1_inner_faces) {
       // The face from the centre to the midpoint of edge (f0, f1) separates points f0 and f1.
-      const Point mid = midpoint(node[f[0]], node[f[1]]);
+      const Point2 mid = midpoint(node[f[0]], node[f[1]]);
       flow(f[0], 4 * e + static_cast<std::size_t>(f[1]), gp[f[1]], centre, mid);
       flow(f[1], 4 * e + static_cast<std::size_t>(f[0]), gp[f[0]], centre, mid);
     }
@@ -146,7 +142,7 @@ double ExplicitSolver::Impl::heat_rates() {
       double nx[4], ny[4];
       gather(n, x, nx, ny);
       const int ka = internal::q1_edges[ed][0], kb = internal::q1_edges[ed][1];
-      const Point mid = midpoint(node[ka], node[kb]);
+      const Point2 mid = midpoint(node[ka], node[kb]);
       for (int s = 0; s < 2; ++s) {  // the half-edge at node q joins the subcells there
         const int q = s == 0 ? ka : kb, qn = el_edge_neighbor_local[e][ed][s];
         flow(q, 4 * n + static_cast<std::size_t>(qn), gauss_point(nx, ny, qn), node[q], mid);

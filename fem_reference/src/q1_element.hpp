@@ -5,7 +5,10 @@
 // contact share it).
 #pragma once
 
+#include "cs/fem/point2.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -103,6 +106,16 @@ inline double characteristic_length(const double (&ex)[4], const double (&ey)[4]
 /// The edges of a Q1 element (lexicographic vertex order), and an edge's
 /// orientation-free key.
 constexpr int q1_edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};
+/// Each vertex's neighbours round the element's boundary (0 → 1 → 3 → 2).
+constexpr int q1_next_vertex[4] = {1, 3, 0, 2};
+constexpr int q1_prev_vertex[4] = {2, 0, 3, 1};
+/// The vertices of a lexicographic element in the order round its boundary.
+inline std::array<Point2, 4> q1_boundary_cycle(const std::array<Point2, 4>& x) { return {x[0], x[1], x[3], x[2]}; }
+/// The faces of the Gauss points' subcells inside an element (heat
+/// conduction, rezone): from the centre to the midpoint of the edge (a, b),
+/// between the subcells of the points at a and b.
+constexpr int q1_inner_faces[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+inline Point2 midpoint(const Point2& a, const Point2& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
 inline std::pair<unsigned, unsigned> edge_key(unsigned p, unsigned q) {
   return {std::min(p, q), std::max(p, q)};
 }

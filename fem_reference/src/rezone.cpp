@@ -77,14 +77,9 @@ double swept_volume(const Point2& a, const Point2& b, const Point2& a1, const Po
 
 namespace {
 
-// The element's vertices round its boundary: 0 → 1 → 3 → 2.
-constexpr int next_vertex[4] = {1, 3, 0, 2};
-constexpr int prev_vertex[4] = {2, 0, 3, 1};
-// The faces inside an element: from the centre to the midpoint of the edge
-// (a, b), between the subcells of a and b.
-constexpr int inner_faces[4][2] = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+using internal::midpoint;
+using internal::q1_boundary_cycle;
 
-Point2 mid(const Point2& a, const Point2& b) { return {0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])}; }
 Point2 centre(const std::array<Point2, 4>& x) {
   return {0.25 * (x[0][0] + x[1][0] + x[2][0] + x[3][0]), 0.25 * (x[0][1] + x[1][1] + x[2][1] + x[3][1])};
 }
@@ -94,11 +89,14 @@ double cross(const Point2& o, const Point2& a, const Point2& b) {
 
 /// Area over the longest edge: the element's thickness across its long side.
 double thickness(const std::array<Point2, 4>& x) {
-  const Point2 cycle[4] = {x[0], x[1], x[3], x[2]};
+  const std::array<Point2, 4> cycle = q1_boundary_cycle(x);
   double longest = 0.0;
-  for (int i = 0; i < 4; ++i)
-    longest = std::max(longest, std::hypot(cycle[(i + 1) % 4][0] - cycle[i][0], cycle[(i + 1) % 4][1] - cycle[i][1]));
-  return longest > 0.0 ? std::abs(polygon_volume(cycle, 4, false)) / longest : 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Point2& a = cycle[i];
+    const Point2& b = cycle[(i + 1) % 4];
+    longest = std::max(longest, std::hypot(b[0] - a[0], b[1] - a[1]));
+  }
+  return longest > 0.0 ? std::abs(polygon_volume(cycle.data(), 4, false)) / longest : 0.0;
 }
 
 // The point quantities the remap carries, packed: s (xx, yy, zz, xy), p, εp,
@@ -129,8 +127,8 @@ constexpr int move_halvings = 3;
 }  // namespace
 
 double shape_quality(const std::array<Point2, 4>& x) {
-  const Point2 cycle[4] = {x[0], x[1], x[3], x[2]};
-  const double orientation = polygon_volume(cycle, 4, false) >= 0.0 ? 1.0 : -1.0;
+  const std::array<Point2, 4> cycle = q1_boundary_cycle(x);
+  const double orientation = polygon_volume(cycle.data(), 4, false) >= 0.0 ? 1.0 : -1.0;
   double corner = std::numeric_limits<double>::max(), longest2 = 0.0;
   for (int i = 0; i < 4; ++i) {
     const Point2& v = cycle[i];
@@ -191,7 +189,7 @@ long long ExplicitSolver::Impl::smooth_nodes(NodeVectors& x_new, std::vector<cha
       const std::size_t e = adj_item[k] / 4;
       const int local = static_cast<int>(adj_item[k] % 4);
       if (eroded[e]) continue;
-      for (int nb : {next_vertex[local], prev_vertex[local]}) {
+      for (int nb : {internal::q1_next_vertex[local], internal::q1_prev_vertex[local]}) {
         sx += x_new[conn[e][nb]][0];
         sy += x_new[conn[e][nb]][1];
         ++count;
@@ -269,8 +267,7 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
     const std::size_t e = affected[i];
     x_old_el[i] = element_points(e, x);
     x_new_el[i] = element_points(e, x_new);
-    const Point2 cycle[4] = {x_old_el[i][0], x_old_el[i][1], x_old_el[i][3], x_old_el[i][2]};
-    density[i] = el_mass[e] / std::abs(polygon_volume(cycle, 4, axi));
+    density[i] = el_mass[e] / std::abs(polygon_volume(q1_boundary_cycle(x_old_el[i]).data(), 4, axi));
     for (int q = 0; q < 4; ++q) {
       phi[i][q] = pack(state[4 * e + q], sigma[4 * e + q]);
       d_phi[i][q].fill(0.0);
@@ -280,8 +277,9 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
   std::vector<double> d_node_mass(n_nodes, 0.0);
   NodeVectors d_node_momentum(n_nodes, {0.0, 0.0});
   // ΔV (> 0) from the donor subcell (slot i_d, point q_d) to the receiver's;
-  // across a face inside an element, the velocity the mass carries is v_face.
-  auto transfer = [&](std::size_t i_r, int q_r, std::size_t i_d, int q_d, double dV, const Point2* v_face) {
+  // across a face inside an element, the velocity the mass carries is v_face
+  // (unused across an edge between elements: both subcells are one node's).
+  auto transfer = [&](std::size_t i_r, int q_r, std::size_t i_d, int q_d, double dV, const Point2& v_face) {
     const std::size_t e_d = affected[i_d], e_r = affected[i_r];
     const double dm = density[i_d] * dV;
     d_mass[i_r][q_r] += dm;
@@ -294,20 +292,20 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       const double dh = dm * el_heat[e_d] / el_mass[e_d];
       d_heat[i_r] += dh;
       d_heat[i_d] -= dh;
-    } else if (v_face) {  // from the donor's node's dual cell into the receiver's
+    } else {  // a face inside the element: from the donor node's dual cell into the receiver's
       const unsigned nr = conn[e_r][q_r], nd = conn[e_d][q_d];
       d_node_mass[nr] += dm;
       d_node_mass[nd] -= dm;
       for (int c = 0; c < 2; ++c) {
-        d_node_momentum[nr][c] += dm * (*v_face)[c];
-        d_node_momentum[nd][c] -= dm * (*v_face)[c];
+        d_node_momentum[nr][c] += dm * v_face[c];
+        d_node_momentum[nd][c] -= dm * v_face[c];
       }
     }
   };
   // The face p → q moved to p_to → q_to between (slot a, point qa), which lies on
   // its left when left_is_a, and (slot b, point qb).
   auto face = [&](const Point2& p, const Point2& q, const Point2& p_to, const Point2& q_to, bool left_is_a,
-                  std::size_t ia, int qa, std::size_t ib, int qb, const Point2* v_face) {
+                  std::size_t ia, int qa, std::size_t ib, int qb, const Point2& v_face) {
     const double gained_by_left = swept_volume(p, q, p_to, q_to, axi);
     const double gained_by_a = left_is_a ? gained_by_left : -gained_by_left;
     if (gained_by_a > 0.0) transfer(ia, qa, ib, qb, gained_by_a, v_face);
@@ -318,10 +316,10 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
     const auto& xo = x_old_el[i];
     const auto& xn = x_new_el[i];
     const Point2 co = centre(xo), cn = centre(xn);
-    for (const auto& f : inner_faces) {
-      const Point2 mo = mid(xo[f[0]], xo[f[1]]), mn = mid(xn[f[0]], xn[f[1]]);
+    for (const auto& f : internal::q1_inner_faces) {
+      const Point2 mo = midpoint(xo[f[0]], xo[f[1]]), mn = midpoint(xn[f[0]], xn[f[1]]);
       const Point2 vf = face_velocity(e, f[0], f[1]);
-      face(co, mo, cn, mn, cross(co, mo, xo[f[0]]) > 0.0, i, f[0], i, f[1], &vf);
+      face(co, mo, cn, mn, cross(co, mo, xo[f[0]]) > 0.0, i, f[0], i, f[1], vf);
     }
     for (int ed = 0; ed < 4; ++ed) {
       const long nb = el_edge_neighbor[e][ed];
@@ -330,10 +328,10 @@ void ExplicitSolver::Impl::rezone(double& dt_stable) {
       if (slot[n] < 0 || n < e) continue;  // unmoved, or counted from n
       const auto j = static_cast<std::size_t>(slot[n]);
       const int ka = internal::q1_edges[ed][0], kb = internal::q1_edges[ed][1];
-      const Point2 mo = mid(xo[ka], xo[kb]), mn = mid(xn[ka], xn[kb]);
+      const Point2 mo = midpoint(xo[ka], xo[kb]), mn = midpoint(xn[ka], xn[kb]);
       for (int s = 0; s < 2; ++s) {  // the half edge at vertex k joins the subcells there
         const int k = s == 0 ? ka : kb, kn = el_edge_neighbor_local[e][ed][s];
-        face(xo[k], mo, xn[k], mn, cross(xo[k], mo, co) > 0.0, i, k, j, kn, nullptr);
+        face(xo[k], mo, xn[k], mn, cross(xo[k], mo, co) > 0.0, i, k, j, kn, Point2{0.0, 0.0});
       }
     }
   }

@@ -13,14 +13,15 @@
 
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/impact/impact_run.hpp"
+#include "cs/io/text_output.hpp"
 #include "fem_probe.hpp"
 
+#include <nlohmann/json.hpp>
 #include <omp.h>
 
 #include <chrono>
 #include <cstdio>
 #include <exception>
-#include <fstream>
 
 namespace cs::fem {
 
@@ -44,11 +45,13 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
     if (problem.options.rezone) {
       const RezoneSummary z = solver.rezone_summary();
       if (!request.out_dir.empty()) {  // beside summary.json: the record has no rezone fields
-        std::ofstream f(request.out_dir / "rezone.json");
-        f << "{\"passes\": " << z.passes << ", \"node_moves\": " << z.node_moves
-          << ", \"max_move_m\": " << z.max_move << ", \"kinetic_change_of_E0\": " << z.kinetic_change / e0
-          << ", \"internal_change_of_E0\": " << z.internal_change / e0
-          << ", \"shear_elastic_change_of_E0\": " << z.shear_elastic_change / e0 << "}\n";
+        const nlohmann::json j{{"passes", z.passes},
+                               {"node_moves", z.node_moves},
+                               {"max_move_m", z.max_move},
+                               {"kinetic_change_of_E0", z.kinetic_change / e0},
+                               {"internal_change_of_E0", z.internal_change / e0},
+                               {"shear_elastic_change_of_E0", z.shear_elastic_change / e0}};
+        io::write_text_atomically(request.out_dir / "rezone.json", j.dump(2) + "\n");
       }
       std::fprintf(stderr,
                    "fem: %.0f m/s: rezoned %lld times, %lld node moves (largest %.3g um), "

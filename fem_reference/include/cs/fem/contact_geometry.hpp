@@ -12,9 +12,9 @@
 #include <array>
 #include <cmath>
 
-namespace cs::fem {
+#include "cs/fem/point2.hpp"
 
-using Point2 = std::array<double, 2>;
+namespace cs::fem {
 
 /// Where p lies against the face a → b: ξ along it (0 at a, 1 at b) and the
 /// signed distance from its line along the outward normal, negative behind.

@@ -12,11 +12,11 @@
 // Engrg. 99, §4.3), so that mass, momentum and Σ m e_int are conserved.
 #pragma once
 
+#include "cs/fem/point2.hpp"
+
 #include <array>
 
 namespace cs::fem {
-
-using Point2 = std::array<double, 2>;
 
 /// ∫ dV over a simple polygon of n vertices, signed (positive for a
 /// counter-clockwise polygon): its area, or in axisymmetry (x = r) the
@@ -42,8 +42,8 @@ struct RezoneSummary {
   long long passes = 0;       ///< rezones that moved at least one node
   long long node_moves = 0;   ///< node moves, summed over the passes
   double max_move = 0.0;      ///< the largest move of a node in one pass [m]
-  /// What the remap changed, cumulative [J(/m)]: the kinetic energy (the
-  /// first-order momentum remap smooths the velocity, so this is ≤ 0) and
+  /// What the remap changed, cumulative [J(/m)]: the kinetic energy (either
+  /// sign: the central momentum flux is not monotone in energy) and
   /// Σ m_q e_int (conserved: round-off only). Neither is booked in the
   /// energy ledger: the kinetic change shows in the budget's error.
   double kinetic_change = 0.0;
