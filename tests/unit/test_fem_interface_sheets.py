@@ -5,7 +5,9 @@ element 0.1 µm thick lying 0.05 µm above the substrate is an interface sheet
 of thickness 0.1 h, pinned when all its corners are on the particle's
 boundary (a part one element thick) and not when thicker elements above and
 beside it leave corners inside; elements farther from the substrate than
-0.5 h are not interface elements."""
+0.5 h are not interface elements; evening a sheet's stretch of the interface
+row gives its area over its interface length, and with the row behind it
+both rows' area over twice that length."""
 import os
 import sys
 import tempfile
@@ -30,11 +32,11 @@ def row(y0, y1, xs):
 
 
 class InterfaceSheets(unittest.TestCase):
-    def measure(self, particle, h=1.0):
+    def measure(self, particle, h=1.0, evened=False):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "frame_0000.h5")
             write_frame(path, substrate() + particle, [1] * 3 + [0] * len(particle))
-            return fs.measure_frame(path, h)
+            return fs.measure_frame(path, h, evened=evened)
 
     def test_thickness_is_area_over_the_longest_edge(self):
         quads = np.array([[(0, 0), (2, 0), (2, 0.1), (0, 0.1)], [(0, 0), (1, 0), (1.5, 1), (0.5, 1)]], float)
@@ -52,6 +54,26 @@ class InterfaceSheets(unittest.TestCase):
         m = self.measure(row(0.05, 0.15, xs) + row(0.15, 1.15, xs))
         self.assertAlmostEqual(m["particle"][0], 0.1, places=9)
         self.assertEqual(m["particle"][1:], (3, 0))  # each has a top corner inside the particle
+
+    def test_evened_rows_of_three_sheets_under_a_thick_row(self):
+        # Three 2 x 0.1 sheets (interface length 2 each) under three 2 x 1 elements,
+        # all within the window of the middle one: one row 0.6 / 6, two rows
+        # (0.6 + 6) / 12.
+        xs = [0.0, 2.0, 4.0, 6.0]
+        quads = np.array(row(0.0, 0.1, xs) + row(0.1, 1.1, xs), float)
+        evened = fs.evened_rows(quads, np.arange(3), np.full(3, 2.0), np.arange(3, 6), [1], h=1.0)
+        np.testing.assert_allclose(evened, [(0.1, 0.55)], rtol=1e-12)
+
+    def test_evened_rows_in_a_frame(self):
+        # The frame of test_sheets_under_thicker_elements_are_not_pinned: the end
+        # sheets' outer sides (0.1 long, beside the substrate's corners) are
+        # interface edges too. The end sheets' windows (3 h) hold two sheets
+        # (length 2.1 + 2) and touch all three thick elements; the middle one's
+        # holds all three sheets (2.1 + 2 + 2.1).
+        xs = [0, 2, 4, 6]
+        evened = self.measure(row(0.05, 0.15, xs) + row(0.15, 1.15, xs), evened=True)["particle"][3]
+        np.testing.assert_allclose(sorted(evened), sorted([(0.4 / 4.1, 6.4 / 8.2), (0.6 / 6.2, 6.6 / 12.4),
+                                                           (0.4 / 4.1, 6.4 / 8.2)]), rtol=1e-9)
 
     def test_elements_away_from_the_other_body_are_not_interface(self):
         m = self.measure(row(0.6, 0.7, [2, 4]))  # 0.6 h above the substrate
