@@ -53,7 +53,8 @@ def thickness(quads):
 
 def evened_rows(quads, interface, interface_length, others, sheets, h, window=WINDOW_FRACTION):
     """How thick each sheet's part of the interface could be made by moving
-    nodes without adding elements, in units of h: (one row, two rows) per sheet.
+    nodes without adding elements, in units of h: (one row, two rows, the
+    sheet's own interface length) per sheet.
 
     One row: the interface elements of its body within window × h of the
     sheet (centroids), their area over their interface length, Σ A / Σ L: the
@@ -76,7 +77,8 @@ def evened_rows(quads, interface, interface_length, others, sheets, h, window=WI
         length = interface_length[near].sum()
         ring = {e for i in interface[near] for c in quads[i] for e in corners_of.get(tuple(c), ())}
         a_ring = area(quads[sorted(ring)]).sum() if ring else 0.0
-        out.append((a_row[near].sum() / length / h, (a_row[near].sum() + a_ring) / (2 * length) / h))
+        out.append((a_row[near].sum() / length / h, (a_row[near].sum() + a_ring) / (2 * length) / h,
+                    interface_length[j] / h))
     return out
 
 
@@ -193,16 +195,17 @@ def main():
               "the same with the elements sharing a corner with that stretch, (Σ A₁ + Σ A₂) / (2 Σ L), both "
               f"rows made equally thick. Lifted: the sheets whose evened thickness reaches {a.sheet:g} D/r. "
               "A sheet that two evened rows leave below the limit lies on a stretch of interface that holds "
-              "too little material for its length: only more elements there would lift it. Median, in D/r.",
-              "", "| v [m/s] | r | body | sheets | one row: median | one row: lifted | two rows: median | "
-              "two rows: lifted |", "|---|---|---|---|---|---|---|---|"]
+              "too little material for its length: only more elements there would lift it. Medians, in D/r; "
+              "interface edge: the sheet's own length along the interface (D/r before the impact).",
+              "", "| v [m/s] | r | body | sheets | interface edge: median | one row: median | one row: lifted | "
+              "two rows: median | two rows: lifted |", "|---|---|---|---|---|---|---|---|---|"]
     for v, r, _, per in rows:
         for name in ("particle", "substrate"):
-            evened = np.array(per[name][5]).reshape(-1, 2)
+            evened = np.array(per[name][5]).reshape(-1, 3)
             if not len(evened):
                 continue
-            one, two = evened[:, 0], evened[:, 1]
-            lines.append(f"| {v:.0f} | {r} | {name} | {len(evened)} | {np.median(one):.3f} | "
+            one, two, edge = evened.T
+            lines.append(f"| {v:.0f} | {r} | {name} | {len(evened)} | {np.median(edge):.2f} | {np.median(one):.3f} | "
                          f"{int((one >= a.sheet).sum())} | {np.median(two):.3f} | {int((two >= a.sheet).sum())} |")
     with open(a.out, "w") as f:
         f.write("\n".join(lines) + "\n")

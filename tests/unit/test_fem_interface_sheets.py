@@ -62,7 +62,7 @@ class InterfaceSheets(unittest.TestCase):
         xs = [0.0, 2.0, 4.0, 6.0]
         quads = np.array(row(0.0, 0.1, xs) + row(0.1, 1.1, xs), float)
         evened = fs.evened_rows(quads, np.arange(3), np.full(3, 2.0), np.arange(3, 6), [1], h=1.0)
-        np.testing.assert_allclose(evened, [(0.1, 0.55)], rtol=1e-12)
+        np.testing.assert_allclose(evened, [(0.1, 0.55, 2.0)], rtol=1e-12)
 
     def test_evened_rows_in_a_frame(self):
         # The frame of test_sheets_under_thicker_elements_are_not_pinned: the end
@@ -72,8 +72,8 @@ class InterfaceSheets(unittest.TestCase):
         # holds all three sheets (2.1 + 2 + 2.1).
         xs = [0, 2, 4, 6]
         evened = self.measure(row(0.05, 0.15, xs) + row(0.15, 1.15, xs), evened=True)["particle"][3]
-        np.testing.assert_allclose(sorted(evened), sorted([(0.4 / 4.1, 6.4 / 8.2), (0.6 / 6.2, 6.6 / 12.4),
-                                                           (0.4 / 4.1, 6.4 / 8.2)]), rtol=1e-9)
+        np.testing.assert_allclose(sorted(evened), sorted([(0.4 / 4.1, 6.4 / 8.2, 2.1), (0.6 / 6.2, 6.6 / 12.4, 2.0),
+                                                           (0.4 / 4.1, 6.4 / 8.2, 2.1)]), rtol=1e-9)
 
     def test_elements_away_from_the_other_body_are_not_interface(self):
         m = self.measure(row(0.6, 0.7, [2, 4]))  # 0.6 h above the substrate
