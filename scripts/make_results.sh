@@ -2,7 +2,7 @@
 # The long validation runs behind results/ (results/README.md lists what each
 # step writes). Every step is a sweep into runs/, which restarts where it
 # stopped, followed by the tables and figures it feeds. Usage:
-#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|fem_rezone|all]
+#   scripts/make_results.sh [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_balsara|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|fem_rezone|all]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # CS_BENCH=path/to/csbench uses an existing build instead of building build/release.
@@ -238,6 +238,27 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
      --no-cohesion-variant "Balsara, backstop=runs/mixed_mode_rz_off_balsara" --out results
 }
 
+run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its rebound does?
+  # RZ, the exponential law as in mixed_mode, with heat conduction, the Balsara
+  # switch and the segment backstop: the settings under which SPH's no-cohesion
+  # COR at 500 m/s stops moving with resolution (results/README.md item 16:
+  # 0.0477-0.0479 at r = 20-60), and 700 m/s, where it does not. r = 12, 20, 30,
+  # 40; brackets <= 2 MPa (about 3 % of the RZ thresholds), so that the issue's
+  # 5 % can be judged; then the same impacts without cohesion. 1 thread a run,
+  # CS_JOBS at once.
+  local o=runs/mixed_mode_rz_balsara
+  local numerics=(--set case.geometry=axisymmetric --set simulation.heat_conduction=true
+                  --set sph.av_balsara=true --set sph.segment_contact=true)
+  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" --method sph \
+     --jobs "${CS_JOBS:-$(nproc)}" --range 15:500 --start 60 --tolerance 2 "${numerics[@]}" \
+     --set cohesion.law=exponential --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
+     --set "simulation.max_end_time=450 ns" --resolutions 12,20,30,40 --velocities 500,700 --out $o
+  $B sweep "$DECK" --methods sph --cohesion off "${numerics[@]}" --threads 1 --velocities 500,700 \
+     --resolutions 12,20,30,40 --out $o.off
+  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph Balsara, backstop, conduction=$o" \
+     --no-cohesion deck=$o.off --name mixed_mode_balsara --out results
+}
+
 run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two softening laws
   # The exponential (Xu & Needleman) and the bilinear law, shear weight 1,
   # measured (tributary) bond areas; brackets <= 1 MPa
@@ -344,6 +365,7 @@ case "$step" in
   threshold) run_threshold ;;
   numerics) run_numerics ;;
   mixed_mode) run_mixed_mode ;;
+  mixed_mode_balsara) run_mixed_mode_balsara ;;
   mixed_mode_plane) run_mixed_mode_plane ;;
   mixed_mode_plane_fem) run_mixed_mode_plane_fem ;;
   agreement) run_agreement ;;
@@ -357,7 +379,7 @@ case "$step" in
   all)  # every step, each after the ones it reads (many hours on two cores)
     run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold
     run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
-    run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_plane; run_mixed_mode_plane_fem
+    run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_balsara; run_mixed_mode_plane; run_mixed_mode_plane_fem
     run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics; run_segment_contact
     run_conservative_penalty; run_energy_audit; run_fem_rezone ;;
   *) echo "usage: $0 [checkpoints|scaling|geometry|taylor|main|all_cases|cor|figures|convergence|sensitivity|threshold|numerics|mixed_mode|mixed_mode_plane|mixed_mode_plane_fem|agreement|agreement_plane|agreement_conduction|agreement_numerics|segment_contact|conservative_penalty|energy_audit|fem_rezone|all]" >&2; exit 2 ;;
