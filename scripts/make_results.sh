@@ -243,8 +243,9 @@ run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its 
   # switch and the segment backstop: the settings under which SPH's no-cohesion
   # COR at 500 m/s stops moving with resolution (results/README.md item 16:
   # 0.0477-0.0479 at r = 20-60), and 700 m/s, where it does not. r = 12, 20, 30,
-  # 40; brackets <= 2 MPa (about 3 % of the RZ thresholds), so that the issue's
-  # 5 % can be judged; then the same impacts without cohesion. 1 thread a run,
+  # 40; brackets <= 2 MPa, and <= 0.5 MPa at r = 30 and 40 (1-3 % of the RZ
+  # thresholds), so that the issue's 5 % can be judged; then the same impacts
+  # without cohesion. 1 thread a run,
   # CS_JOBS at once.
   local o=runs/mixed_mode_rz_balsara
   local numerics=(--set case.geometry=axisymmetric --set simulation.heat_conduction=true
@@ -253,6 +254,11 @@ run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its 
      --jobs "${CS_JOBS:-$(nproc)}" --range 15:500 --start 60 --tolerance 2 "${numerics[@]}" \
      --set cohesion.law=exponential --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
      --set "simulation.max_end_time=450 ns" --resolutions 12,20,30,40 --velocities 500,700 --out $o
+  # The two finest to brackets <= 0.5 MPa: at 2 MPa the r = 30 and 40 brackets touched.
+  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" --method sph \
+     --jobs "${CS_JOBS:-$(nproc)}" --range 15:500 --start 60 --tolerance 0.5 "${numerics[@]}" \
+     --set cohesion.law=exponential --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
+     --set "simulation.max_end_time=450 ns" --resolutions 30,40 --velocities 500,700 --out $o
   $B sweep "$DECK" --methods sph --cohesion off "${numerics[@]}" --threads 1 --velocities 500,700 \
      --resolutions 12,20,30,40 --out $o.off
   /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph Balsara, backstop, conduction=$o" \

@@ -238,13 +238,15 @@ def window_lines(ladders, tractions):
              "lowest traction counts as σc* = that traction; a σc* equal to σc counts as "
              "holding.", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    rungs = 0
     for m, (_, rows) in ladders.items():
         for r in sorted({k[0] for k in rows}):
             curve = [(v, window_value(row)) for (rr, v), row in rows.items() if rr == r]
             if len(curve) < 4:
                 continue  # the finest rungs (three velocities) are too coarse in v for a window
             lines.append(f"| {m} r = {r} | " + " | ".join(window_text(curve, t) for t in tractions) + " |")
-    return lines
+            rungs += 1
+    return lines if rungs else []  # no rung has the velocities a window needs
 
 
 def plot(ladders, contrast, path):
