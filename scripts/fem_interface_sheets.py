@@ -106,7 +106,8 @@ def measure_frame(path, h, sheet=SHEET_FRACTION, evened=False):
             out[name] = (float("nan"), 0, 0) + (([],) if evened else ())
             continue
         t = thickness(quads[elements]) / h
-        sheets = elements[t < sheet]
+        is_sheet = t < sheet
+        sheets = elements[is_sheet]
         # A sheet with a corner inside its body can be thickened by moving interior
         # nodes; one whose four corners are all on the boundary (a part one element
         # thick) only by moving boundary nodes.
@@ -117,8 +118,7 @@ def measure_frame(path, h, sheet=SHEET_FRACTION, evened=False):
             edge_length = np.linalg.norm(ends_b - ends_a, axis=1)[side == b][near]
             interface_length = np.bincount(which.ravel(), weights=edge_length, minlength=len(elements))
             others = np.setdiff1d(np.nonzero(owner == b)[0], elements)
-            out[name] += (evened_rows(quads, elements, interface_length, others,
-                                      np.nonzero(t < sheet)[0], h),)
+            out[name] += (evened_rows(quads, elements, interface_length, others, np.nonzero(is_sheet)[0], h),)
     return out
 
 

@@ -250,15 +250,12 @@ run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its 
   local o=runs/mixed_mode_rz_balsara
   local numerics=(--set case.geometry=axisymmetric --set simulation.heat_conduction=true
                   --set sph.av_balsara=true --set sph.segment_contact=true)
-  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" --method sph \
-     --jobs "${CS_JOBS:-$(nproc)}" --range 15:500 --start 60 --tolerance 2 "${numerics[@]}" \
-     --set cohesion.law=exponential --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
-     --set "simulation.max_end_time=450 ns" --resolutions 12,20,30,40 --velocities 500,700 --out $o
+  local bisect=(--csbench "$B" --deck "$DECK" --method sph --jobs "${CS_JOBS:-$(nproc)}" --range 15:500
+                --start 60 "${numerics[@]}" --set cohesion.law=exponential --set cohesion.shear_weight=1
+                --set sph.bond_area=tributary --set "simulation.max_end_time=450 ns" --velocities 500,700 --out $o)
+  /usr/bin/python3 scripts/traction_threshold.py "${bisect[@]}" --tolerance 2 --resolutions 12,20,30,40
   # The two finest to brackets <= 0.5 MPa: at 2 MPa the r = 30 and 40 brackets touched.
-  /usr/bin/python3 scripts/traction_threshold.py --csbench "$B" --deck "$DECK" --method sph \
-     --jobs "${CS_JOBS:-$(nproc)}" --range 15:500 --start 60 --tolerance 0.5 "${numerics[@]}" \
-     --set cohesion.law=exponential --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
-     --set "simulation.max_end_time=450 ns" --resolutions 30,40 --velocities 500,700 --out $o
+  /usr/bin/python3 scripts/traction_threshold.py "${bisect[@]}" --tolerance 0.5 --resolutions 30,40
   $B sweep "$DECK" --methods sph --cohesion off "${numerics[@]}" --threads 1 --velocities 500,700 \
      --resolutions 12,20,30,40 --out $o.off
   /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph Balsara, backstop, conduction=$o" \

@@ -50,7 +50,6 @@ Point2 gauss_point(const double (&ex)[4], const double (&ey)[4], int q) {
   return p;
 }
 
-
 /// k A / d of the segment (s0, s1) between points at p and p' (× 2π r in axisymmetry).
 double transmissibility(double k, const Point2& s0, const Point2& s1, const Point2& p, const Point2& pp,
                         bool axi) {
@@ -59,7 +58,6 @@ double transmissibility(double k, const Point2& s0, const Point2& s1, const Poin
   const double d = std::hypot(pp[0] - p[0], pp[1] - p[1]);
   return d > 0.0 ? k * area / d : 0.0;
 }
-
 
 }  // namespace
 
