@@ -1,5 +1,5 @@
 # cs_fem: the explicit updated-Lagrangian FEM reference solver on deal.II
-# (issue 5). deal.II appears only here, and only in src/mesh_io.cpp: every
+# deal.II appears only here, and only in src/mesh_io.cpp: every
 # public header is deal.II-free, so the CLI, the tests and the benchmarks
 # compile without deal.II's headers.
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)

@@ -1,8 +1,8 @@
-# The issue-17 steps of scripts/make_results.sh: SPH against FEM at converged
+# The agreement steps of scripts/make_results.sh: SPH against FEM at converged
 # resolution (agreement, agreement_plane, agreement_conduction,
 # agreement_numerics). Sourced by make_results.sh, which sets B (the csbench
 # binary) and DECK (the seed deck) and runs from the repository root.
-run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resolution ladders
+run_agreement() {   # agreement study: SPH against FEM in RZ without cohesion, resolution ladders
   # The seed case in axisymmetry, 500-1000 m/s: SPH at r = 12, 20, 30 and 40
   # (60 at 500, 700, 900 m/s), FEM at r = 12, 20 and 40; at r = 20 (500,
   # 700, 900 m/s) the perturbation ensemble (velocity +-0.5 %, gap +-1 %) and
@@ -65,7 +65,7 @@ run_agreement() {   # issue 17: SPH against FEM in RZ without cohesion, resoluti
          --variant "fem bulk viscosity ½=$o/var_fem_q_half" --variant "fem erosion later=$o/var_fem_erode_later")
   /usr/bin/python3 scripts/agreement_table.py "${args[@]}" --out results --name agreement
 }
-run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 700, 900 m/s
+run_agreement_plane() {  # agreement study in plane strain: the same ladders at 500, 700, 900 m/s
   # The seed deck as it is (plane strain), no cohesion: SPH at r = 12, 20, 30, 40,
   # FEM at r = 12, 20, 40. Two chains side by side, 1 thread a run: SPH and FEM's
   # coarse runs, and FEM at r = 40 (about 50 min each on the 2-core machine).
@@ -82,7 +82,7 @@ run_agreement_plane() {  # issue 17 in plane strain: the same ladders at 500, 70
      --out results --name agreement_plane
 }
 
-run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
+run_agreement_conduction() {  # agreement study: the RZ ladders with heat conduction on
   # The seed case in axisymmetry, no cohesion, 500, 700, 900 m/s, both methods
   # conducting heat inside each body ([simulation] heat_conduction; k of the
   # library's aluminium, 237 W/(m K)): SPH at r = 12, 20, 30, 40, 60, FEM at
@@ -134,7 +134,7 @@ run_agreement_conduction() {  # issue 17: the RZ ladders with heat conduction on
      --title "the FEM runs of agreement_conduction.md" --out results/fem_interface_sheets_conduction.md
 }
 
-run_agreement_numerics() {  # issue 17: the numerical parameters that hold the methods apart
+run_agreement_numerics() {  # agreement study: the numerical parameters that hold the methods apart
   # After agreement_conduction (its ladders are the baseline): RZ, no cohesion,
   # conduction on, 500, 700, 900 m/s, one parameter changed at a time:
   #  - SPH at r = 20, 30, 40, 60 with the Balsara (1995) switch, and with half
@@ -227,7 +227,7 @@ run_agreement_numerics() {  # issue 17: the numerical parameters that hold the m
      --out results --name agreement_av_half --step agreement_numerics
 }
 
-run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop behind its pair contact
+run_segment_contact() {  # agreement study: SPH's ladders with the segment backstop behind its pair contact
   # After agreement_conduction (its ladders are the baseline and its FEM the
   # reference): RZ, no cohesion, conduction on, [sph] segment_contact on, SPH at
   # r = 12, 20, 30, 40, 60 (500, 700, 900 m/s) and r = 80 (CS_SPH_R80_VELOCITIES,
@@ -331,7 +331,7 @@ run_segment_contact() {  # issue 17: SPH's ladders with the segment backstop beh
      --out results/contact_tail.md
 }
 
-run_fem_rezone() {  # issue 17 item 4: the FEM's RZ ladder with its rezone ([fem] rezone)
+run_fem_rezone() {  # the FEM at the jet: the FEM's RZ ladder with its rezone ([fem] rezone)
   # agreement_conduction's FEM runs again with [fem] rezone = true (interval 10
   # steps, quality 0.3): r = 20 and 40 at 500, 700, 900 m/s, r = 60 at
   # CS_FEM_R60_VELOCITIES (default 500). Then the table against the default

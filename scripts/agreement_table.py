@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Cross-method agreement at converged resolution (issue 17): SPH against FEM
+"""Cross-method agreement at converged resolution: SPH against FEM
 on the seed case without cohesion, from the resolution ladders of
 `scripts/make_results.sh agreement`.
 
@@ -10,7 +10,7 @@ For every metric of the result record and every velocity it writes
   - the SPH-FEM difference at the finest resolution of each, and the
     difference at each resolution both methods ran (its trend);
   - the noise floor: the spread of a perturbation ensemble (gap +-1 %,
-    velocity +-0.5 %) at one resolution, and the target the issue sets;
+    velocity +-0.5 %) at one resolution, and the agreement target;
   - what drives a difference: per run, the energy eroded (FEM), the viscous
     work (SPH artificial viscosity, FEM bulk viscosity), the energy absorbed
     by the substrate's layer, the energy error against the rebound energy
@@ -49,7 +49,8 @@ METRICS = [
     ("max_temperature_K", "max T", 1.0, "K", None),
 ]
 # Adiabatic Johnson-Cook flow has no length scale: the shear band narrows with
-# h, so its peak strain and temperature need not converge (issue 17 item 3).
+# h, so its peak strain and temperature need not converge (a metric that cannot
+# converge).
 LOCALISING = {"max_eqps", "max_temperature_K"}
 
 
@@ -484,7 +485,7 @@ def main():
              "## Agreement at the finest resolution of each method", "",
              "Difference = SPH / FEM − 1 at the finest resolution of each; trend = the same difference "
              f"at each resolution both ran ({', '.join(f'r = {r}' for r in common)}). {spread_text} "
-             "Target (issue 17): flattening and "
+             "Target: flattening and "
              "crater depth 5 %, contact time 15 %, COR max(20 %, 2 × spread). After the verdict, what "
              "the measurements say of the difference: a ladder that does not converge on the metric "
              "(its three finest resolutions), finer runs left out as tangled, a COR or contact time "

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""How much of a run's contact time is a tail of a few pairs (issue 17).
+"""How much of a run's contact time is a tail of a few pairs (the agreement
+study).
 
 The record's contact time runs from the first to the last step with any
 contact pair in compression (docs/design.md, "Monitor"): one pair that lingers

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where the two methods' craters part: the crater depth in time, the crater
 floor's profile, and what the FEM's erosion took out of the substrate
-(issue 17 item 3: FEM erosion, mass and energy removed; why the FEM's crater
+(the physics behind the methods' disagreement: FEM erosion, mass and energy removed; why the FEM's crater
 is deeper at converged resolution).
 
 An eroded element leaves the model (cs/fem/erosion.hpp): at the jet root the

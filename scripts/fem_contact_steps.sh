@@ -1,5 +1,5 @@
-# The FEM contact steps of scripts/make_results.sh (issue 17: what decides the
-# FEM's COR). Sourced by make_results.sh, which sets B (the csbench binary) and
+# The FEM contact steps of scripts/make_results.sh (the agreement study: what
+# decides the FEM's COR). Sourced by make_results.sh, which sets B (the csbench binary) and
 # DECK (the seed deck) and runs from the repository root.
 
 run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient of their energy

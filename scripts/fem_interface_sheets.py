@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""How thin the FEM's elements at the contact interface get (issue 17: why
-its fine runs tangle and its rebound follows the contact; results/README.md
+"""How thin the FEM's elements at the contact interface get (the agreement
+study: why its fine runs tangle and its rebound follows the contact; results/README.md
 item 20).
 
 A penalty spring holds a contact pressure p at a depth g = p h/(f_s K) behind

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Whether an FEM run's mesh stayed a mesh: particle nodes inside the substrate,
-and inside other particle elements (issue 17: why the FEM holds a particle
-without cohesion at the jet).
+and inside other particle elements (the agreement study: why the FEM holds a
+particle without cohesion at the jet).
 
 Penalty contact lets a node sit a few nanometres behind a face; a node deeper
 than a fraction of an element inside the other body has gone through its

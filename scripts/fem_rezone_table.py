@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The FEM with and without its rezone ([fem] rezone; issue 17 item 4,
+"""The FEM with and without its rezone ([fem] rezone; the FEM at the jet,
 results/README.md item 21): per velocity and resolution, the outcome of the
 default run beside the rezoned one, and what the rezone did.
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Where the hottest material points are at the end of each run (issue 17:
-why max T differs between the methods).
+"""Where the hottest material points are at the end of each run (the
+agreement study: why max T differs between the methods).
 
 The record's max T is the maximum over all material points of both bodies
 (the outcome layer, cs/impact/impact_metrics.hpp): one point decides it. This

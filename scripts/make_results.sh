@@ -170,10 +170,10 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
      --out results
 }
 
-run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both methods
+run_mixed_mode() {  # the threshold study: sigma_c*(v) with a mixed-mode law in RZ, both methods
   # The exponential law (Xu & Needleman) with shear weight 1 and measured SPH
   # bond areas, in axisymmetry; 500-1000 m/s in steps of 100 at r = 12 and 20,
-  # 500, 700, 900 m/s at SPH's finest (r = 30, 40; issue 15); brackets
+  # 500, 700, 900 m/s at SPH's finest (r = 30, 40); brackets
   # <= 12.5 MPa, first run at 100 MPa, x1.5 steps within 15-500 MPa until
   # bracketed, then bisection (about 6 runs a point; the threshold in RZ is
   # several times the plane-strain one).
@@ -192,7 +192,7 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
     o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities $v6 --out $o
     # SPH r = 30 and 40 (1-5 min a run by machine): the two finest resolutions
-    # the issue's 5 % is judged on.
+    # the 5 % convergence target is judged on.
     [[ $m == sph ]] && /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30,40 \
        --velocities 500,700,900 --out $o
     /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 696.5 --out $o.v-
@@ -238,13 +238,13 @@ run_mixed_mode() {  # issue 15: sigma_c*(v) with a mixed-mode law in RZ, both me
      --no-cohesion-variant "Balsara, backstop=runs/mixed_mode_rz_off_balsara" --out results
 }
 
-run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its rebound does?
+run_mixed_mode_balsara() {  # the threshold study: does SPH's threshold converge where its rebound does?
   # RZ, the exponential law as in mixed_mode, with heat conduction, the Balsara
   # switch and the segment backstop: the settings under which SPH's no-cohesion
   # COR at 500 m/s stops moving with resolution (results/README.md item 16:
   # 0.0477-0.0479 at r = 20-60), and 700 m/s, where it does not. r = 12, 20, 30,
   # 40; brackets <= 2 MPa, and <= 0.5 MPa at r = 30 and 40 (1-3 % of the RZ
-  # thresholds), so that the issue's 5 % can be judged; then the same impacts
+  # thresholds), so that the 5 % target can be judged; then the same impacts
   # without cohesion. 1 thread a run,
   # CS_JOBS at once.
   local o=runs/mixed_mode_rz_balsara
@@ -262,14 +262,14 @@ run_mixed_mode_balsara() {  # issue 15: does SPH's threshold converge where its 
      --no-cohesion deck=$o.off --name mixed_mode_balsara --out results
 }
 
-run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two softening laws
+run_mixed_mode_plane() {  # the threshold study: sigma_c*(v) in plane strain, SPH, two softening laws
   # The exponential (Xu & Needleman) and the bilinear law, shear weight 1,
   # measured (tributary) bond areas; brackets <= 1 MPa
   # (exponential; its threshold is lowest, Gc = e sigma delta) and <= 2 MPa
   # (bilinear, Gc = sigma delta / 2), first run at 20 MPa, x1.5 steps within
   # 2-200 MPa until bracketed; max_end_time 450 ns as in RZ. The exponential
   # ladder runs 500-1000 m/s in steps of 100 at r = 12 and 20 and 500, 700,
-  # 900 m/s at r = 30 (CS_PLANE_FINEST, default 30; issue 15), the bilinear
+  # 900 m/s at r = 30 (CS_PLANE_FINEST, default 30), the bilinear
   # one 500, 700, 900 m/s at r = 12 and 20. Then the same impacts without
   # cohesion (COR, energy error over rebound energy). Each run 1 thread,
   # CS_JOBS at once.
@@ -313,7 +313,7 @@ run_mixed_mode_plane() {  # issue 15: sigma_c*(v) in plane strain, SPH, two soft
      --name mixed_mode_plane --out results
 }
 
-run_mixed_mode_plane_fem() {  # issue 15: the FEM's sigma_c*(v) in plane strain, exponential law
+run_mixed_mode_plane_fem() {  # the threshold study: the FEM's sigma_c*(v) in plane strain, exponential law
   # As mixed_mode_plane's exponential ladder (shear weight 1, bracket <= 1 MPa,
   # first run at 20 MPa, max_end_time 450 ns) with the FEM at r = 12 and 20,
   # 500-1000 m/s in steps of 100, then the same impacts without cohesion; each
@@ -350,7 +350,7 @@ VARIANTS
   /usr/bin/python3 $F numerics "${args[@]}" --out results
 }
 
-# The agreement steps (issue 17) live in their own file.
+# The agreement steps (SPH against FEM) live in their own file.
 source scripts/agreement_steps.sh
 source scripts/fem_contact_steps.sh
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The deposition threshold with a mixed-mode cohesive law (issue 15):
+"""The deposition threshold with a mixed-mode cohesive law (the threshold study):
 sigma_c*(v) per method and resolution from the bisection directories of
 `scripts/make_results.sh mixed_mode`, its change between the two finest
 resolutions and between the methods, the spread of a small perturbation
@@ -227,8 +227,8 @@ def default_tractions(ladders):
 
 def window_lines(ladders, tractions):
     """Markdown lines: the deposition window [m/s] each ladder's σc*(v) gives at
-    the tractions asked for (issue 15: the critical and maximum velocity at a
-    given σc)."""
+    the tractions asked for (the critical and maximum velocity at a given
+    σc)."""
     head = ["ladder"] + [f"σc = {t:g} MPa" for t in tractions]
     lines = ["", "## The deposition window at a given traction", "",
              "Where σc*(v) < σc the particle stays: the window [m/s] of each ladder at half, once and "

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Whether an SPH run's particle stayed on top of the substrate: powder
-particles that went through the substrate's surface (issue 17: the crater's
-gap; fem_interpenetration.py is the FEM's count).
+particles that went through the substrate's surface (the agreement study: the
+crater's gap; fem_interpenetration.py is the FEM's count).
 
 SPH's contact is a pair spring between particle centres closer than d0 = dx
 (sph/README.md): it keeps particles apart, not surfaces. Where the

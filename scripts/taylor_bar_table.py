@@ -12,7 +12,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "
 import csbench_runs  # noqa: E402
 
 # Wilkins & Guinan (1973) copper bar: reference ranges of the final state
-# (Simo 1992; Zienkiewicz; a converged FE study), as the issue and the deck quote them.
+# (Simo 1992; Zienkiewicz; a converged FE study), as the deck quotes them.
 LENGTH_MM = (21.42, 21.48)
 FOOT_MM = (7.11, 7.22)
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Thread scaling of both solvers (issue 13): the seed case at 780 m/s, the
+"""Thread scaling of both solvers (does a second thread pay?): the seed case at 780 m/s, the
 first 20 ns (contact and the jet), no frames, at resolutions 12, 20 and 40, on
 1 and 2 OpenMP threads, run one after the other in this one script. Prints a
 Markdown table of point-steps per second (the record's, stepping time only)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Threshold cohesive traction of deposition, sigma_c*(v), by bisection (issue 4).
+"""Threshold cohesive traction of deposition, sigma_c*(v), by bisection.
 
 At a fixed traction the deposition window is the set of velocities where
 sigma_c*(v) < sigma_c. When sigma_c*(v) is nearly flat in v, the window's

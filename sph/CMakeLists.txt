@@ -1,4 +1,4 @@
-# cs_sph: the 2D plane-strain solid SPH solver (issue 3).
+# cs_sph: the 2D plane-strain solid SPH solver.
 add_library(cs_sph
   src/sph_options.cpp
   src/particle_system.cpp

@@ -1,4 +1,4 @@
-# FEM reference solver (fem_reference/, issue 5): unit and verification suites.
+# FEM reference solver (fem_reference/): unit and verification suites.
 # Included by tests/CMakeLists.txt when the cs_fem target exists. The test
 # sources include only deal.II-free headers of cs_fem; deal.II's link
 # interface and flags come through cs_fem.

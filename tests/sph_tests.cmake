@@ -1,4 +1,4 @@
-# SPH solver tests (issue 3): unit (one component), verification (analytic
+# SPH solver tests: unit (one component), verification (analytic
 # answers: conservation, wave speed, Hugoniot, elastic rebound), regression
 # (whole seed-case runs through cs::sph::run). Coarse resolutions keep the
 # whole suite well under four minutes in Release on two cores.

@@ -1,4 +1,4 @@
-// Cross-method comparison (issue 6): the records of run and sweep
+// Cross-method comparison: the records of run and sweep
 // directories side by side per case, with the seed's SPH numbers and the
 // experimental window as external rows, as markdown, CSV and LaTeX (booktabs)
 // tables and a short agreement summary. Plots come from

@@ -1,4 +1,4 @@
-// Velocity sweeps (issue 4): every combination of method × cohesion ×
+// Velocity sweeps: every combination of method × cohesion ×
 // resolution × velocity into its own run directory, optional bisection of the
 // rebound ↔ deposit transitions, sweep.csv and sweep.json. The disk is the one
 // source of truth: a run counts as done when its summary.json says "ok", so a

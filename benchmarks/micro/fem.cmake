@@ -1,4 +1,4 @@
-# FEM reference solver micro-benchmarks (issue 5): one explicit step of the
+# FEM reference solver micro-benchmarks: one explicit step of the
 # seed case. Included by benchmarks/CMakeLists.txt when cs_fem exists; the
 # source includes only deal.II-free headers, deal.II comes through cs_fem.
 add_executable(bench_fem_step micro/bench_fem_step.cpp)

@@ -118,7 +118,7 @@ bool Solver::update_stress_in(double dt) {
       // (det M > 0.1) bounds B only for an isotropic M: at a jet tip with 6–7
       // neighbours it passed with eigenvalues of M of 0.05 and 3 (B ≈ 18 along
       // one direction; 1000 m/s, r = 40), the tip went unstable and a particle
-      // left at 10⁶ m/s (issue 16 item 12; results/README.md). Where both tests
+      // left at 10⁶ m/s (results/README.md, the r = 40 blow-up). Where both tests
       // pass, B is unchanged.
       double b00 = 1.0, b01 = 0.0, b11 = 1.0;
       if (correct) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Faults a sweep must survive (issue 16): a disk that fills up, and a second
+# Faults a sweep must survive: a disk that fills up, and a second
 # csbench writing the same --out. A file-size limit (ulimit -f, with SIGXFSZ
 # ignored so that writes fail with EFBIG as on a full disk) stands in for a
 # full disk without root; flock(1) holds the lock a running sweep would.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Kill and restart (issue 16): a run killed with SIGKILL after a checkpoint
+"""Kill and restart: a run killed with SIGKILL after a checkpoint
 and continued from it ends bitwise as the same run left alone.
 
 For one method, three runs of one deck:

@@ -1,4 +1,4 @@
-// Jet-tip stability (issue 16 item 12): the seed case at 1000 m/s and r = 40
+// Jet-tip stability under the kernel correction: the seed case at 1000 m/s and r = 40
 // on a small substrate (tests/data/sph_jet_tip_r40.toml), its first 40 ns.
 // The jet tips are clusters of 6–7 particles whose kernel-correction matrix M
 // has one small eigenvalue; with the old conditioning test (det M > 0.1) B

@@ -116,7 +116,7 @@ TEST(Sweep, VelocityLists) {
   EXPECT_THROW(bench::parse_velocity_list("-5"), std::invalid_argument);
 }
 
-// Issue 16, item 1: a changed deck must not reuse the records of the old one.
+// Stale results: a changed deck must not reuse the records of the old one.
 TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
   const deck::Case old_deck = coarse_seed_case();
   bench::SweepOptions opt;
@@ -149,7 +149,7 @@ TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
   fs::remove_all(opt.out_dir);
 }
 
-// Issue 16, item 2: a run refused before the solver starts still leaves a
+// Early failures: a run refused before the solver starts still leaves a
 // failed record where its directory is, and replacing a run leaves no staging.
 TEST(Sweep, RefusedRunLeavesAFailedRecordAndReplacingLeavesNoStaging) {
   const deck::Case c = coarse_seed_case();

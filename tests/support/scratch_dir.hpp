@@ -2,7 +2,7 @@
 //
 // ctest runs every discovered test as its own process, several at once, so
 // two tests of one fixture that used one fixed path under /tmp removed each
-// other's files (CI, session 8: Compare.UnreadableSummaryIsAFailedRow). The
+// other's files (a CI race: Compare.UnreadableSummaryIsAFailedRow). The
 // name carries the test's suite and name and the process id. The path is
 // returned absent (a run may want to create its output directory itself).
 #pragma once

@@ -262,7 +262,7 @@ TEST(DeckParsing, MaxEndTimeDefaultsToTwiceEndTimeAndMayNotBeShorter) {
   EXPECT_NE(e.find("simulation.max_end_time: max_end_time must be >= end_time"), std::string::npos) << e;
 }
 
-// Issue 16: values that were truncated, paths, copies that lost their lines.
+// Hostile input: values that were truncated, paths, copies that lost their lines.
 
 TEST(DeckParsing, IntegersOutOfRangeAreRefusedNotTruncated) {
   // static_cast<int>(4294967300) is 4: the deck must say so instead.

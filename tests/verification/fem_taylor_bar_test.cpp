@@ -5,7 +5,7 @@
 // (Simo 1992 7.12; Zienkiewicz 7.11; a converged FE study 7.22). Achieved
 // (results/taylor_bar.md): 21.56 mm and 7.37 mm, unchanged at 16 and 32
 // across (21.55, 7.37–7.39): +0.5 % of the band's middle 21.45 mm, held to
-// 1.5 %; +2.1 % of 7.22 mm, held to the 3 % the issue asks.
+// 1.5 %; +2.1 % of 7.22 mm, held to the 3 % target.
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/run.hpp"
 #include "verification_record.hpp"

@@ -50,7 +50,7 @@ deck::Case seed_case_rz() {
 // The linear velocity field is reproduced exactly (corrected gradient, with
 // the reflections at the axis); what is left is the linearisation of the EOS
 // over one step, ~ε̇Δt = 7e-7: 5.96e-7 achieved at worst, 2e-6 is 3.4 × that
-// (the issue asks for 1 %).
+// (the target is 1 %).
 constexpr double kDilationBound = 2e-6;
 
 TEST(SphAxisymmetric, DilatingCylinderGivesTheAnalyticHoopStressAndDensityRate) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The SPH step against what this machine can do (issue 13): the seed case at
+# The SPH step against what this machine can do: the seed case at
 # r = 40 (80 497 particles, 780 m/s, 40 ns, no frames) through csbench, and the
 # minimal 2D solid SPH step of ../shared/tools/sph_speed_of_light (its `half`
 # variant on 80 089 particles, h = 1.3 dx, the seed's h/dx) built from there

@@ -1,4 +1,4 @@
-// The explicit updated-Lagrangian FEM reference solver (issue 5).
+// The explicit updated-Lagrangian FEM reference solver.
 //
 // A Problem describes one deck's impact: two bodies (0 = particle, 1 =
 // substrate) with their materials, the particle-on-substrate mesh, its

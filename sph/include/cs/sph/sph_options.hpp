@@ -87,7 +87,7 @@ struct SphOptions {
   /// the pair contact behind results/.
   bool segment_contact = false;
   /// Which particles may hold an intact cohesive bond (contact.hpp): `particle`
-  /// (one per powder-particle particle, the session-1 law behind results/) or
+  /// (one per powder-particle particle, the original rule behind results/) or
   /// `one_to_one` (also one per substrate particle).
   bool one_to_one_bonds = false;
   /// A bond's interface length (contact.hpp): `tributary` (the default,
