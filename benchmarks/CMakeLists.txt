@@ -11,6 +11,7 @@ add_library(cs_harness STATIC
   csbench/cmd_sweep.cpp
   csbench/compare.cpp
   csbench/mpi_context.cpp
+  csbench/output_dir.cpp
   csbench/output_lock.cpp
   csbench/solver_dispatch.cpp
   csbench/sweep.cpp

@@ -14,6 +14,7 @@ add_library(cs_common
   src/time_series.cpp
   src/text_output.cpp
   src/io/checkpoint.cpp
+  src/io/sha256.cpp
   src/io/point_frames.cpp
   src/impact/impact_checkpoint.cpp
   src/impact/impact_metrics.cpp
@@ -42,5 +43,6 @@ add_custom_target(cs_git_version
 add_dependencies(cs_common cs_git_version)
 target_include_directories(cs_common PRIVATE ${cs_generated})
 target_compile_definitions(cs_common PRIVATE
+  CS_VERSION="${PROJECT_VERSION}"
   CS_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   CS_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

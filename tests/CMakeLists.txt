@@ -29,6 +29,7 @@ cs_add_gtest(test_materials
   LIBS cs_common LABELS unit)
 cs_add_gtest(test_decks
   SOURCES unit/test_deck_parsing.cpp unit/test_quantities.cpp unit/test_result_record.cpp
+          unit/test_checkpoint.cpp
   LIBS cs_common LABELS unit)
 
 cs_add_gtest(test_impact_outcome
@@ -37,7 +38,7 @@ cs_add_gtest(test_impact_outcome
   LIBS cs_common LABELS unit)
 
 cs_add_gtest(test_harness
-  SOURCES unit/test_compare.cpp unit/test_run_guards.cpp
+  SOURCES unit/test_compare.cpp unit/test_run_guards.cpp unit/test_output_dirs.cpp
   LIBS cs_harness LABELS unit)
 
 if(TARGET cs_sph)
@@ -56,15 +57,21 @@ if(TARGET cs_sph)
     FIXTURES_REQUIRED sweep_mpi LABELS regression
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
     PASS_REGULAR_EXPRESSION "2 runs \\(2 run now, 0 already complete, 0 failed\\)")
-  # A full disk and a locked --out (issue 16): clean failed records, one-line errors.
+  # A full disk and a locked --out: clean failed records, one-line errors.
   add_test(NAME csbench.faults
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/faults_test.sh $<TARGET_FILE:csbench>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/faults)
   set_tests_properties(csbench.faults PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # Output directories, checkpoints and records read back, bounds, special
+  # files: one reproducer per class, each a one-line refusal that touches nothing.
+  add_test(NAME csbench.integrity
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/integrity_test.sh $<TARGET_FILE:csbench>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/integrity)
+  set_tests_properties(csbench.integrity PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
 # Per method, on the seed deck with the small substrate of the MPI sweep test:
-#  - kill and restart (issue 16): a run SIGKILLed after a checkpoint and
+#  - kill and restart: a run SIGKILLed after a checkpoint and
 #    continued with --restart, and a killed sweep point run again, end bitwise
 #    as the same run left alone (summary, series, frames); cohesion on, so that
 #    bonds and their history are part of the state;

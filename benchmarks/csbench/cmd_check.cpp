@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -28,7 +29,11 @@ void add_check_command(CLI::App& app) {
   add_set_option(cmd, *overrides);
   cmd->callback([file, overrides, methods] {
     const deck::Case c = deck::load_case(*file, *overrides);
-    for (const auto& m : *methods) check_runnable(m, c, io::RunRequest{});
+    // The limits of a run into its default directory (runs/<case>/...): the
+    // free disk there too, as `run` would measure it.
+    io::RunRequest req;
+    req.out_dir = std::filesystem::path("runs") / c.name;
+    for (const auto& m : *methods) check_runnable(m, c, req);
     const auto& p = c.particle;
     const auto& s = c.substrate;
     const mat::MaterialParams mp = deck::particle_material(c);

@@ -17,6 +17,7 @@
 #include "cs/impact/impact_run.hpp"
 #include "cs/impact/material_point_frames.hpp"
 #include "cs/io/point_frames.hpp"
+#include "cs/io/result_record.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -40,6 +41,25 @@ void check_geometry(const io::PointFrame& f, deck::Geometry geometry, const std:
     throw std::invalid_argument(run_dir + ": its frames are " + (left ? "plane strain" : "axisymmetric") +
                                 " (" + (left ? "points at x < 0" : "no point at x < 0") +
                                 "), the deck's case.geometry is not: give the deck and --set the run was made with");
+}
+
+/// The run's record names the deck it ran (its hash, --set included): a
+/// deck of another diameter would halve every flattening, so any other deck
+/// is refused. A run without a record (killed) cannot be checked: said so.
+void check_deck_hash(const deck::Case& c, const std::string& run_dir) {
+  namespace fs = std::filesystem;
+  for (const char* name : {"summary.json", "summary_failed.json"}) {
+    const fs::path file = fs::path(run_dir) / name;
+    if (!fs::exists(file)) continue;
+    const std::string ran = io::read_result(file).provenance.deck_sha256;
+    if (ran != c.sha256)
+      throw std::invalid_argument(run_dir + ": the run was made with another deck or --set (deck "
+                                  "sha256 " + ran.substr(0, 12) + "..., this one " +
+                                  c.sha256.substr(0, 12) + "...): give the deck and --set it was made with");
+    return;
+  }
+  std::fprintf(stderr, "measure: %s has no summary.json; the deck cannot be checked against it\n",
+               run_dir.c_str());
 }
 
 }  // namespace
@@ -66,7 +86,8 @@ void add_measure_command(CLI::App& app) {
     for (std::size_t k = 0; k < n; ++k) {
       const io::PointFrame f = io::read_point_frame(frames, k);
       if (k == 0) {
-        check_geometry(f, setup.geometry, args->run_dir);
+        check_geometry(f, setup.geometry, args->run_dir);  // the more telling reason, first
+        check_deck_hash(c, args->run_dir);
         std::printf("time_s,flattening_ratio,foot_radius_m,final_length_m,crater_depth_m,"
                     "penetration_depth_m,max_temperature_K,max_eqps,splat_points,detached_points\n");
       }

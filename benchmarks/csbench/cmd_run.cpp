@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-
+#include "output_dir.hpp"
 #include "solver_dispatch.hpp"
 
 namespace cs::bench {
@@ -33,7 +33,10 @@ struct RunArgs {
   std::string checkpoint_every;
   std::string restart;
   std::vector<std::string> overrides;
+  bool method_given = false;  ///< --method on the command line (its default is sph)
 };
+
+constexpr int kMaxThreads = 4096;
 
 /// runs/<case>/<method>_v<V>_r<N>_coh-<on|off>: one directory per combination.
 std::filesystem::path default_run_dir(const deck::Case& c, const std::string& method,
@@ -66,8 +69,7 @@ struct PlannedRun {
 /// as it did.
 PlannedRun restart_of(const RunArgs& a) {
   namespace fs = std::filesystem;
-  fs::path target = a.restart;
-  while (!target.empty() && !target.has_filename()) target = target.parent_path();  // "DIR/"
+  fs::path target = normal_output_path(a.restart);
   if (target.extension() == ".partial") target.replace_extension();
   const fs::path file = fs::path(target.string() + ".partial") / impact::kCheckpointFile;
   if (!fs::exists(file))
@@ -79,6 +81,18 @@ PlannedRun restart_of(const RunArgs& a) {
                                 "--set, --velocity, --resolution, --cohesion and --out; give "
                                 "none of them");
   const impact::CheckpointHeader h = impact::read_checkpoint_header(file);
+  if (a.method_given && a.method != h.run.method)
+    throw std::invalid_argument("--restart " + a.restart + ": the checkpoint is of a " +
+                                h.run.method + " run, not " + a.method);
+  // The header passed its checksums; its values still must make a run.
+  const auto bad = [&](const char* key, const std::string& why) {
+    throw std::invalid_argument("--restart " + a.restart + ": " + file.string() + ": " + key + " " + why);
+  };
+  if (h.run.method != "sph" && h.run.method != "fem") bad("run.method", "is neither sph nor fem");
+  if (h.threads < 1 || h.threads > kMaxThreads) bad("run.threads", "is outside [1, 4096]");
+  if (h.run.resolution < 4 || h.run.resolution > 100000) bad("run.resolution", "is outside [4, 100000]");
+  if (!(h.run.velocity_m_s > 0.0) || !std::isfinite(h.run.velocity_m_s)) bad("run.velocity", "is not > 0");
+  if (!(h.every > 0.0) || !std::isfinite(h.every)) bad("run.checkpoint_every", "is not > 0");
   PlannedRun r{h.run.method, deck::load_case(h.deck_file, h.overrides), {}};
   if (r.c.sha256 != h.run.deck_sha256)
     throw std::invalid_argument("--restart " + a.restart + ": the deck " + h.deck_file.string() +
@@ -102,7 +116,7 @@ PlannedRun planned_run(const RunArgs& a) {
   req.velocity = a.velocity.empty() ? c.impact.velocity : parse_cli_velocity(a.velocity);
   req.resolution = a.resolution > 0 ? a.resolution : c.simulation.resolution;
   req.cohesion = a.cohesion.empty() ? c.cohesion.enabled : a.cohesion == "on";
-  req.out_dir = a.out.empty() ? default_run_dir(c, a.method, req) : std::filesystem::path(a.out);
+  req.out_dir = a.out.empty() ? default_run_dir(c, a.method, req) : normal_output_path(a.out);
   req.threads = a.threads;
   req.force = a.force;
   req.checkpoint_every = parse_checkpoint_interval(a.checkpoint_every);
@@ -139,18 +153,21 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out,-o", a->out, "run directory (default runs/<case>/<method>_v…_r…_coh-…)");
   cmd->add_flag("--json", a->json, "print the result record as JSON on stdout");
   cmd->add_option("--threads,-t", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all)")
-      ->check(CLI::Range(0, 4096));
+      ->check(CLI::Range(0, kMaxThreads));
   add_limit_and_checkpoint_options(cmd, a->force, a->checkpoint_every);
   cmd->add_option("--restart", a->restart,
                   "continue the killed run of DIR from its last checkpoint (deck and options "
                   "come from the checkpoint)");
   add_set_option(cmd, a->overrides);
-  cmd->callback([a] {
+  cmd->callback([a, cmd] {
+    a->method_given = cmd->count("--method") > 0;
     PlannedRun plan = a->restart.empty() ? planned_run(*a) : restart_of(*a);
     const deck::Case& c = plan.c;
     io::RunRequest& req = plan.req;
     req.progress = !a->json;  // the solver picks a live line (terminal) or log lines itself
-    check_runnable(plan.method, c, req);  // a refusal is one line, before any directory is touched
+    // A refusal is one line, before any directory is touched.
+    check_runnable(plan.method, c, req);
+    claim_run_dirs(req.out_dir);
     const io::ResultRecord r = run_method(plan.method, c, req);
     if (a->json) std::cout << io::to_json(r).dump(2) << '\n';
     else

@@ -5,6 +5,7 @@
 
 #include "cs/deck/case_deck.hpp"
 #include "mpi_context.hpp"
+#include "output_dir.hpp"
 #include "output_lock.hpp"
 #include "solver_dispatch.hpp"
 #include "sweep.hpp"
@@ -67,6 +68,7 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
     const deck::Case c = deck::load_case(a->file, a->overrides);
     SweepOptions opt;
     opt.methods = split(a->methods);
+    if (opt.methods.empty()) throw std::invalid_argument("--methods '" + a->methods + "' lists no method");
     const auto built = available_methods();
     for (const auto& m : opt.methods)
       if (std::find(built.begin(), built.end(), m) == built.end())
@@ -77,15 +79,17 @@ void add_sweep_command(CLI::App& app, const MpiContext& mpi) {
       if (s != "on" && s != "off") throw std::invalid_argument("--cohesion: expected on, off or on,off");
       opt.cohesion.push_back(s == "on");
     }
+    if (opt.cohesion.empty()) throw std::invalid_argument("--cohesion '" + a->cohesion + "' lists neither on nor off");
     if (!a->resolutions.empty()) opt.resolutions = parse_resolution_list(a->resolutions);
     opt.refine = a->refine;
     opt.bracket_width = a->bracket;
     opt.out_dir = a->out.empty() ? std::filesystem::path("runs") / c.name / "sweep"
-                                 : std::filesystem::path(a->out);
+                                 : normal_output_path(a->out);
     opt.threads = a->threads;
     opt.force = a->force;
     opt.checkpoint_every = parse_checkpoint_interval(a->checkpoint_every);
     check_grid(c, opt);
+    claim_output_dir(opt.out_dir, OutputKind::sweep);  // before anything is written there
     // One sweep per directory: rank 0 holds the lock for all ranks, to the
     // last table written; a second sweep into it stops here, having run nothing.
     std::unique_ptr<OutputLock> lock;

@@ -84,9 +84,21 @@ const std::vector<std::string> kHeader = {
     "flattening ratio", "crater depth [um]", "max T [K]", "max eqps", "contact time [ns]",
     "energy error [%]", "wall [s]", "point-steps/s", "points"};
 
+/// A Markdown table cell: '|' escaped and line breaks as spaces, so that a
+/// status such as "failed: a | b\nc" stays one cell of one row.
+std::string md_cell(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    if (ch == '|') out += "\\|";
+    else if (ch == '\n' || ch == '\r') out += ' ';
+    else out += ch;
+  }
+  return out;
+}
+
 std::string md_row(const std::vector<std::string>& cells) {
   std::string s = "|";
-  for (const auto& c : cells) s += " " + c + " |";
+  for (const auto& c : cells) s += " " + md_cell(c) + " |";
   return s + "\n";
 }
 

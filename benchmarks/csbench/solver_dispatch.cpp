@@ -3,12 +3,14 @@
 #include "cs/impact/impact_checkpoint.hpp"
 #include "cs/impact/impact_run.hpp"
 #include "cs/impact/run_size.hpp"
+#include "output_dir.hpp"
 #include "output_lock.hpp"
 
 #include <fcntl.h>   // AT_FDCWD
 #include <stdio.h>   // renameat2, RENAME_EXCHANGE (glibc ≥ 2.28)
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -39,31 +41,36 @@ std::vector<std::string> available_methods() {
 }
 
 void check_runnable(const std::string& method, const deck::Case& c, const io::RunRequest& req) {
-  double bytes_per_point = 0.0;
+  impact::StepModel model;
 #if CS_HAVE_SPH
-  if (method == "sph") {
-    sph::check_deck(c);
-    bytes_per_point = impact::kSphBytesPerPoint;
-  }
+  if (method == "sph") model = sph::check_deck(c);
 #endif
 #if CS_HAVE_FEM
-  if (method == "fem") {
-    fem::check_deck(c);
-    bytes_per_point = impact::kFemBytesPerPoint;
-  }
+  if (method == "fem") model = fem::check_deck(c);
 #endif
-  if (bytes_per_point == 0.0)
+  if (model.bytes_per_point == 0.0)
     throw std::invalid_argument("method '" + method + "' is not built into this csbench");
   const double v = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
   if (const std::string why = deck::beyond_eos_fits(c, v); !why.empty())
     throw std::invalid_argument("velocity " + why);
+  // A deck value refused at the deck's own resolution names its key; at a
+  // resolution the command line asked for, the resolution.
+  const bool deck_resolution = req.resolution == 0 || req.resolution == c.simulation.resolution;
+  auto refuse = [&](const impact::Refusal& why) {
+    if (deck_resolution || why.key != "simulation.resolution") throw deck::error_at(c, why.key, why.why);
+    throw std::invalid_argument("resolution " + std::to_string(req.resolution) + ": " + why.why);
+  };
+  if (const impact::Refusal why = impact::unresolvable_body(c, req); !why.empty()) refuse(why);
+  if (const double arrival = c.impact.gap / v; c.simulation.end_time <= arrival) {
+    char why[200];
+    std::snprintf(why, sizeof why, "%.4g s ends before the particle reaches the substrate "
+                  "(impact.gap / velocity = %.4g s)", c.simulation.end_time, arrival);
+    refuse({"simulation.end_time", why});
+  }
   if (req.force) return;
-  const std::string why =
-      impact::exceeds(impact::estimate_run_size(c, req, bytes_per_point), impact::machine_limits(req));
-  if (why.empty()) return;
-  if (req.resolution == 0 || req.resolution == c.simulation.resolution)
-    throw deck::error_at(c, "simulation.resolution", why);
-  throw std::invalid_argument("resolution " + std::to_string(req.resolution) + ": " + why);
+  const impact::Refusal why =
+      impact::exceeds(impact::estimate_run_size(c, req, model), impact::machine_limits(req));
+  if (!why.empty()) refuse(why);
 }
 
 namespace {
@@ -156,7 +163,15 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
   // its files then go to DIR.failed instead.
   const fs::path target = req.out_dir;
   const fs::path staging = target.string() + ".partial";
+  const fs::path kept = target.string() + ".failed";
   io::ResultRecord r;
+  try {
+    // Every directory this run may replace or delete must be csbench's: a
+    // refusal touches nothing and is recorded nowhere.
+    claim_run_dirs(target);
+  } catch (const std::exception& e) {
+    return failed_record(method, c, req, e.what());
+  }
   try {
     io::RunRequest staged = req;
     staged.out_dir = staging;
@@ -165,10 +180,20 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
     // anything else there is the debris of an earlier attempt.
     staged.resume_from = resumable_checkpoint(method, c, req, staging);
     if (staged.resume_from.empty()) fs::remove_all(staging);
+    mark_output_dir(staging, OutputKind::run);
     r = run_in(method, c, staged);
-    if (!fs::exists(staging)) return r;
+    if (!r.ok() && fs::exists(staging / impact::kCheckpointFile)) {
+      // A failed run that can still be continued keeps its checkpoint where
+      // --restart and the next sweep look for it; the target gets the
+      // failed record (unless it holds a complete run), so that a sweep
+      // counts the point as failed.
+      if (!io::is_complete_run(target)) {
+        mark_output_dir(target, OutputKind::run);
+        impact::write_summary_making_room(r, target);
+      }
+      return r;
+    }
     if (!r.ok() && io::is_complete_run(target)) {
-      const fs::path kept = target.string() + ".failed";
       fs::remove_all(kept);
       fs::rename(staging, kept);
     } else {
@@ -182,10 +207,12 @@ io::ResultRecord run_method(const std::string& method, const deck::Case& c,
 }
 
 std::string run_name(const std::string& method, double velocity, int resolution, bool cohesion) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "%s_v%g_r%d_coh-%s", method.c_str(), velocity, resolution,
-                cohesion ? "on" : "off");
-  return buf;
+  // The shortest decimal that reads back as this very double: two velocities
+  // never share a name (%g gave 600 for 600.0001), and 600 stays "600".
+  char v[64];
+  const auto end = std::to_chars(v, v + sizeof v, velocity).ptr;
+  return method + "_v" + std::string(v, end) + "_r" + std::to_string(resolution) + "_coh-" +
+         (cohesion ? "on" : "off");
 }
 
 }  // namespace cs::bench

@@ -4,6 +4,7 @@
 #include "cs/deck/deck_reader.hpp"
 #include "cs/impact/impact_run.hpp"
 #include "cs/io/text_output.hpp"
+#include "output_dir.hpp"
 #include "solver_dispatch.hpp"
 
 #include <omp.h>
@@ -75,7 +76,7 @@ void set_aside_if_stale(const deck::Case& c, const SweepOptions& opt, const Swee
   if (!r.ok() || io::is_run_of(r, identity(c, opt, p))) return;
   const auto aside = std::filesystem::path(
       dir.string() + ".stale-" + r.provenance.deck_sha256.substr(0, 12));
-  std::filesystem::remove_all(aside);
+  remove_output_dir(aside, OutputKind::run);
   std::filesystem::rename(dir, aside);
   std::fprintf(stderr, "sweep: %s holds a run of another deck or request; moved to %s\n",
                dir.string().c_str(), aside.filename().string().c_str());
@@ -235,13 +236,15 @@ std::vector<SweepPoint> plan_grid(const deck::Case& c, const SweepOptions& opt) 
 }  // namespace
 
 void check_grid(const deck::Case& c, const SweepOptions& opt) {
-  for (const SweepPoint& p : plan_grid(c, opt)) check_runnable(p.series.method, c, point_request(opt, p));
+  const std::vector<SweepPoint> grid = plan_grid(c, opt);
+  if (grid.empty()) throw std::invalid_argument("the sweep has no point to run");
+  for (const SweepPoint& p : grid) check_runnable(p.series.method, c, point_request(opt, p));
 }
 
 SweepOutcome run_sweep(const deck::Case& c, const SweepOptions& opt, const MpiContext& mpi) {
   SweepOutcome out;
   std::vector<SweepPoint> all = plan_grid(c, opt);
-  if (mpi.rank() == 0) std::filesystem::create_directories(opt.out_dir);
+  if (mpi.rank() == 0) mark_output_dir(opt.out_dir, OutputKind::sweep);
   mpi.barrier();
 
   Executor exec(c, opt, mpi, out);

@@ -3,31 +3,19 @@
 #include "cs/deck/case_deck.hpp"
 
 #include "cs/deck/deck_reader.hpp"
+#include "cs/io/sha256.hpp"
 #include "cs/mat/hugoniot.hpp"
 #include "cs/mat/material_library.hpp"
-
-#include <openssl/evp.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 namespace cs::deck {
 namespace {
-
-std::string sha256_hex(std::string_view bytes) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int len = 0;
-  EVP_Digest(bytes.data(), bytes.size(), digest, &len, EVP_sha256(), nullptr);
-  std::ostringstream os;
-  for (unsigned int i = 0; i < len; ++i)
-    os << std::hex << std::setw(2) << std::setfill('0') << static_cast<int>(digest[i]);
-  return os.str();
-}
 
 /// A material key: must name one of the deck's [materials] or a library entry.
 std::string read_material(const DeckReader& r, const Case& c) {
@@ -150,7 +138,7 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
   Case c;
   c.file = file;
   c.overrides = overrides;
-  c.sha256 = sha256_hex(hashed);
+  c.sha256 = io::sha256_hex(hashed);
   c.toml = parsed;
 
   {
@@ -213,6 +201,7 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
     const std::string too_fast = beyond_eos_fits(c, c.impact.velocity);
     r.require("velocity", too_fast.empty(), too_fast);
     c.impact.velocities = r.quantity_list_or("velocities", Dimension::velocity, {c.impact.velocity});
+    r.require("velocities", !c.impact.velocities.empty(), "lists no velocity");
     for (double v : c.impact.velocities) {
       r.require("velocities", v > 0.0, "every sweep velocity must be > 0");
       const std::string why = beyond_eos_fits(c, v);
@@ -290,11 +279,23 @@ Case parse_case(std::string_view text, const std::filesystem::path& file,
 }
 
 Case load_case(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  // A deck is a regular file of bounded size: /dev/zero would be read until
+  // memory runs out, a FIFO would block forever.
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(status)) throw DeckError(file, "(file)", "cannot open the deck (no such file)");
+  if (!std::filesystem::is_regular_file(status))
+    throw DeckError(file, "(file)", "the deck is not a regular file");
+  const auto size = std::filesystem::file_size(file, ec);
+  if (ec || size > kMaxDeckBytes)
+    throw DeckError(file, "(file)", "the deck is larger than " + std::to_string(kMaxDeckBytes >> 20) +
+                                        " MiB (not a case deck?)");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw DeckError(file, "(file)", "cannot open the deck");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  return parse_case(buf.str(), file, overrides);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return parse_case(text, file, overrides);
 }
 
 namespace {

@@ -18,7 +18,8 @@ mat::MaterialParams read_one(const DeckReader& r, const std::string& name) {
   m.name = name;
   m.source = r.string_or("source", "deck " + r.file().string());
   m.rho0 = r.quantity("density", Dimension::density);
-  r.require("density", m.rho0 > 0.0, "density must be > 0");
+  r.require("density", m.rho0 >= 1.0 && m.rho0 <= 1e5,
+            "density must lie in [1, 1e5] kg/m^3 (solids: about 500-23000)");
 
   const bool by_G = r.has("shear_modulus");
   const bool by_E = r.has("youngs_modulus") || r.has("poisson_ratio");
@@ -27,12 +28,13 @@ mat::MaterialParams read_one(const DeckReader& r, const std::string& name) {
               "give shear_modulus (with eos_c0) or youngs_modulus and poisson_ratio, one of the two");
   if (by_G) {
     m.shear_modulus = r.quantity("shear_modulus", Dimension::stress);
-    r.require("shear_modulus", m.shear_modulus > 0.0, "shear_modulus must be > 0");
+    r.require("shear_modulus", m.shear_modulus > 0.0 && m.shear_modulus <= 1e13,
+              "shear_modulus must lie in (0, 1e13] Pa");
     m.eos.c0 = r.quantity("eos_c0", Dimension::velocity);
   } else {
     const double E = r.quantity("youngs_modulus", Dimension::stress);
     const double nu = r.quantity("poisson_ratio", Dimension::dimensionless);
-    r.require("youngs_modulus", E > 0.0, "youngs_modulus must be > 0");
+    r.require("youngs_modulus", E > 0.0 && E <= 1e13, "youngs_modulus must lie in (0, 1e13] Pa");
     r.require("poisson_ratio", nu > -1.0 && nu < 0.5, "poisson_ratio must lie in (-1, 0.5)");
     r.require("eos_c0", !r.has("eos_c0"),
               "eos_c0 follows from youngs_modulus and poisson_ratio (c0 = sqrt(K/rho0)); give "
@@ -44,13 +46,17 @@ mat::MaterialParams read_one(const DeckReader& r, const std::string& name) {
   m.eos.S = r.quantity_or("eos_S", Dimension::dimensionless, 0.0);
   m.eos.gamma0 = r.quantity_or("eos_gamma0", Dimension::dimensionless, 0.0);
   r.require("eos_S", m.eos.S >= 0.0 && m.eos.S < 10.0, "eos_S must lie in [0, 10)");
-  r.require("eos_gamma0", m.eos.gamma0 >= 0.0 && m.eos.gamma0 < 10.0,
-            "eos_gamma0 must lie in [0, 10)");
+  // p = A / (1 - Γ0 η / 2) on the Hugoniot (hugoniot.cpp): with Γ0 >= 4 it has
+  // no state up to ρ/ρ0 = 1.5, the compression the fits are checked to.
+  r.require("eos_gamma0", m.eos.gamma0 >= 0.0 && m.eos.gamma0 < 4.0,
+            "eos_gamma0 must lie in [0, 4) (metals: about 1.5-2.5)");
 
   m.specific_heat = r.quantity("specific_heat", Dimension::specific_heat);
-  r.require("specific_heat", m.specific_heat > 0.0, "specific_heat must be > 0");
+  r.require("specific_heat", m.specific_heat >= 10.0 && m.specific_heat <= 1e5,
+            "specific_heat must lie in [10, 1e5] J/(kg K) (metals: about 100-1000)");
   m.T_ref = r.quantity_or("reference_temperature", Dimension::temperature, 300.0);
-  r.require("reference_temperature", m.T_ref > 0.0, "reference_temperature must be > 0 K");
+  r.require("reference_temperature", m.T_ref > 0.0 && m.T_ref <= 1e4,
+            "reference_temperature must lie in (0, 1e4] K");
   m.T_melt = r.quantity("melting_temperature", Dimension::temperature);
   r.require("melting_temperature", m.T_melt > m.T_ref,
             "melting_temperature must be above reference_temperature");
@@ -59,11 +65,11 @@ mat::MaterialParams read_one(const DeckReader& r, const std::string& name) {
             "taylor_quinney must lie in [0, 1]");
   m.thermal_conductivity =
       r.quantity_or("thermal_conductivity", Dimension::thermal_conductivity, 0.0);
-  r.require("thermal_conductivity", m.thermal_conductivity >= 0.0,
-            "thermal_conductivity must be >= 0");
+  r.require("thermal_conductivity", m.thermal_conductivity >= 0.0 && m.thermal_conductivity <= 1e4,
+            "thermal_conductivity must lie in [0, 1e4] W/(m K) (diamond: about 2200)");
 
   m.jc.A = r.quantity("jc_A", Dimension::stress);
-  r.require("jc_A", m.jc.A > 0.0, "jc_A (the yield stress) must be > 0");
+  r.require("jc_A", m.jc.A > 0.0 && m.jc.A <= 1e11, "jc_A (the yield stress) must lie in (0, 1e11] Pa");
   m.jc.B = r.quantity_or("jc_B", Dimension::stress, 0.0);
   r.require("jc_B", m.jc.B >= 0.0, "jc_B must be >= 0");
   m.jc.n = r.quantity_or("jc_n", Dimension::dimensionless, 1.0);

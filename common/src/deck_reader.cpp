@@ -6,39 +6,44 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <utility>
 
 namespace cs::deck {
 namespace {
 
+/// A unit is a power of ten of the SI unit, so that "25 um" can be read as
+/// the decimal 25e-6 in one correctly rounded conversion (25 * 1e-6 is one
+/// ulp off 2.5e-05, and a deck written in SI floats would differ in its bits).
 struct Unit {
   const char* name;
-  double to_si;
+  int exponent;  ///< 1 unit = 10^exponent SI units
 };
 
 // Accepted units per dimension; the first is the SI unit. "u" stands for µ.
 const std::vector<Unit>& units_of(Dimension dim) {
   static const std::vector<Unit> none = {};
-  static const std::vector<Unit> length = {{"m", 1.0},     {"mm", 1e-3}, {"um", 1e-6},
-                                           {"µm", 1e-6},   {"nm", 1e-9}, {"cm", 1e-2}};
-  static const std::vector<Unit> velocity = {{"m/s", 1.0}, {"km/s", 1e3}, {"mm/us", 1e3},
-                                             {"um/ns", 1e3}};
-  static const std::vector<Unit> stress = {{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"GPa", 1e9}};
-  static const std::vector<Unit> time = {{"s", 1.0},   {"ms", 1e-3}, {"us", 1e-6},
-                                         {"µs", 1e-6}, {"ns", 1e-9}, {"ps", 1e-12}};
-  static const std::vector<Unit> temperature = {{"K", 1.0}};
-  static const std::vector<Unit> force = {{"N", 1.0}, {"mN", 1e-3}, {"uN", 1e-6}, {"µN", 1e-6}};
-  static const std::vector<Unit> density = {{"kg/m^3", 1.0}, {"kg/m3", 1.0}, {"g/cm^3", 1e3},
-                                            {"g/cm3", 1e3}};
-  static const std::vector<Unit> specific_heat = {{"J/(kg K)", 1.0}, {"J/kg/K", 1.0},
-                                                  {"kJ/(kg K)", 1e3}};
-  static const std::vector<Unit> rate = {{"1/s", 1.0}, {"/s", 1.0}, {"1/ms", 1e3},
-                                         {"1/us", 1e6}};
-  static const std::vector<Unit> energy_per_area = {{"J/m^2", 1.0}, {"J/m2", 1.0},
-                                                    {"mJ/m^2", 1e-3}, {"kJ/m^2", 1e3}};
-  static const std::vector<Unit> thermal_conductivity = {{"W/(m K)", 1.0}, {"W/m/K", 1.0}};
+  static const std::vector<Unit> length = {{"m", 0},     {"mm", -3}, {"um", -6},
+                                           {"µm", -6},   {"nm", -9}, {"cm", -2}};
+  static const std::vector<Unit> velocity = {{"m/s", 0}, {"km/s", 3}, {"mm/us", 3},
+                                             {"um/ns", 3}};
+  static const std::vector<Unit> stress = {{"Pa", 0}, {"kPa", 3}, {"MPa", 6}, {"GPa", 9}};
+  static const std::vector<Unit> time = {{"s", 0},   {"ms", -3}, {"us", -6},
+                                         {"µs", -6}, {"ns", -9}, {"ps", -12}};
+  static const std::vector<Unit> temperature = {{"K", 0}};
+  static const std::vector<Unit> force = {{"N", 0}, {"mN", -3}, {"uN", -6}, {"µN", -6}};
+  static const std::vector<Unit> density = {{"kg/m^3", 0}, {"kg/m3", 0}, {"g/cm^3", 3},
+                                            {"g/cm3", 3}};
+  static const std::vector<Unit> specific_heat = {{"J/(kg K)", 0}, {"J/kg/K", 0},
+                                                  {"kJ/(kg K)", 3}};
+  static const std::vector<Unit> rate = {{"1/s", 0}, {"/s", 0}, {"1/ms", 3},
+                                         {"1/us", 6}};
+  static const std::vector<Unit> energy_per_area = {{"J/m^2", 0}, {"J/m2", 0},
+                                                    {"mJ/m^2", -3}, {"kJ/m^2", 3}};
+  static const std::vector<Unit> thermal_conductivity = {{"W/(m K)", 0}, {"W/m/K", 0}};
   switch (dim) {
     case Dimension::length: return length;
     case Dimension::velocity: return velocity;
@@ -124,6 +129,19 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+/// `number` (as written, already read as `value`) times 10^exponent, rounded
+/// once: a decimal literal gets its exponent shifted in the text and is
+/// converted again; anything else (hex floats) is multiplied.
+double scaled_decimal(const std::string& number, double value, int exponent) {
+  if (exponent == 0) return value;
+  static const std::regex decimal(R"(([+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+))(?:[eE]([+-]?[0-9]{1,6}))?)");
+  std::smatch m;
+  if (!std::regex_match(number, m, decimal)) return value * std::pow(10.0, exponent);
+  const long e = (m[2].matched ? std::stol(m[2].str()) : 0L) + exponent;
+  const std::string shifted = m[1].str() + "e" + std::to_string(e);
+  return std::strtod(shifted.c_str(), nullptr);
+}
+
 }  // namespace
 
 DeckError::DeckError(const std::filesystem::path& file, const toml::source_region& where,
@@ -155,7 +173,11 @@ double parse_quantity(const std::string& text, Dimension dim) {
   if (!std::isfinite(value)) throw std::invalid_argument("'" + text + "' is not finite");
   if (unit.empty()) return value;  // plain SI number
   for (const auto& u : units_of(dim))
-    if (unit == u.name) return value * u.to_si;
+    if (unit == u.name) {
+      const double si = scaled_decimal(t.substr(0, consumed), value, u.exponent);
+      if (!std::isfinite(si)) throw std::invalid_argument("'" + text + "' is not finite in SI units");
+      return si;
+    }
   throw std::invalid_argument("unit '" + unit + "' is not one of " + dimension_name(dim) + " (" +
                               accepted_units(dim) + ")");
 }

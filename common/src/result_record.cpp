@@ -1,16 +1,22 @@
 // JSON form of the result record (DESIGN.md) and its atomic writing.
 #include "cs/io/result_record.hpp"
+#include "cs/io/sha256.hpp"
 #include "cs/io/text_output.hpp"
 
 #include "cs_git_version.hpp"  // generated at build time: CS_GIT_COMMIT
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
+#ifndef CS_VERSION
+#define CS_VERSION "unknown"
+#endif
 #ifndef CS_BUILD_TYPE
 #define CS_BUILD_TYPE "unknown"
 #endif
@@ -74,6 +80,28 @@ mat::MaterialParams material_from_json(const json& j) {
   return m;
 }
 
+/// A whole number in [lo, hi] under `key`: 8.9 is not a resolution, and 1e10
+/// does not wrap to -2147483648.
+long long whole_at(const json& j, const char* key, long long lo, long long hi) {
+  const json& v = j.at(key);
+  if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
+    throw std::runtime_error(std::string(key) + " is not a whole number in [" + std::to_string(lo) +
+                             ", " + std::to_string(hi) + "]");
+  return v.get<long long>();
+}
+
+/// A string under `key` that names a directory part or table cell safely:
+/// printable, no path separator, no table separator, at most `max` long.
+std::string name_at(const json& j, const char* key, std::size_t max = 200) {
+  const std::string s = j.at(key).get<std::string>();
+  const bool printable = std::all_of(s.begin(), s.end(), [](char ch) {
+    return static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f && ch != '/' && ch != '|';
+  });
+  if (s.size() > max || !printable)
+    throw std::runtime_error(std::string(key) + " holds a control character, '/' or '|', or is too long");
+  return s;
+}
+
 }  // namespace
 
 json to_json(const ResultRecord& r) {
@@ -111,7 +139,8 @@ json to_json(const ResultRecord& r) {
       {"wall_s", r.wall_s},
       {"point_steps_per_s", r.point_steps_per_s},
       {"provenance",
-       {{"git_commit", p.git_commit},
+       {{"csbench_version", p.csbench_version},
+        {"git_commit", p.git_commit},
         {"build_type", p.build_type},
         {"compiler", p.compiler},
         {"threads", p.threads},
@@ -127,11 +156,15 @@ json to_json(const ResultRecord& r) {
 }
 
 ResultRecord result_from_json(const json& j) {
+  // What names directories and table rows is checked, not trusted: a record
+  // is read back by sweeps and compare, and may have been edited.
   ResultRecord r;
   r.method = j.at("method").get<std::string>();
-  r.case_name = j.at("case").get<std::string>();
+  if (r.method != "sph" && r.method != "fem") throw std::runtime_error("method is neither sph nor fem");
+  r.case_name = name_at(j, "case", 64);
   r.velocity_m_s = j.at("velocity_m_s").get<double>();
-  r.resolution = j.at("resolution").get<int>();
+  if (!(r.velocity_m_s > 0.0)) throw std::runtime_error("velocity_m_s is not > 0");
+  r.resolution = static_cast<int>(whole_at(j, "resolution", 4, 100000));
   r.cohesion = j.at("cohesion").get<bool>();
   r.status = j.at("status").get<std::string>();
   r.cor = j.at("cor").get<double>();
@@ -151,15 +184,22 @@ ResultRecord result_from_json(const json& j) {
               e.at("plastic").get<double>(),  e.at("thermal").get<double>(),
               e.at("viscous").get<double>(),  e.at("contact").get<double>(),
               e.at("cohesive").get<double>(), e.at("total_error_rel").get<double>()};
-  r.n_points = j.at("n_points").get<long long>();
-  r.n_steps = j.at("n_steps").get<long long>();
+  r.n_points = whole_at(j, "n_points", 0, std::numeric_limits<long long>::max());
+  r.n_steps = whole_at(j, "n_steps", 0, std::numeric_limits<long long>::max());
   r.wall_s = j.at("wall_s").get<double>();
   r.point_steps_per_s = j.at("point_steps_per_s").get<double>();
   const json& p = j.at("provenance");
-  r.provenance = {p.at("git_commit").get<std::string>(), p.at("build_type").get<std::string>(),
-                  p.at("compiler").get<std::string>(),   p.at("threads").get<int>(),
-                  p.at("ranks").get<int>(),              p.at("deck_sha256").get<std::string>(),
-                  p.at("started_utc").get<std::string>(), {}};
+  r.provenance = {p.at("git_commit").get<std::string>(),
+                  p.at("build_type").get<std::string>(),
+                  p.at("compiler").get<std::string>(),
+                  static_cast<int>(whole_at(p, "threads", 0, 1 << 20)),
+                  static_cast<int>(whole_at(p, "ranks", 0, 1 << 20)),
+                  p.at("deck_sha256").get<std::string>(),
+                  p.at("started_utc").get<std::string>(),
+                  {},
+                  p.value("csbench_version", std::string())};  // none before 0.27
+  if (!r.provenance.deck_sha256.empty() && !is_sha256_hex(r.provenance.deck_sha256))
+    throw std::runtime_error("provenance.deck_sha256 is not a SHA-256 (64 hex digits)");
   // Records written before the materials were copied in have none.
   if (p.contains("materials"))
     for (const auto& m : p.at("materials")) r.provenance.materials.push_back(material_from_json(m));
@@ -173,7 +213,11 @@ void write_result(const ResultRecord& r, const std::filesystem::path& file) {
 ResultRecord read_result(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error("cannot read " + file.string());
-  return result_from_json(json::parse(in));
+  try {
+    return result_from_json(json::parse(in));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(file.string() + ": not a csbench record (" + e.what() + ")");
+  }
 }
 
 bool is_complete_run(const std::filesystem::path& run_dir) {
@@ -205,8 +249,11 @@ std::filesystem::path write_run_summary(const ResultRecord& r, const std::filesy
   return file;
 }
 
+const char* csbench_version() { return CS_VERSION; }
+
 Provenance current_provenance(const std::string& deck_sha256) {
   Provenance p;
+  p.csbench_version = CS_VERSION;
   p.git_commit = CS_GIT_COMMIT;
   p.build_type = CS_BUILD_TYPE;
   p.compiler = CS_COMPILER;

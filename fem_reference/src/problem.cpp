@@ -4,12 +4,19 @@
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/fem/run.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 namespace cs::fem {
 
-void check_deck(const deck::Case& c) { (void)parse_fem_options(c); }
+impact::StepModel check_deck(const deck::Case& c) {
+  // Δt = cfl × the smallest element's size / c (time_step.cpp); the default
+  // cfl = 0.6 on elements of dx gives 0.6 dx / c, above the estimate's 0.2.
+  const double relative = parse_fem_options(c).cfl / FemOptions{}.cfl;
+  return {impact::kFemBytesPerPoint, impact::kCourantLowerBound * std::min(1.0, relative), 0.0,
+          relative < 1.0 ? "fem.cfl" : ""};
+}
 
 Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
   check_deck(c);

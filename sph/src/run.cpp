@@ -12,14 +12,24 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
 namespace cs::sph {
 
-void check_deck(const deck::Case& c) {
-  (void)parse_sph_options(c);
+impact::StepModel check_deck(const deck::Case& c) {
+  const SphOptions opt = parse_sph_options(c);
   check_cohesion(c, c.cohesion.enabled);
+  // Δt = cfl h / (c + v) with h = h_over_dx dx (integration.cpp); the
+  // defaults (0.3, 1.3) give 0.39 dx / (c + v), above the estimate's 0.2.
+  const SphOptions defaults;
+  const double relative = opt.cfl * opt.h_over_dx / (defaults.cfl * defaults.h_over_dx);
+  const char* key = opt.fixed_time_step > 0.0 ? "sph.fixed_time_step"
+                    : relative < 1.0             ? (opt.cfl < defaults.cfl ? "sph.cfl" : "sph.h_over_dx")
+                                                 : "";
+  return {impact::kSphBytesPerPoint, impact::kCourantLowerBound * std::min(1.0, relative),
+          opt.fixed_time_step, key};
 }
 
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {

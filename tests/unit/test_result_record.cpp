@@ -1,6 +1,7 @@
 // Result record: JSON round trip with every DESIGN.md field, atomic writing;
 // time series written to CSV.
 #include "cs/io/result_record.hpp"
+#include "cs/io/sha256.hpp"
 #include "cs/io/time_series.hpp"
 #include "scratch_dir.hpp"
 
@@ -40,7 +41,7 @@ TEST(ResultRecord, RoundTripThroughFile) {
   r.cor = 0.123456789012345;
   r.energy.cohesive = 1.5e-7;
   r.n_steps = 1234567890123LL;
-  r.provenance = current_provenance("abc");
+  r.provenance = current_provenance(sha256_hex("abc"));
   const auto dir = cs::test::scratch_dir("result_record");
   std::filesystem::remove_all(dir);
   write_result(r, dir / "summary.json");
@@ -51,7 +52,7 @@ TEST(ResultRecord, RoundTripThroughFile) {
   EXPECT_DOUBLE_EQ(back.cor, r.cor);
   EXPECT_DOUBLE_EQ(back.energy.cohesive, 1.5e-7);
   EXPECT_EQ(back.n_steps, r.n_steps);
-  EXPECT_EQ(back.provenance.deck_sha256, "abc");
+  EXPECT_EQ(back.provenance.deck_sha256, sha256_hex("abc"));
   EXPECT_EQ(back.provenance.started_utc.size(), 20u);  // 2026-12-13T12:00:00Z
   std::filesystem::remove_all(dir);
 }
@@ -75,4 +76,33 @@ TEST(TimeSeries, ColumnsAndCsv) {
   EXPECT_EQ(row, "0,780");
   ts.write_hdf5(file.parent_path() / "series.h5");
   EXPECT_GT(std::filesystem::file_size(file.parent_path() / "series.h5"), 0u);
+}
+
+// A record read back is checked, not trusted: what names directories and
+// table rows, and every count, must be what csbench writes.
+TEST(ResultRecord, ReadingRefusesWhatCsbenchNeverWrites) {
+  ResultRecord r;
+  r.method = "sph";
+  r.case_name = "seed";
+  r.velocity_m_s = 600.0;
+  r.resolution = 8;
+  r.status = "ok";
+  r.provenance = current_provenance(sha256_hex("deck"));
+  const nlohmann::json good = to_json(r);
+  EXPECT_EQ(result_from_json(good).resolution, 8);
+  const std::pair<const char*, nlohmann::json> edits[] = {
+      {"resolution", 8.9},   {"resolution", 1e10}, {"resolution", 3},
+      {"method", "zzz"},     {"case", "a/b"},      {"case", "a|b"},
+      {"velocity_m_s", 0.0}, {"n_steps", -1}};
+  for (const auto& [key, value] : edits) {
+    nlohmann::json bad = good;
+    bad[key] = value;
+    EXPECT_THROW(result_from_json(bad), std::exception) << key << " = " << value;
+  }
+  for (const char* sha : {"x/y", "ABC", ""}) {
+    nlohmann::json bad = good;
+    bad["provenance"]["deck_sha256"] = sha;
+    if (*sha) EXPECT_THROW(result_from_json(bad), std::exception) << sha;
+    else EXPECT_NO_THROW(result_from_json(bad));  // a record of no deck (tests) has none
+  }
 }

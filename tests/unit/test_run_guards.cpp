@@ -1,5 +1,5 @@
-// The harness's guards against hostile input and concurrent writers (issue
-// 16): strict command-line lists, the run-size estimate, the output lock and
+// The harness's guards against hostile input and concurrent writers:
+// strict command-line lists, the run-size estimate, the output lock and
 // the identity a sweep needs of a record before it reuses it.
 #include "cs/deck/case_deck.hpp"
 #include "cs/impact/run_size.hpp"
@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -29,6 +30,17 @@ std::string message_of(const std::function<void()>& f) {
     return e.what();
   }
   return "";
+}
+
+/// SPH's memory per point with the given step.
+impact::StepModel sph_steps(double courant = impact::kCourantLowerBound, double fixed = 0.0,
+                            const char* key = "") {
+  impact::StepModel m;
+  m.bytes_per_point = impact::kSphBytesPerPoint;
+  m.courant = courant;
+  m.fixed_time_step = fixed;
+  m.step_key = key;
+  return m;
 }
 
 deck::Case seed() {
@@ -68,21 +80,21 @@ TEST(RunSize, SeedCaseEstimateAndLimits) {
   io::RunRequest req;
   req.resolution = 12;
   req.velocity = 780.0;
-  const impact::RunSize s = impact::estimate_run_size(c, req, impact::kSphBytesPerPoint);
-  // (π/4 D² + 7D × 7D) / (D/12)² = 113.1 + 7056 points (the SPH lattice has 7421).
-  EXPECT_NEAR(s.points, 7169.1, 0.1);
-  // dt = 0.2 dx / (c_L + v); steps = max_end_time / dt = 300 ns / dt.
+  const impact::RunSize s = impact::estimate_run_size(c, req, sph_steps());
+  // ceil(π/4 D² / dx²) + ceil(7D / dx)² at dx = D/12: 114 + 7056 points (the SPH lattice has 7421).
+  EXPECT_EQ(s.points, 114.0 + 84.0 * 84.0);
+  // dt = 0.2 dx / (c_L + v); steps = ceil(max_end_time / dt) = ceil(300 ns / dt).
   const double dx = 25e-6 / 12;
   const double c_L = mat::find_material("aluminium-seed").longitudinal_wave_speed();
-  EXPECT_NEAR(s.steps, 300e-9 * (c_L + 780.0) / (0.2 * dx), 1e-6 * s.steps);
+  EXPECT_EQ(s.steps, std::ceil(300e-9 * (c_L + 780.0) / (0.2 * dx)));
   impact::RunLimits l;
   l.memory_bytes = 1e9;
-  EXPECT_EQ(impact::exceeds(s, l), "");
+  EXPECT_TRUE(impact::exceeds(s, l).empty());
   l.point_steps = 0.5 * s.point_steps();
-  EXPECT_NE(impact::exceeds(s, l).find("point-steps"), std::string::npos);
+  EXPECT_NE(impact::exceeds(s, l).why.find("point-steps"), std::string::npos);
   req.resolution = 100000;
-  const impact::RunSize huge = impact::estimate_run_size(c, req, impact::kSphBytesPerPoint);
-  EXPECT_NE(impact::exceeds(huge, l).find("of memory"), std::string::npos);
+  const impact::RunSize huge = impact::estimate_run_size(c, req, sph_steps());
+  EXPECT_NE(impact::exceeds(huge, l).why.find("of memory"), std::string::npos);
 }
 
 TEST(OutputLock, SecondWriterIsRefusedUntilTheFirstLetsGo) {
@@ -130,4 +142,42 @@ TEST(KeptAside, CompareSkipsTheDirectoriesKeptBesideARun) {
   EXPECT_FALSE(io::is_kept_aside("a/sph_v600_r8_coh-off"));
   EXPECT_TRUE(io::is_kept_aside("a/b.partial"));
   fs::remove_all(sweep);
+}
+
+// The step count follows the time step the method will take: a deck's CFL
+// number, a fixed step, and conduction's diffusion limit (run_size.hpp).
+TEST(RunSize, StepsFollowTheMethodsTimeStep) {
+  deck::Case c = seed();
+  io::RunRequest req;
+  req.resolution = 12;
+  req.velocity = 780.0;
+  const double base = impact::estimate_run_size(c, req, sph_steps()).steps;
+  const impact::StepModel slow = sph_steps(0.02);
+  EXPECT_NEAR(impact::estimate_run_size(c, req, slow).steps / base, 10.0, 1e-3);
+  const impact::StepModel fixed = sph_steps(0.2, 1e-12, "sph.fixed_time_step");
+  const impact::RunSize f = impact::estimate_run_size(c, req, fixed);
+  EXPECT_EQ(f.steps, std::ceil(300e-9 / 1e-12));
+  impact::RunLimits l;
+  l.memory_bytes = 1e9;
+  l.point_steps = 1e6;
+  EXPECT_EQ(impact::exceeds(f, l).key, "sph.fixed_time_step");
+  // A free disk of 0 bytes is a limit, not "unknown".
+  l.point_steps = 1e30;
+  l.output_bytes = 0.0;
+  EXPECT_EQ(impact::exceeds(f, l).key, "output.frames");
+}
+
+TEST(RunSize, ABodyThinnerThanTwoSpacingsIsRefused) {
+  deck::Case c = seed();
+  io::RunRequest req;
+  req.resolution = 20;  // dx = 1.25 um
+  EXPECT_TRUE(impact::unresolvable_body(c, req).empty());
+  c.substrate.depth = 2.4e-6;
+  EXPECT_EQ(impact::unresolvable_body(c, req).key, "substrate.depth");
+  req.resolution = 10;
+  EXPECT_EQ(impact::unresolvable_body(c, req).key, "substrate.depth");
+  c.substrate.depth = 175e-6;
+  c.particle.shape = deck::ParticleShape::rectangle;
+  c.particle.height = 1e-12;
+  EXPECT_EQ(impact::unresolvable_body(c, req).key, "particle.height");
 }

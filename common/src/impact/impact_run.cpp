@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
@@ -91,7 +92,7 @@ RunSetup run_setup(const std::string& method, const deck::Case& c, const io::Run
     s.checkpoints.file = request.out_dir / kCheckpointFile;
     CheckpointHeader& h = s.checkpoints.header;
     h.run = run_identity(method, c, request);
-    h.deck_file = c.file;
+    h.deck_file = std::filesystem::absolute(c.file);  // --restart from any directory
     h.overrides = c.overrides;
     h.threads = omp_get_max_threads();
     h.force = request.force;
@@ -152,6 +153,7 @@ void restore_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& 
   probe.restore(ar);
   if (probe.steps() != header.steps)
     ar.fail("run.steps", "disagrees with the solver's step count");
+  if (loop.every < 1) ar.fail("loop.every", "must be at least one step");
   std::fprintf(stderr, "%s: resuming from %s at %.3f ns (step %lld)\n", setup.method.c_str(),
                setup.checkpoints.resume_from.string().c_str(), header.time * 1e9, header.steps);
 }
@@ -162,7 +164,9 @@ void checkpoint_if_due(const RunSetup& setup, LoopState& loop, io::TimeSeries& s
                        ImpactProbe& probe) {
   const double every = setup.checkpoints.every;
   if (!(every > 0.0) || probe.time() < loop.next_checkpoint) return;
-  while (loop.next_checkpoint <= probe.time()) loop.next_checkpoint += every;
+  // The first multiple of the interval past now, in one step (an interval
+  // of 1e-300 s must not count its way there).
+  loop.next_checkpoint = (std::floor(probe.time() / every) + 1.0) * every;
   try {
     const auto t0 = Clock::now();
     save_checkpoint(setup, loop, series, probe);
@@ -272,7 +276,10 @@ void write_impact_outputs(io::ResultRecord& rec, const io::TimeSeries& series,
                           const std::filesystem::path& dir) {
   try {
     std::filesystem::create_directories(dir);
-    std::filesystem::remove(dir / kCheckpointFile);  // the run is over: nothing to resume
+    // A finished run has nothing to resume; a failed one keeps its last
+    // checkpoint, so that --restart continues it once the cause is mended
+    // (a deleted frames file, a full disk).
+    if (rec.ok()) std::filesystem::remove(dir / kCheckpointFile);
     series.write_hdf5(dir / "series.h5");
     series.write_csv(dir / "series.csv");
   } catch (const std::exception& ex) {

@@ -22,7 +22,9 @@ void ProgressDisplay::update(long long step, double time, double dt) {
                  method_.c_str(), step, time * 1e9, end_time_ * 1e9, dt * 1e12, eta);
     std::fflush(stderr);
   } else if (fraction * 10.0 >= next_decile_) {
-    while (fraction * 10.0 >= next_decile_) ++next_decile_;
+    // The next decile after this one, in one step: a run far past its end
+    // time (fraction ~1e290) must not count its way there.
+    next_decile_ = fraction < 1.0 ? static_cast<int>(fraction * 10.0) + 1 : 11;
     std::fprintf(stderr, "%s: step %lld t = %.2f / %.2f ns dt = %.3g ps elapsed %.1f s ETA %.0f s\n",
                  method_.c_str(), step, time * 1e9, end_time_ * 1e9, dt * 1e12, elapsed, eta);
   }

@@ -15,17 +15,31 @@ namespace cs::impact {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-/// A time step at least this fraction of dx / (c_L + v): both solvers' CFL
-/// numbers and smoothing lengths give a larger one (sph_options, fem_options).
-constexpr double kCourantLowerBound = 0.2;
+/// The diffusion limit's factor on dx² / α (run_size.hpp, StepModel).
+constexpr double kDiffusionStepFactor = 0.1;
 /// Bytes one point writes per frame (position, velocity, stress, state, in
 /// double) and per series row (the impact_series columns).
 constexpr double kFrameBytesPerPoint = 64.0;
 constexpr double kSeriesRowBytes = 400.0;
 
-double particle_area(const deck::Case& c) {
+/// Lattice points of a w × d rectangle at spacing dx: at least one row and
+/// one column, as the lattice builders make them.
+double lattice_points(double w, double d, double dx) {
+  return std::max(1.0, std::ceil(w / dx)) * std::max(1.0, std::ceil(d / dx));
+}
+
+double particle_points(const deck::Case& c, double dx) {
   const double D = c.particle.diameter;
-  return c.particle.shape == deck::ParticleShape::disc ? 0.25 * kPi * D * D : D * c.particle.height;
+  if (c.particle.shape == deck::ParticleShape::disc)
+    return std::max(1.0, std::ceil(0.25 * kPi * D * D / (dx * dx)));
+  return lattice_points(D, c.particle.height, dx);
+}
+
+/// α = k / (ρ c_p) of a material, 0 when the run does not conduct heat.
+double diffusivity(const deck::Case& c, const std::string& material) {
+  if (!c.simulation.heat_conduction) return 0.0;
+  const mat::MaterialParams m = deck::case_material(c, material);
+  return m.thermal_conductivity / (m.rho0 * m.specific_heat);
 }
 
 std::string gigabytes(double bytes) {
@@ -36,23 +50,45 @@ std::string gigabytes(double bytes) {
 
 }  // namespace
 
-RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, double bytes_per_point) {
+RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, const StepModel& model) {
   const int resolution = req.resolution > 0 ? req.resolution : c.simulation.resolution;
   const double velocity = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
   const double dx = c.particle.diameter / resolution;
   RunSize s;
-  s.points = (particle_area(c) + c.substrate.width * c.substrate.depth) / (dx * dx);
+  s.points = particle_points(c, dx) + lattice_points(c.substrate.width, c.substrate.depth, dx);
   const double c_max =
       std::max(deck::case_material(c, c.particle.material).longitudinal_wave_speed(),
                deck::case_material(c, c.substrate.material).longitudinal_wave_speed());
-  const double dt = kCourantLowerBound * dx / (c_max + velocity);
-  s.steps = c.simulation.max_end_time / dt;
-  s.memory_bytes = s.points * bytes_per_point;
+  double dt = model.fixed_time_step > 0.0 ? model.fixed_time_step
+                                          : model.courant * dx / (c_max + velocity);
+  const double alpha = std::max(diffusivity(c, c.particle.material), diffusivity(c, c.substrate.material));
+  if (alpha > 0.0) dt = std::min(dt, kDiffusionStepFactor * dx * dx / alpha);
+  s.steps = std::ceil(c.simulation.max_end_time / dt);
+  s.step_key = model.step_key;
+  s.memory_bytes = s.points * model.bytes_per_point;
   const double series_rows =
       c.output.series_every > 0 ? s.steps / c.output.series_every : std::min(s.steps, 1e5);
   s.output_bytes = (c.output.frames + 1.0) * s.points * kFrameBytesPerPoint +
                    series_rows * kSeriesRowBytes;
   return s;
+}
+
+Refusal unresolvable_body(const deck::Case& c, const io::RunRequest& req) {
+  const int resolution = req.resolution > 0 ? req.resolution : c.simulation.resolution;
+  const double dx = c.particle.diameter / resolution;
+  auto too_thin = [&](const char* key, double size) -> Refusal {
+    if (size >= 2.0 * dx) return {};
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "%.4g m is thinner than two lattice spacings (2 D / resolution = %.4g m at "
+                  "resolution %d): the body cannot be represented",
+                  size, 2.0 * dx, resolution);
+    return {key, buf};
+  };
+  if (c.particle.shape == deck::ParticleShape::rectangle)
+    if (Refusal u = too_thin("particle.height", c.particle.height); !u.empty()) return u;
+  if (Refusal u = too_thin("substrate.depth", c.substrate.depth); !u.empty()) return u;
+  return {};
 }
 
 RunLimits machine_limits(const io::RunRequest& req) {
@@ -71,7 +107,7 @@ RunLimits machine_limits(const io::RunRequest& req) {
   return l;
 }
 
-std::string exceeds(const RunSize& size, const RunLimits& limits) {
+Refusal exceeds(const RunSize& size, const RunLimits& limits) {
   char buf[400];
   if (size.memory_bytes > limits.memory_bytes) {
     std::snprintf(buf, sizeof buf,
@@ -79,21 +115,22 @@ std::string exceeds(const RunSize& size, const RunLimits& limits) {
                   "(half this machine's) a run may take: lower the resolution, or --force",
                   gigabytes(size.memory_bytes).c_str(), size.points,
                   gigabytes(limits.memory_bytes).c_str());
-    return buf;
+    return {"simulation.resolution", buf};
   }
   if (size.point_steps() > limits.point_steps) {
     std::snprintf(buf, sizeof buf,
                   "the run needs about %.3g point-steps (%.3g points x %.3g steps), more than the "
-                  "%.3g a run may take: lower the resolution or simulation.max_end_time, or --force",
-                  size.point_steps(), size.points, size.steps, limits.point_steps);
-    return buf;
+                  "%.3g a run may take: %s the resolution or simulation.max_end_time, or --force",
+                  size.point_steps(), size.points, size.steps, limits.point_steps,
+                  size.step_key.empty() ? "lower" : "give a larger time step, lower");
+    return {size.step_key.empty() ? "simulation.resolution" : size.step_key, buf};
   }
-  if (limits.output_bytes > 0.0 && size.output_bytes > limits.output_bytes) {
+  if (limits.output_bytes >= 0.0 && size.output_bytes > limits.output_bytes) {
     std::snprintf(buf, sizeof buf,
                   "the run would write about %s, more than the %s free where it writes: lower "
                   "output.frames or the resolution, or --force",
                   gigabytes(size.output_bytes).c_str(), gigabytes(limits.output_bytes).c_str());
-    return buf;
+    return {"output.frames", buf};
   }
   return {};
 }

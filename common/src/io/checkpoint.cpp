@@ -3,6 +3,7 @@
 // rename, so that a kill while writing leaves the previous one intact.
 #include "cs/io/checkpoint.hpp"
 
+#include "cs/io/sha256.hpp"
 #include "hdf5_handle.hpp"
 
 #include <fcntl.h>
@@ -42,6 +43,36 @@ long long read_int_attribute(hid_t obj, const char* name) {
   long long value = -1;
   if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_LLONG, &value) < 0) return -1;
   return value;
+}
+
+/// The checksum of a dataset: SHA-256 of its elements as this binary holds
+/// them, a 64-character string attribute. A bit flipped anywhere in the
+/// data, or an edit that keeps the attributes, no longer matches.
+constexpr const char* kChecksum = "sha256";
+
+void write_checksum(hid_t obj, const void* data, std::size_t bytes, const std::string& what) {
+  const std::string sum = sha256_hex({static_cast<const char*>(data), bytes});
+  const hdf5::Handle type = hdf5::owned(H5Tcopy(H5T_C_S1), H5Tclose, what);
+  hdf5::check(H5Tset_size(type.get(), sum.size()), what);
+  const hdf5::Handle space = hdf5::owned(H5Screate(H5S_SCALAR), H5Sclose, what);
+  const hdf5::Handle attr = hdf5::owned(
+      H5Acreate2(obj, kChecksum, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
+  hdf5::check(H5Awrite(attr.get(), type.get(), sum.data()), what);
+}
+
+/// The stored checksum, empty when there is none or it is not 64 characters.
+std::string read_checksum(hid_t obj) {
+  if (H5Aexists(obj, kChecksum) <= 0) return {};
+  const hdf5::Handle attr(H5Aopen(obj, kChecksum, H5P_DEFAULT), H5Aclose);
+  if (!attr.valid()) return {};
+  const hdf5::Handle stored(H5Aget_type(attr.get()), H5Tclose);
+  if (!stored.valid() || H5Tget_class(stored.get()) != H5T_STRING || H5Tget_size(stored.get()) != 64)
+    return {};
+  const hdf5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  std::string sum(64, '\0');
+  if (!type.valid() || H5Tset_size(type.get(), 64) < 0 || H5Aread(attr.get(), type.get(), sum.data()) < 0)
+    return {};
+  return sum;
 }
 
 void sync_file(const std::filesystem::path& p) {
@@ -87,6 +118,7 @@ void CheckpointWriter::put(const std::string& name, const void* data, std::size_
   if (n > 0) hdf5::check(H5Dwrite(set.get(), file_type(kind), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), what);
   write_int_attribute(set.get(), "element_bytes", static_cast<long long>(bytes), what);
   write_int_attribute(set.get(), "kind", static_cast<long long>(kind), what);
+  write_checksum(set.get(), data, count * bytes, what);
 }
 
 void CheckpointWriter::commit() {
@@ -143,6 +175,12 @@ std::size_t CheckpointReader::count(const std::string& name, std::size_t bytes, 
   if (!space.valid() || H5Sget_simple_extent_ndims(space.get()) != 1 ||
       H5Sget_simple_extent_dims(space.get(), &n, nullptr) < 0)
     fail(name, "is not a one-dimensional array");
+  // No dataset holds more than the file: a flipped dimension must not
+  // become a resize to petabytes.
+  std::error_code ec;
+  const auto file_bytes = std::filesystem::file_size(impl_->file, ec);
+  const hsize_t element = kind == Kind::bytes ? 1 : bytes;
+  if (ec || n > file_bytes / element) fail(name, "claims more elements than the file holds");
   if (kind == Kind::bytes) {
     if (n % bytes != 0) fail(name, "holds a partial element");
     return static_cast<std::size_t>(n / bytes);
@@ -150,14 +188,17 @@ std::size_t CheckpointReader::count(const std::string& name, std::size_t bytes, 
   return static_cast<std::size_t>(n);
 }
 
-void CheckpointReader::get(const std::string& name, void* data, std::size_t bytes) const {
-  if (bytes == 0) return;
+void CheckpointReader::get(const std::string& name, void* data, std::size_t bytes, Kind kind) const {
   const hdf5::Handle set(H5Dopen2(impl_->h5.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
-  const hdf5::Handle type(H5Dget_type(set.get()), H5Tclose);
-  const hid_t memory = H5Tget_native_type(type.get(), H5T_DIR_ASCEND);
-  const herr_t rc = H5Dread(set.get(), memory, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  H5Tclose(memory);
-  if (rc < 0) fail(name, "cannot be read");
+  if (!set.valid()) fail(name, "cannot be opened");
+  const std::string stored = read_checksum(set.get());
+  if (stored.empty()) fail(name, "has no checksum (not a checkpoint of this csbench)");
+  // Read as the type this binary expects, whatever the file declares: HDF5
+  // converts, and the checksum tells whether the values are the ones written.
+  if (bytes > 0 && H5Dread(set.get(), file_type(kind), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+    fail(name, "cannot be read");
+  if (sha256_hex({static_cast<const char*>(data), bytes}) != stored)
+    fail(name, "does not match its checksum (the file is damaged or was edited)");
 }
 
 }  // namespace cs::io

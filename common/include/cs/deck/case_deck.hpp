@@ -12,6 +12,7 @@
 #include "cs/mat/material_model.hpp"
 #include "cs/mat/material_params.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -140,7 +141,11 @@ double max_impact_velocity(const Case& c);
 /// why not ("1e+07 m/s is beyond ...").
 std::string beyond_eos_fits(const Case& c, double v);
 
+/// The largest deck load_case reads (the seed deck is 4 kB).
+inline constexpr std::uintmax_t kMaxDeckBytes = std::uintmax_t{1} << 20;
+
 /// Loads and validates a deck; throws DeckError ("file:line:col: key: message").
+/// Only a regular file of at most kMaxDeckBytes is read.
 /// `overrides` are "section.key=value" assignments (csbench --set) applied
 /// before validation; the value is TOML ("10 MPa" may go without quotes) and
 /// is checked as strictly as the deck's own. They enter the deck's sha256.

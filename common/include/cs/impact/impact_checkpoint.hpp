@@ -8,7 +8,8 @@
 // `resume_from` rebuilds its solver from the deck, restores all of that and
 // continues the loop where the checkpoint left it: the result is bitwise that
 // of the uninterrupted run, for the same binary and thread count. The file
-// goes when the run ends, before its summary.json is written.
+// goes when the run ends well, before its summary.json is written; a failed
+// run keeps it in DIR.partial (and its failed record in DIR), to be continued.
 #pragma once
 
 #include "cs/io/result_record.hpp"

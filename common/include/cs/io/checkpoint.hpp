@@ -7,6 +7,8 @@
 //               arrays as HDF5 types (h5py reads them); other plain structs
 //               (material states, bonds) as their bytes, attribute
 //               "element_bytes" = sizeof the struct. Scalars are arrays of one.
+//               Attribute "sha256": the checksum of the elements, checked on
+//               reading, so that a damaged or edited file is refused.
 //
 // The classes that hold state list their variables once, in a member
 //   template <class Archive> void checkpoint(Archive& ar) { ar("x", x); … }
@@ -101,7 +103,7 @@ public:
   void operator()(const std::string& name, std::vector<T>& v) {
     static_assert(checkpoint_detail::is_plain<T>(), "checkpoint: plain data only");
     v.resize(count(name, sizeof(T), checkpoint_detail::kind_of<T>()));
-    get(name, v.data(), v.size() * sizeof(T));
+    get(name, v.data(), v.size() * sizeof(T), checkpoint_detail::kind_of<T>());
   }
   template <class T, std::size_t N>
   void operator()(const std::string& name, std::array<std::vector<T>, N>& a) {
@@ -111,11 +113,11 @@ public:
   void operator()(const std::string& name, T& scalar) {
     if (count(name, sizeof(T), checkpoint_detail::kind_of<T>()) != 1)
       fail(name, "holds an array where one value belongs");
-    get(name, &scalar, sizeof(T));
+    get(name, &scalar, sizeof(T), checkpoint_detail::kind_of<T>());
   }
   void operator()(const std::string& name, std::string& text) {
     text.resize(count(name, 1, checkpoint_detail::Kind::u8));
-    get(name, text.data(), text.size());
+    get(name, text.data(), text.size(), checkpoint_detail::Kind::u8);
   }
 
   bool has(const std::string& name) const;
@@ -126,7 +128,10 @@ public:
 private:
   /// Elements in `name`, after checking its kind and element size.
   std::size_t count(const std::string& name, std::size_t bytes, checkpoint_detail::Kind kind) const;
-  void get(const std::string& name, void* data, std::size_t bytes) const;
+  /// Reads `name` as `kind` into `bytes` bytes at `data`; throws unless it
+  /// matches the checksum it was written with.
+  void get(const std::string& name, void* data, std::size_t bytes,
+           checkpoint_detail::Kind kind) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

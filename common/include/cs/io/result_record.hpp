@@ -39,7 +39,11 @@ struct Provenance {
   /// (cs/deck/deck_materials.hpp): with the deck's values in the record,
   /// summary.json alone reruns the case.
   std::vector<mat::MaterialParams> materials;
+  std::string csbench_version;  ///< the release (project version), beside the commit
 };
+
+/// The version of this csbench (CMakeLists.txt project()), as `csbench --version` prints it.
+const char* csbench_version();
 
 struct ResultRecord {
   std::string method;  ///< "sph" or "fem"

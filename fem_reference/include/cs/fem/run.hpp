@@ -3,6 +3,7 @@
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
+#include "cs/impact/run_size.hpp"
 #include "cs/io/result_record.hpp"
 #include "cs/io/run_request.hpp"
 
@@ -20,6 +21,8 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request);
 /// Throws the located deck::DeckError for the first thing in `c` the FEM
 /// reference refuses before it starts (the [fem] section, a particle shape or
 /// substrate it cannot mesh), so that `csbench check` says what `run` would.
-void check_deck(const deck::Case& c);
+/// Returns how its time step and memory scale with the lattice, for the
+/// run-size estimate.
+impact::StepModel check_deck(const deck::Case& c);
 
 }  // namespace cs::fem

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
+#include "cs/impact/run_size.hpp"
 #include "cs/io/result_record.hpp"
 #include "cs/io/run_request.hpp"
 
@@ -19,7 +20,8 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& req);
 
 /// Throws the located deck::DeckError for the first thing in `c` the SPH
 /// solver refuses before it starts (the [sph] section, the geometry), so that
-/// `csbench check` says what `run` would.
-void check_deck(const deck::Case& c);
+/// `csbench check` says what `run` would. Returns how its time step and
+/// memory scale with the lattice, for the run-size estimate.
+impact::StepModel check_deck(const deck::Case& c);
 
 }  // namespace cs::sph
