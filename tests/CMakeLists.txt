@@ -68,6 +68,12 @@ if(TARGET cs_sph)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/integrity_test.sh $<TARGET_FILE:csbench>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/integrity)
   set_tests_properties(csbench.integrity PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # A short run of the checkpoint and record fuzzer (scripts/sanitize.sh runs
+  # it for ten minutes under ASan): no crash, hang or silently other result.
+  add_test(NAME csbench.fuzz_records
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_records.py --csbench $<TARGET_FILE:csbench>
+            --trials 24 --seed 1 --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_records)
+  set_tests_properties(csbench.fuzz_records PROPERTIES LABELS regression ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
 # Per method, on the seed deck with the small substrate of the MPI sweep test:

@@ -136,4 +136,31 @@ bool NeighborSearch::fill(const ParticleData& p, double r2_list, double r2_pair,
   return ok;
 }
 
+namespace {
+
+/// The first fault of a strided list: its size, a count outside [0, stride]
+/// or an entry outside [0, bound).
+std::string list_fault(const char* name, const std::vector<int>& count, const std::vector<int>& list,
+                       int stride, std::size_t n, std::size_t bound) {
+  const std::string at = std::string("sph.neighbors.") + name;
+  if (stride < 1 || count.size() != n || list.size() != n * static_cast<std::size_t>(stride))
+    return at + " does not fit the run's " + std::to_string(n) + " particles";
+  for (std::size_t i = 0; i < n; ++i) {
+    if (count[i] < 0 || count[i] > stride) return at + " has a count outside [0, its stride]";
+    for (int k = 0; k < count[i]; ++k) {
+      const int j = list[i * static_cast<std::size_t>(stride) + static_cast<std::size_t>(k)];
+      if (j < 0 || static_cast<std::size_t>(j) >= bound) return at + " names no particle";
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::string NeighborSearch::restored_fault(std::size_t n) const {
+  if (x_build_.size() != n || y_build_.size() != n) return "sph.neighbors.x_build does not fit the run";
+  if (std::string why = list_fault("list", count_, list_, stride_, n, 2 * n); !why.empty()) return why;
+  return list_fault("pair_list", pair_count_, pair_list_, pair_stride_, n, n);
+}
+
 }  // namespace cs::sph

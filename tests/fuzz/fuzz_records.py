@@ -32,6 +32,9 @@ WORK/failures with its description.
   fuzz_records.py --csbench build/release/benchmarks/csbench --seconds 180
   fuzz_records.py --csbench build/asan/benchmarks/csbench --seconds 600 --seed 2
 (--seconds bounds the trials, not the baseline; --trials N stops after N.)
+Under ASan give it the sanitizer options of scripts/sanitize.sh, which runs it
+(allocator_may_return_null=1 among them: HDF5 mallocs sizes read from a
+damaged file and handles the NULL).
 """
 import argparse
 import collections

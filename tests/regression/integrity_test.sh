@@ -103,6 +103,28 @@ with h5py.File('edited.partial/checkpoint.h5', 'r+') as f: $edit" || fail "h5py 
   [ -f edited.partial/checkpoint.h5 ] || fail "a refused checkpoint was removed"
 done
 
+# 8b. One crafted with its checksum recomputed must still fit the run.
+for edit in "sph.neighbors.list:0:1000000000" "sph.neighbors.count:0:-7" "sph.contact.pairs.a:0:1000000000"; do
+  rm -rf crafted crafted.partial && cp -r pristine.partial crafted.partial
+  crafted=$(/usr/bin/python3 - "$edit" << 'EOF'
+import hashlib, sys
+import h5py, numpy as np
+name, index, value = sys.argv[1].split(":")
+with h5py.File("crafted.partial/checkpoint.h5", "r+") as f:
+    d = f[name]
+    data = d[()]
+    if data.size:
+        data[int(index)] = int(value)
+        d[...] = data
+        d.attrs.modify("sha256", np.bytes_(hashlib.sha256(data.tobytes()).hexdigest()))
+    print("crafted" if data.size else "empty")
+EOF
+)
+  [ "$crafted" = crafted ] || fail "could not craft $edit ($crafted)"
+  refuses "checkpoint\.h5: sph\.(neighbors|contact)\.[a-z_.]+ (names no|has a count outside)" \
+    "$csbench" run --restart crafted
+done
+
 # 9. Records read back strictly; a status with '|' and a newline stays one cell.
 for v in 700 800; do
   mkdir -p recs/sph_v${v}_r8_coh-off && cp mine/summary.json recs/sph_v${v}_r8_coh-off/

@@ -54,6 +54,7 @@ void write_checksum(hid_t obj, const void* data, std::size_t bytes, const std::s
   const std::string sum = sha256_hex({static_cast<const char*>(data), bytes});
   const hdf5::Handle type = hdf5::owned(H5Tcopy(H5T_C_S1), H5Tclose, what);
   hdf5::check(H5Tset_size(type.get(), sum.size()), what);
+  hdf5::check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), what);  // 64 characters, no terminator
   const hdf5::Handle space = hdf5::owned(H5Screate(H5S_SCALAR), H5Sclose, what);
   const hdf5::Handle attr = hdf5::owned(
       H5Acreate2(obj, kChecksum, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, what);
@@ -65,13 +66,14 @@ std::string read_checksum(hid_t obj) {
   if (H5Aexists(obj, kChecksum) <= 0) return {};
   const hdf5::Handle attr(H5Aopen(obj, kChecksum, H5P_DEFAULT), H5Aclose);
   if (!attr.valid()) return {};
+  // Read in the attribute's own type (null-terminated or null-padded, as
+  // the writer chose): a conversion could cut the 64th character.
   const hdf5::Handle stored(H5Aget_type(attr.get()), H5Tclose);
-  if (!stored.valid() || H5Tget_class(stored.get()) != H5T_STRING || H5Tget_size(stored.get()) != 64)
+  if (!stored.valid() || H5Tget_class(stored.get()) != H5T_STRING ||
+      H5Tis_variable_str(stored.get()) != 0 || H5Tget_size(stored.get()) != 64)
     return {};
-  const hdf5::Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
   std::string sum(64, '\0');
-  if (!type.valid() || H5Tset_size(type.get(), 64) < 0 || H5Aread(attr.get(), type.get(), sum.data()) < 0)
-    return {};
+  if (H5Aread(attr.get(), stored.get(), sum.data()) < 0) return {};
   return sum;
 }
 

@@ -62,6 +62,7 @@
 #include "cs/sph/neighbor_search.hpp"
 #include "cs/sph/particle_system.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -117,6 +118,28 @@ struct ContactPairs {
     ar(at + "bond", bond), ar(at + "a_offset", a_offset), ar(at + "b_offset", b_offset);
     ar(at + "b_pairs", b_pairs), ar(at + "dissipated_cohesive", dissipated_cohesive);
     ar(at + "departed_bonds", departed_bonds);
+  }
+
+  /// After a restore into a system of `n` particles: empty when every pair
+  /// array has one entry per pair and every pair names two particles.
+  std::string restored_fault(std::size_t n) const {
+    const std::size_t m = a.size();
+    for (std::size_t s : {b.size(), fx.size(), fy.size(), energy.size(), cohesive.size(),
+                          ref_nx.size(), ref_ny.size(), bond_length.size(), bond_energy.size(),
+                          touching.size(), bonded.size(), proposed.size(), distance.size(),
+                          weight.size(), bond.size()})
+      if (s != m) return "sph.contact.pairs has arrays of different lengths";
+    for (std::size_t q = 0; q < m; ++q)
+      if (a[q] < 0 || b[q] < 0 || static_cast<std::size_t>(a[q]) >= n || static_cast<std::size_t>(b[q]) >= n)
+        return "sph.contact.pairs names no particle";
+    for (int q : b_pairs)
+      if (q < 0 || static_cast<std::size_t>(q) >= m) return "sph.contact.pairs.b_pairs names no pair";
+    for (const std::vector<int>* off : {&a_offset, &b_offset})
+      for (std::size_t k = 0; k < off->size(); ++k)
+        if ((*off)[k] < 0 || static_cast<std::size_t>((*off)[k]) > std::max(m, b_pairs.size()) ||
+            (k > 0 && (*off)[k] < (*off)[k - 1]))
+          return "sph.contact.pairs has offsets out of order";
+    return {};
   }
 };
 

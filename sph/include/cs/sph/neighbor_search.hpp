@@ -81,6 +81,11 @@ public:
     ar(at + "mean_count", mean_count_), ar(at + "builds", builds_);
   }
 
+  /// After a restore into a system of `n` particles: empty when every list
+  /// has its size, every count lies in [0, its stride] and every entry names
+  /// a particle (or a reflection, < 2n); otherwise what does not.
+  std::string restored_fault(std::size_t n) const;
+
 private:
   bool fill(const ParticleData& p, double r2_list, double r2_pair, int body_a, int body_b,
             bool mirror_axis);

@@ -51,6 +51,19 @@ struct ParticleData {
     ar(at + "plastic_work", plastic_work), ar(at + "viscous_work", viscous_work);
     ar(at + "body", body), ar(at + "constraint", constraint), ar(at + "state", state);
   }
+
+  /// After a restore: empty when every field has `n` entries and every
+  /// particle's body is one of the `bodies`.
+  std::string restored_fault(std::size_t n, std::size_t bodies) const {
+    for (std::size_t s : {x.size(), y.size(), vx.size(), vy.size(), ax.size(), ay.size(), x0.size(),
+                          y0.size(), mass.size(), rho.size(), sound_speed.size(), sxx.size(),
+                          sxy.size(), syy.size(), szz.size(), plastic_work.size(),
+                          viscous_work.size(), body.size(), constraint.size(), state.size()})
+      if (s != n) return "sph.particles has not the run's " + std::to_string(n) + " particles";
+    for (int b : body)
+      if (b < 0 || static_cast<std::size_t>(b) >= bodies) return "sph.particles.body names no body";
+    return {};
+  }
 };
 
 /// A body: a contiguous range of particles made of one material.

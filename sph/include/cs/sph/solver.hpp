@@ -141,6 +141,7 @@ public:
   /// from the same deck and then restored continues bitwise as the saved one.
   template <class Archive>
   void checkpoint(Archive& ar) {
+    const std::size_t n = sys_.particles.size();  // as the deck built it
     sys_.particles.checkpoint(ar, "sph.particles.");
     nbr_.checkpoint(ar, "sph.neighbors.");
     contact_.checkpoint(ar, "sph.contact.");
@@ -156,6 +157,17 @@ public:
     ar("sph.solver.near", near_), ar("sph.solver.near_count", near_count_);
     ar("sph.solver.t", t_), ar("sph.solver.dt", dt_), ar("sph.solver.dt_first", dt_first_);
     ar("sph.solver.steps", steps_), ar("sph.solver.failure", failure_);
+    if constexpr (!Archive::saving) {
+      // A checkpoint that passed its checksums must still fit this run: an
+      // index out of range would be read as memory, not as a particle.
+      std::string why = sys_.particles.restored_fault(n, sys_.bodies.size());
+      if (why.empty()) why = nbr_.restored_fault(n);
+      if (why.empty()) why = contact_.pairs().restored_fault(n);
+      if (!why.empty()) {  // "<dataset> <what is wrong>"
+        const std::size_t space = why.find(' ');
+        ar.fail(why.substr(0, space), why.substr(space + 1));
+      }
+    }
   }
 
 private:
