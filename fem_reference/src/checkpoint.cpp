@@ -5,6 +5,8 @@
 // edges of the initial mesh) is rebuilt by the constructor instead.
 #include "solver_state.hpp"
 
+#include <string>
+
 namespace cs::fem {
 
 namespace {
@@ -58,6 +60,42 @@ void checkpoint_state(Archive& ar, Solver& m) {
   ar("fem.rezone.shear_elastic_change", m.rezone_totals.shear_elastic_change);
 }
 
+/// After a restore into a mesh of `nodes` nodes and `elements` elements:
+/// empty when every index the state holds names a node, an element or a
+/// segment of it; otherwise "<dataset> <what is wrong>". A checkpoint that
+/// passed its checksums must still fit the run: an index out of range would
+/// be read as memory.
+template <class Solver>
+std::string restored_fault(const Solver& m, std::size_t nodes, std::size_t elements) {
+  for (std::size_t s : {m.v.size(), m.a.size(), m.f_int.size(), m.f_con.size(), m.mass.size(),
+                        m.fixed.size(), m.v_fixed.size(), m.active_elements.size(), m.orphan.size()})
+    if (s != nodes) return "fem.node.v and its kin do not fit the mesh's nodes";
+  for (std::size_t s : {m.el_mass.size(), m.el_length.size(), m.el_dt.size(), m.el_node_mass.size(),
+                        m.el_heat.size(), m.el_jratio.size(), m.el_reweighted.size(), m.f_el.size()})
+    if (s != elements) return "fem.element.mass and its kin do not fit the mesh's elements";
+  for (std::size_t s : {m.state.size(), m.sigma.size(), m.qp_mass.size()})
+    if (s != 4 * elements) return "fem.point.state and its kin do not fit the mesh's points";
+  if (m.adj_start.size() != nodes + 1 || m.adj_start.front() != 0 || m.adj_start.back() != m.adj_item.size())
+    return "fem.adjacency.start does not fit the mesh";
+  for (std::size_t n = 0; n < nodes; ++n)
+    if (m.adj_start[n] > m.adj_start[n + 1]) return "fem.adjacency.start is out of order";
+  for (unsigned item : m.adj_item)
+    if (item >= 4 * elements) return "fem.adjacency.item names no element";
+  const auto& c = m.contact;
+  for (int b = 0; b < 2; ++b) {
+    for (const auto& seg : c.segments[b])
+      if (seg[0] >= nodes || seg[1] >= nodes) return "fem.contact.segments names no node";
+    for (unsigned n : c.surface_nodes[b])
+      if (n >= nodes) return "fem.contact.surface_nodes names no node";
+    if (c.segment_h0[b].size() != c.segments[b].size() || c.fresh_segment[b].size() > c.segments[b].size())
+      return "fem.contact.segment_h0 does not fit the segments";
+    for (std::size_t s : {c.penetrating[b].size(), c.pen_offset[b].size(), c.pen_last[b].size()})
+      if (s > nodes) return "fem.contact.penetrating does not fit the mesh";
+  }
+  if (c.bonds.size() > nodes || c.fresh_node.size() > nodes) return "fem.contact.bonds does not fit the mesh";
+  return {};
+}
+
 }  // namespace
 
 void ExplicitSolver::save(io::CheckpointWriter& ar) {
@@ -73,6 +111,10 @@ void ExplicitSolver::restore(io::CheckpointReader& ar, const std::filesystem::pa
     ar.fail("fem.node.x", "is of a mesh of " + std::to_string(m.x.size()) + " nodes and " +
                               std::to_string(m.eroded.size()) + " elements; this deck's has " +
                               std::to_string(nodes) + " and " + std::to_string(elements));
+  if (const std::string why = restored_fault(m, nodes, elements); !why.empty()) {
+    const std::size_t space = why.find(' ');
+    ar.fail(why.substr(0, space), why.substr(space + 1));
+  }
   m.index_vertices();  // derived from the restored segments
   std::vector<double> times;
   ar("fem.frames.times", times);

@@ -76,12 +76,16 @@ refuses "--threads: Value -5 not in range" "$csbench" run "$deck" --threads -5
 
 # 7. A failed restart keeps its checkpoint; --restart works from any directory
 #    and refuses another method.
-"$csbench" run "$deck" "${small[@]}" --set simulation.resolution=12 --set simulation.settle_time=0 \
-  --velocity 700 --checkpoint-every "10 ns" --out long > /dev/null 2>&1 &
-pid=$!
-for _ in $(seq 600); do [ -f long.partial/checkpoint.h5 ] && break; sleep 0.05; done
-kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
-[ -f long.partial/checkpoint.h5 ] || fail "no checkpoint to restart from"
+# killed_after_checkpoint METHOD DIR: a run killed once its first checkpoint is on disk.
+killed_after_checkpoint() {
+  "$csbench" run "$deck" --method "$1" "${small[@]}" --set simulation.resolution=12 \
+    --set simulation.settle_time=0 --velocity 700 --checkpoint-every "10 ns" --out "$2" > /dev/null 2>&1 &
+  local pid=$!
+  for _ in $(seq 600); do [ -f "$2.partial/checkpoint.h5" ] && break; sleep 0.05; done
+  kill -9 $pid 2> /dev/null; wait $pid 2> /dev/null
+  [ -f "$2.partial/checkpoint.h5" ] || fail "no $1 checkpoint to restart from"
+}
+killed_after_checkpoint sph long
 cp -r long.partial pristine.partial
 refuses "the checkpoint is of a sph run, not fem" "$csbench" run --restart long --method fem
 rm long.partial/frames.h5
@@ -104,9 +108,13 @@ with h5py.File('edited.partial/checkpoint.h5', 'r+') as f: $edit" || fail "h5py 
 done
 
 # 8b. One crafted with its checksum recomputed must still fit the run.
-for edit in "sph.neighbors.list:0:1000000000" "sph.neighbors.count:0:-7" "sph.contact.pairs.a:0:1000000000"; do
-  rm -rf crafted crafted.partial && cp -r pristine.partial crafted.partial
-  crafted=$(/usr/bin/python3 - "$edit" << 'EOF'
+killed_after_checkpoint fem fem_long
+mv fem_long.partial fem_pristine.partial
+for edit in "pristine:sph.neighbors.list:0:1000000000" "pristine:sph.neighbors.count:0:-7" \
+            "pristine:sph.contact.pairs.a:0:1000000000" "fem_pristine:fem.adjacency.item:3:255" \
+            "fem_pristine:fem.contact.segments.1:3:255"; do
+  rm -rf crafted crafted.partial && cp -r "${edit%%:*}.partial" crafted.partial
+  crafted=$(/usr/bin/python3 - "${edit#*:}" << 'EOF'
 import hashlib, sys
 import h5py, numpy as np
 name, index, value = sys.argv[1].split(":")
@@ -121,7 +129,7 @@ with h5py.File("crafted.partial/checkpoint.h5", "r+") as f:
 EOF
 )
   [ "$crafted" = crafted ] || fail "could not craft $edit ($crafted)"
-  refuses "checkpoint\.h5: sph\.(neighbors|contact)\.[a-z_.]+ (names no|has a count outside)" \
+  refuses "checkpoint\.h5: (sph|fem)\.[a-z_.]+ (names no|has a count outside)" \
     "$csbench" run --restart crafted
 done
 
