@@ -43,6 +43,20 @@ bool is_unmarked_run(const fs::path& dir) {
   return summary;
 }
 
+/// A sweep directory csbench wrote before markers: its tables, the locks of
+/// its runs, and run directories (with those kept beside them).
+bool is_unmarked_sweep(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const bool table = name.rfind("sweep.", 0) == 0;  // sweep.csv, sweep.json and their .tmp
+    const bool lock = name.front() == '.' && name.size() > 5 && name.substr(name.size() - 5) == ".lock";
+    const bool run = e.is_directory() && (fs::is_regular_file(e.path() / marker_name(OutputKind::run)) ||
+                                          is_unmarked_run(e.path()));
+    if (!(e.is_regular_file() && (table || lock)) && !run) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 fs::path normal_output_path(const std::string& text) {
@@ -64,7 +78,7 @@ void claim_output_dir(const fs::path& dir, OutputKind kind) {
                                 "into a new, an empty or a csbench " + kind_name(kind) + " directory");
   if (fs::is_empty(dir, ec) || fs::is_regular_file(dir / marker_name(kind))) return;
   if (kind == OutputKind::run && is_unmarked_run(dir)) return;
-  if (kind == OutputKind::sweep && fs::is_regular_file(dir / "sweep.json")) return;
+  if (kind == OutputKind::sweep && is_unmarked_sweep(dir)) return;
   throw std::invalid_argument(refusal + "holds files csbench did not write (no " +
                               marker_name(kind) + "); pick a new or an empty directory");
 }

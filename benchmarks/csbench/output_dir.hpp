@@ -4,7 +4,8 @@
 // ".csbench-sweep"). Anything else — a user's folder with a thesis in it, a
 // file — is refused in one line before anything is touched. Directories
 // written before markers existed count as csbench's when they hold only
-// files a run writes (a run) or a sweep.json (a sweep).
+// files a run writes (a run), or only a sweep's tables, locks and run
+// directories (a sweep).
 #pragma once
 
 #include <filesystem>

@@ -47,6 +47,13 @@ TEST(OutputDir, OnlyCsbenchsOwnIsClaimed) {
   EXPECT_NO_THROW(cs::bench::claim_output_dir(root / "old", OutputKind::run));
   std::ofstream(root / "old" / "thesis.tex") << "x";
   EXPECT_THROW(cs::bench::claim_output_dir(root / "old", OutputKind::run), std::invalid_argument);
+  // A sweep written before markers: its tables, run locks and runs, nothing else.
+  fs::create_directories(root / "sweep");
+  fs::copy(root / "run", root / "sweep" / "sph_v600_r8_coh-off");
+  for (const char* f : {"sweep.csv", ".sph_v600_r8_coh-off.lock"}) std::ofstream(root / "sweep" / f) << "x";
+  EXPECT_NO_THROW(cs::bench::claim_output_dir(root / "sweep", OutputKind::sweep));
+  std::ofstream(root / "sweep" / "thesis.tex") << "x";
+  EXPECT_THROW(cs::bench::claim_output_dir(root / "sweep", OutputKind::sweep), std::invalid_argument);
   cs::bench::remove_output_dir(root / "run", OutputKind::run);
   EXPECT_FALSE(fs::exists(root / "run"));
   fs::remove_all(root);
