@@ -149,11 +149,17 @@ void restore_checkpoint(const RunSetup& setup, LoopState& loop, io::TimeSeries& 
                         ImpactProbe& probe) {
   io::CheckpointReader ar(setup.checkpoints.resume_from);
   CheckpointHeader header;
-  checkpoint_loop(ar, header, loop, series);
+  // Into copies: a refused checkpoint leaves the loop and the series that a
+  // failed run then writes as they were.
+  LoopState restored_loop = loop;
+  io::TimeSeries restored_series = series;
+  checkpoint_loop(ar, header, restored_loop, restored_series);
   probe.restore(ar);
   if (probe.steps() != header.steps)
     ar.fail("run.steps", "disagrees with the solver's step count");
-  if (loop.every < 1) ar.fail("loop.every", "must be at least one step");
+  if (restored_loop.every < 1) ar.fail("loop.every", "must be at least one step");
+  loop = std::move(restored_loop);
+  series = std::move(restored_series);
   std::fprintf(stderr, "%s: resuming from %s at %.3f ns (step %lld)\n", setup.method.c_str(),
                setup.checkpoints.resume_from.string().c_str(), header.time * 1e9, header.steps);
 }

@@ -197,10 +197,13 @@ void CheckpointReader::get(const std::string& name, void* data, std::size_t byte
   if (stored.empty()) fail(name, "has no checksum (not a checkpoint of this csbench)");
   // Read as the type this binary expects, whatever the file declares: HDF5
   // converts, and the checksum tells whether the values are the ones written.
-  if (bytes > 0 && H5Dread(set.get(), file_type(kind), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+  // Into a buffer first: a refused dataset leaves its variable as it was.
+  std::string buffer(bytes, '\0');
+  if (bytes > 0 && H5Dread(set.get(), file_type(kind), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
     fail(name, "cannot be read");
-  if (sha256_hex({static_cast<const char*>(data), bytes}) != stored)
+  if (sha256_hex(buffer) != stored)
     fail(name, "does not match its checksum (the file is damaged or was edited)");
+  if (bytes > 0) std::memcpy(data, buffer.data(), bytes);
 }
 
 }  // namespace cs::io

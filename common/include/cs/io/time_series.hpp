@@ -32,11 +32,17 @@ public:
   /// The rows so far (run checkpoints); the columns are the run's own.
   template <class Archive>
   void checkpoint(Archive& ar, const std::string& at) {
-    ar(at + "data", data_), ar(at + "rows", rows_);
-    if (data_.size() != rows_ * columns_.size())
-      throw std::runtime_error("checkpoint: the series has " + std::to_string(data_.size()) +
-                               " values for " + std::to_string(rows_) + " rows of " +
+    std::vector<double> data = data_;
+    std::size_t rows = rows_;
+    ar(at + "data", data), ar(at + "rows", rows);
+    // Restored only whole and consistent: a failed restart writes the series
+    // it has, and rows must match the data they index.
+    if (data.size() != rows * columns_.size())
+      throw std::runtime_error("checkpoint: the series has " + std::to_string(data.size()) +
+                               " values for " + std::to_string(rows) + " rows of " +
                                std::to_string(columns_.size()) + " columns");
+    data_ = std::move(data);
+    rows_ = rows;
   }
 
 private:
