@@ -111,10 +111,7 @@ void ExplicitSolver::restore(io::CheckpointReader& ar, const std::filesystem::pa
     ar.fail("fem.node.x", "is of a mesh of " + std::to_string(m.x.size()) + " nodes and " +
                               std::to_string(m.eroded.size()) + " elements; this deck's has " +
                               std::to_string(nodes) + " and " + std::to_string(elements));
-  if (const std::string why = restored_fault(m, nodes, elements); !why.empty()) {
-    const std::size_t space = why.find(' ');
-    ar.fail(why.substr(0, space), why.substr(space + 1));
-  }
+  if (const std::string why = restored_fault(m, nodes, elements); !why.empty()) ar.fail(why);
   m.index_vertices();  // derived from the restored segments
   std::vector<double> times;
   ar("fem.frames.times", times);

@@ -165,6 +165,11 @@ void CheckpointReader::fail(const std::string& name, const std::string& why) con
   throw std::runtime_error("checkpoint " + impl_->file.string() + ": " + name + " " + why);
 }
 
+void CheckpointReader::fail(const std::string& fault) const {
+  const std::size_t space = fault.find(' ');
+  fail(fault.substr(0, space), space == std::string::npos ? "" : fault.substr(space + 1));
+}
+
 std::size_t CheckpointReader::count(const std::string& name, std::size_t bytes, Kind kind) const {
   if (!has(name)) fail(name, "is missing (written by another version of csbench?)");
   const hdf5::Handle set(H5Dopen2(impl_->h5.get(), name.c_str(), H5P_DEFAULT), H5Dclose);

@@ -123,6 +123,8 @@ public:
   bool has(const std::string& name) const;
   const std::filesystem::path& file() const;
   [[noreturn]] void fail(const std::string& name, const std::string& why) const;
+  /// The same for a fault written "<dataset> <what is wrong>" (restored_fault).
+  [[noreturn]] void fail(const std::string& fault) const;
   static constexpr bool saving = false;
 
 private:

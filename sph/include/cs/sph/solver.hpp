@@ -163,10 +163,7 @@ public:
       std::string why = sys_.particles.restored_fault(n, sys_.bodies.size());
       if (why.empty()) why = nbr_.restored_fault(n);
       if (why.empty()) why = contact_.pairs().restored_fault(n);
-      if (!why.empty()) {  // "<dataset> <what is wrong>"
-        const std::size_t space = why.find(' ');
-        ar.fail(why.substr(0, space), why.substr(space + 1));
-      }
+      if (!why.empty()) ar.fail(why);
     }
   }
 
