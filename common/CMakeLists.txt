@@ -24,6 +24,7 @@ add_library(cs_common
   src/impact/material_point_frames.cpp
   src/impact/progress_display.cpp
   src/impact/run_size.cpp
+  src/impact/run_validity.cpp
 )
 add_library(cs::common ALIAS cs_common)
 target_include_directories(cs_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -35,7 +35,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "
 import csbench_runs  # noqa: E402
 from sweep_figures import richardson  # noqa: E402
 sys.path.insert(0, os.path.dirname(__file__))
-import fem_interpenetration  # noqa: E402
 import fem_interface_sheets  # noqa: E402
 
 # (record key, label, unit scale, unit, target relative difference or None)
@@ -56,27 +55,38 @@ LOCALISING = {"max_eqps", "max_temperature_K"}
 
 def load_ladders(items):
     """{method: {(velocity, resolution): (run_dir, record)}} of the ok runs;
-    an FEM record carries "_tangled", its deep nodes at the end."""
+    a tangled FEM record carries "_thinnest", its thinnest interface element."""
     out = {}
     for item in items:
         method, d = item.split("=", 1)
         for run_dir, rec in csbench_runs.find_runs([d], on_error=lambda *_: None):
             if rec.get("method") == method and not rec.get("cohesion"):
-                rec["_tangled"] = (fem_interpenetration.deep_nodes_at_end(run_dir, rec)
-                                   if method == "fem" else 0)
-                if rec["_tangled"]:  # why: how thin its interface elements got
+                if tangled_points(rec) and method == "fem":  # why: how thin its interface elements got
                     rec["_thinnest"] = fem_interface_sheets.thinnest_interface(run_dir, rec)
                 out.setdefault(method, {})[(rec["velocity_m_s"], rec["resolution"])] = (run_dir, rec)
     return out
 
 
-def final_energies(run_dir):
-    """{column: value} of the series' last row and E0 (its first total)."""
+def tangled_points(rec):
+    """The particle points deep inside the substrate at the run's end (its
+    record's validity verdict; 0 for a failed run without one)."""
+    v = csbench_runs.validity(rec)
+    return v["tangled_points"] if v else 0
+
+
+def rebound_share(rec):
+    """The rebound energy COR² E0 over E0 (the record's)."""
+    v = csbench_runs.validity(rec)
+    return v["rebound_energy"] / v["initial_energy"]
+
+
+def final_energies(run_dir, rec):
+    """{column: value} of the series' last row and the record's E0."""
     s = csbench_runs.read_series(run_dir, required=False)
     if s is None:
         return None
     last = {k: float(v[-1]) for k, v in s.items()}
-    last["E0"] = float(s["total"][0]) if "total" in s else float("nan")
+    last["E0"] = csbench_runs.validity(rec)["initial_energy"]
     return last
 
 
@@ -93,14 +103,9 @@ def pct_cell(x, prefix, digits):
 
 
 def crater_lost(rec):
-    """The crater is measured on the substrate points of the undeformed top
-    surface (docs/design.md). Where FEM erodes the surface elements under the
-    particle those points are gone, and what is left reads a crater a
-    hundredth of the particle's penetration; where its folded jet drags
-    surface nodes tens of µm deep, the crater reads several times the
-    penetration. Neither is a measurement."""
-    crater, pen = rec.get("crater_depth_m", 0.0), rec.get("penetration_depth_m", 0.0)
-    return crater < 0.2 * pen or crater > 3.0 * pen
+    """Whether the crater was read on what erosion left of the surface under
+    the particle (the record's validity verdict): no measurement."""
+    return csbench_runs.validity(rec)["crater_lost"]
 
 
 def why_missing(rec):
@@ -108,7 +113,7 @@ def why_missing(rec):
         return ""
     if rec.get("status") != "ok":
         return "failed"
-    if rec.get("_tangled"):
+    if tangled_points(rec):
         return "tangled‡"
     return "lost†"
 
@@ -118,7 +123,7 @@ def value(rec, key):
     tangled (at its end the FEM mesh had particle nodes inside the substrate,
     so the bodies were no longer two solids in contact and no metric of the
     run is one of the impact); the crater lost."""
-    if rec is None or rec.get("status") != "ok" or rec.get("_tangled"):
+    if rec is None or rec.get("status") != "ok" or tangled_points(rec):
         return None
     if key == "crater_depth_m" and crater_lost(rec):
         return None
@@ -255,7 +260,7 @@ def why_apart(ladders, v, key, fin):
         else:
             estimate[m] = f
         finer = [r for (vv, r) in ladders[m] if vv == v and r > r_used]
-        if finer and all(ladders[m][(v, r)][1].get("_tangled") for r in finer):
+        if finer and all(tangled_points(ladders[m][(v, r)][1]) for r in finer):
             thin = [t for r in finer if (t := ladders[m][(v, r)][1].get("_thinnest")) is not None]
             sheets = f", interface elements crushed to {min(thin):.2f} D/r" if thin else ""
             notes.append(f"{m.upper()} r = {', '.join(map(str, sorted(finer)))} tangled‡{sheets}")
@@ -309,29 +314,26 @@ def driver_lines(ladders, velocities):
             if not rs:
                 continue
             run_dir, rec = ladders[m][(v, max(rs))]
-            e = final_energies(run_dir)
+            e = final_energies(run_dir, rec)
             if e is None or rec.get("status") != "ok":
                 continue
             E0 = e["E0"]
-            cor, err = rec["cor"], rec["energy"]["total_error_rel"]
+            err = rec["energy"]["total_error_rel"]
             ratio = error_ratio(rec)
             ke0 = 0.5 * v * v
             mass = E0 / ke0 if ke0 > 0 else float("nan")  # the particle's: E0 = ½ m v²
             ep = e.get("eroded_particle_mass", 0.0)
-            mark = f" (tangled‡: {rec['_tangled']} nodes)" if rec.get("_tangled") else ""
+            mark = f" (tangled‡: {tangled_points(rec)} points)" if tangled_points(rec) else ""
             lines.append(f"| {v:g} | {m} | {max(rs)}{mark} | {100 * e['viscous'] / E0:.1f} | {100 * e['plastic'] / E0:.1f} | "
                          f"{100 * e['eroded'] / E0:.1f} | {100 * ep / mass:.2f} | {100 * e['absorbed'] / E0:.1f} | "
-                         f"{100 * err:.2f} | {100 * cor * cor:.3f} | {ratio} |")
+                         f"{100 * err:.2f} | {100 * rebound_share(rec):.3f} | {ratio} |")
     return lines
 
 
 def energy_error_ratio(rec):
-    """The energy error against the rebound energy COR² E0: None without an
-    error on record, inf without a rebound."""
-    cor, err = rec.get("cor", 0.0), rec.get("energy", {}).get("total_error_rel")
-    if err is None:
-        return None
-    return err / cor ** 2 if cor > 0 else math.inf
+    """The energy error against the rebound energy COR² E0 (the record's):
+    None without a verdict, inf without a rebound."""
+    return csbench_runs.error_over_rebound(rec)
 
 
 def error_ratio(rec):
@@ -359,8 +361,6 @@ def variant_lines(ladders, items):
                                    key=lambda t: (t[1].get("method"), t[1].get("resolution"),
                                                   t[1].get("velocity_m_s"))):
             m, v, r = rec.get("method"), rec.get("velocity_m_s"), rec.get("resolution")
-            if m == "fem" and rec.get("status") == "ok":
-                rec["_tangled"] = fem_interpenetration.deep_nodes_at_end(run_dir, rec)
             base = ladders.get(m, {}).get((v, r))
             cells = []
             for key, _, scale, _, _ in METRICS:
@@ -370,9 +370,9 @@ def variant_lines(ladders, items):
                              ("" if change is None else f" ({fmt_pct(change)})"))
             if rec.get("status") != "ok":
                 cells = [f"failed: {rec.get('status')}"] + [""] * (len(keys) - 1)
-            elif rec.get("_tangled"):
-                n_deep = rec['_tangled']
-                cells = [f"tangled‡: {n_deep} node{'' if n_deep == 1 else 's'} deep"] + [""] * (len(keys) - 1)
+            elif tangled_points(rec):
+                n_deep = tangled_points(rec)
+                cells = [f"tangled‡: {n_deep} point{'' if n_deep == 1 else 's'} deep"] + [""] * (len(keys) - 1)
             lines.append(f"| {label} | {m} | {r} | {v:g} | " + " | ".join(cells) +
                          f" | {error_ratio(rec) if rec.get('status') == 'ok' else ''} |")
     return lines
@@ -506,12 +506,11 @@ def main():
               "Observed order p and Richardson estimate from the three finest resolutions "
               "(generalised Richardson extrapolation, Roache 1998), where they are monotone and the "
               "differences shrink; otherwise the reason. failed: the run failed (its record says "
-              "why); lost†: the FEM eroded the substrate's surface elements under the particle, and "
-              "with them the points that measure the crater (it read below 0.2 × the particle's "
-              "penetration), or its folded jet dragged surface nodes deep (above 3 ×); tangled‡: at "
-              "its end the FEM run had particle nodes more than half an element (0.5 D/r) inside the "
-              "substrate, where its node-to-segment contact no longer sees them "
-              "(scripts/fem_interpenetration.py): the bodies are no longer two solids in contact, so "
+              "why); lost†: the record's crater_lost, the FEM eroded points of the substrate's "
+              "undeformed top under the particle, and the crater was read on what was left; "
+              "tangled‡: the record's tangled, at its end particle material lay more than half a "
+              "spacing (0.5 D/r) under the substrate's surface, where neither method's contact "
+              "holds it (cs/impact/run_validity.hpp): the bodies are no longer two solids in contact, so "
               "none of the run's metrics is one of the impact, and the finest run that is not tangled "
               "stands for the method. The verdict gives a tangled run's thinnest interface element "
               "(scripts/fem_interface_sheets.py): a penalty spring holding the impact's pressure sits "

@@ -12,8 +12,8 @@ the faces they exposed. SPH removes nothing. This reads each run's frames, in fo
   layer measures it (`csbench measure`, which puts each frame through the
   record's own measure_impact), its peak and when, the elastic spring-back
   from the peak to the end, and the particle points that went through the
-  substrate's surface during the run (sph_interpenetration.py,
-  fem_interpenetration.py);
+  substrate's surface during the run (the record's validity rule at
+  each frame, `csbench measure`);
   the peak along the ladders (the sets labelled SPH and FEM): order and
   Richardson estimate of the three finest, as agreement_table.py reckons them;
   the crater floor: the undeformed top surface's points (those the crater
@@ -45,8 +45,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
 import csbench_runs  # noqa: E402
-import fem_interpenetration  # noqa: E402  (its frame list; FEM nodes through the substrate's surface)
-import sph_interpenetration  # noqa: E402  (SPH particles through it)
+import fem_interpenetration  # noqa: E402  (its list of element frames)
 from agreement_table import convergence  # noqa: E402  (order and Richardson estimate of a ladder)
 
 UM = 1e-6
@@ -111,19 +110,22 @@ def measure_frames(csbench, deck, sets, run):
     return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(p.stdout))]
 
 
-def top_surface(run):
+def top_surface(csbench, deck, sets, run):
     """(x0, x, y, x0_initial) [µm]: the undeformed top surface's points in
     the last point frame, in initial order (x0 ascending), y their tops
     (y + half_size, as the outcome layer's crater depth reads them), and the
     initial radii of all of them in the first frame (the FEM's eroded ones
-    are missing from the last)."""
-    def points(time):
-        data, _ = csbench_runs.read_frame(run, ["position", "initial_position", "half_size", "body"], time)
-        p, p0, hs = data["position"], data["initial_position"], data["half_size"]
-        top = csbench_runs.undeformed_top(p0, hs, data["body"])
-        return p0[top, 0] / UM, p[top, 0] / UM, (p[top, 1] + hs[top]) / UM
-    x0, x, y = points(None)
-    return x0, x, y, points(0.0)[0]
+    are missing from the last): `csbench measure --surface`, the record's own
+    points."""
+    cmd = [csbench, "measure", "--surface", run, deck] + [x for s in sets for x in ("--set", s)]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        raise SystemExit(f"crater_study.py: {' '.join(cmd)}: {p.stderr.strip()}")
+    rows = np.array([[float(v) for v in row.values()] for row in csv.DictReader(io.StringIO(p.stdout))])
+    if not len(rows):
+        return np.empty(0), np.empty(0), np.empty(0), np.empty(0)
+    first, last = rows[rows[:, 0] == rows[0, 0]], rows[rows[:, 0] == rows[-1, 0]]
+    return last[:, 1] / UM, last[:, 2] / UM, last[:, 3] / UM, first[:, 1] / UM
 
 
 def gaps(x0, x0_initial=None):
@@ -188,10 +190,9 @@ def history_lines(runs, measured, tangled, through):
              "frames, when, and the spring-back from the peak to the run's end (the substrate's "
              "elastic recovery once the particle has turned back). Through the surface: the most "
              "particle points (SPH particles, FEM nodes) at once that were deep inside the substrate "
-             "during the run, and the deepest (SPH: a centre more than a spacing under the surface, "
-             "scripts/sph_interpenetration.py; FEM: a node more than half an element inside, "
-             "fem_interpenetration.py): where they are, the crater's points are no longer the "
-             "boundary between the bodies.", "",
+             "during the run (more than half a spacing under the substrate's surface, `csbench "
+             "measure`, cs/impact/run_validity.hpp), and the deepest particle material under it: "
+             "where they are, the crater's points are no longer the boundary between the bodies.", "",
              "| set | method | v [m/s] | r | at 5 ns [µm] | at 10 ns [µm] | peak [µm] | peak at [ns] "
              "| at the end [µm] | end [ns] | spring-back [µm] | through the surface: most / deepest [µm] |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -210,20 +211,13 @@ def history_lines(runs, measured, tangled, through):
     return lines
 
 
-def through_surface(run, rec):
-    """Per frame, the particle points deep inside the substrate (SPH:
-    sph_interpenetration, FEM: fem_interpenetration, whose last frame is the
-    agreement table's tangled‡ rule)."""
-    if rec["method"] == "sph":
-        return [m for _, m in sph_interpenetration.measure_run(run)]
-    return [m for _, m in fem_interpenetration.measure_run(run, rec)]
-
-
 def through_cell(rows):
-    """"most / deepest [µm]" over a run's frames."""
+    """"most / deepest [µm]" over a run's frames (`csbench measure`: the
+    particle points more than half a spacing inside the substrate, and the
+    deepest particle material under its surface, cs/impact/run_validity.hpp)."""
     if not rows:
         return "–"
-    return f"{max(m['deep'] for m in rows)} / {max(m['max_depth'] for m in rows):.2f}"
+    return f"{max(int(r['tangled_points']) for r in rows)} / {max(r['interpenetration_m'] for r in rows) / UM:.2f}"
 
 
 def peak_ladder_lines(runs, measured, tangled, ladders=("SPH", "FEM")):
@@ -327,15 +321,12 @@ def main():
             if rec.get("status") == "ok":
                 runs.append((label, run, rec))
     runs.sort(key=lambda t: (t[2]["velocity_m_s"], t[2]["method"] != "sph", t[0], t[2]["resolution"]))
-    # Points through the surface, per frame; an FEM run with particle nodes
-    # deep in the substrate at its end is no impact of two solids (the
-    # agreement table's tangled‡).
-    deep = {run: through_surface(run, rec) for _, run, rec in runs}
-    tangled = {run: deep[run][-1]["deep"] if deep[run] else 0 for _, run, rec in runs
-               if rec["method"] == "fem"}
-    through = {run: through_cell(rows) for run, rows in deep.items()}
+    # A run whose particle went through the substrate's surface by its end is
+    # no impact of two solids: its record says tangled (the agreement table's tangled‡).
+    tangled = {run: csbench_runs.validity(rec)["tangled"] for _, run, rec in runs}
     measured = {run: measure_frames(a.csbench, a.deck, a.set, run) for _, run, _ in runs}
-    profiles = {run: top_surface(run) for _, run, _ in runs}
+    through = {run: through_cell(rows) for run, rows in measured.items()}
+    profiles = {run: top_surface(a.csbench, a.deck, a.set, run) for _, run, _ in runs}
     for run, (x0, x, y, _) in profiles.items():
         # The profile's points are the crater's: its deepest is the measured crater depth.
         got, want = max(0.0, -y.min()) if len(y) else 0.0, measured[run][-1]["crater_depth_m"] / UM
@@ -344,8 +335,9 @@ def main():
     lines = [f"# The crater, SPH against FEM{': ' + a.title if a.title else ''}", "",
              "`scripts/crater_study.py` over each run's frames. The FEM erodes an element when it "
              "folds or its stable step collapses (cs/fem/erosion.hpp); SPH removes nothing. Volumes "
-             "are of revolution (RZ). tangled‡: particle nodes deep inside the substrate at the end "
-             "(scripts/fem_interpenetration.py); its numbers are no impact's.", ""]
+             "are of revolution (RZ). tangled‡: the record's tangled, particle material more than half "
+             "a spacing inside the substrate at the end (cs/impact/run_validity.hpp); its numbers "
+             "are no impact's.", ""]
     lines += history_lines(runs, measured, tangled, through)
     lines += peak_ladder_lines(runs, measured, tangled)
     lines += profile_lines(runs, profiles, tangled)

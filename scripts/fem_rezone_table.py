@@ -68,7 +68,8 @@ def main():
         sp, sz = summary(p) if p else None, summary(rec)
         ke = 100.0 * z["kinetic_change_of_E0"] if z else float("nan")
         shear = 100.0 * z["shear_elastic_change_of_E0"] if z else float("nan")
-        cor2 = 100.0 * p["cor"] ** 2 if sp else float("nan")
+        v = csbench_runs.validity(p) if sp else None
+        cor2 = 100.0 * v["rebound_energy"] / v["initial_energy"] if v else float("nan")  # COR² E0 [% E0]
         ratio = f"{(ke + shear) / cor2:+.2f}" if sp and cor2 > 0 and z else "—"
         lines.append(
             f"| {v:g} | {r} | {cell(sp, 0, '{:.4f}')} | {cell(sz, 0, '{:.4f}')} | "

@@ -92,8 +92,8 @@ def energy_ratio_lines(ladders, no_cohesion, sets, delta_c):
             continue
         for run, rec in csbench_runs.find_runs([d]):
             if not rec.get("cohesion") and rec.get("status") == "ok":
-                e0 = csbench_runs.read_series(run)["particle_kinetic"][0]
-                rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = rec["cor"] ** 2 * e0
+                rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = \
+                    csbench_runs.validity(rec)["rebound_energy"]
     out = ["", "## At the threshold: work of separation against the rebound energy", "",
            f"Gc = k σc* δc (k = 1 dugdale, 1/2 bilinear, e exponential; δc = {delta_c * 1e6:g} µm) "
            "at the bracket's top; A the bonded area when the particle stops moving down (series "
@@ -375,9 +375,11 @@ def main():
                     recs.append((rec["method"], rec["resolution"], rec["velocity_m_s"], label, rec))
         for method, r, v, label, rec in sorted(recs, key=lambda t: t[:4]):
             cor, err = rec["cor"], rec["energy"]["total_error_rel"]
-            ratio = err / (cor * cor) if cor > 0 else float("inf")
+            verdict = csbench_runs.validity(rec)
+            rebound, e0 = verdict["rebound_energy"], verdict["initial_energy"]
+            ratio = csbench_runs.error_over_rebound(rec)
             lines.append(f"| {method} | {r} | {v:g} | {label} | {cor:.4f} | {100 * err:.2f} | "
-                         f"{100 * cor * cor:.2f} | {ratio:.2f} |")
+                         f"{100 * rebound / e0:.2f} | {ratio:.2f} |")
         cors = {}  # the members near the ensemble velocity (±0.5 % of it)
         for method, r, v, label, rec in recs:
             if label not in variants and abs(v / a.ensemble_velocity - 1.0) < 0.006:

@@ -34,7 +34,7 @@ cs_add_gtest(test_decks
 
 cs_add_gtest(test_impact_outcome
   SOURCES unit/test_impact_outcome.cpp unit/test_absorbing_layer.cpp unit/test_energy_guard.cpp
-          unit/test_balanced_split.cpp
+          unit/test_balanced_split.cpp unit/test_run_validity.cpp
   LIBS cs_common LABELS unit)
 
 cs_add_gtest(test_harness
@@ -170,8 +170,6 @@ set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "p
 cs_add_python_unit_test(TractionThreshold.Bisection test_traction_threshold.py)
 # The agreement table of SPH against FEM (scripts/agreement_table.py).
 cs_add_python_unit_test(AgreementTable.OrderDifferenceAndLostCrater test_agreement_table.py)
-# The SPH interpenetration count (scripts/sph_interpenetration.py).
-cs_add_python_unit_test(SphInterpenetration.ThroughTheSurface test_sph_interpenetration.py)
 # The crater study's geometry (scripts/crater_study.py).
 cs_add_python_unit_test(CraterStudy.VolumesAndProfile test_crater_study.py)
 # The FEM interpenetration count (scripts/fem_interpenetration.py).

@@ -48,6 +48,10 @@ io::RunIdentity identity(const deck::Case& c, const SweepOptions& opt, const Swe
   return impact::run_identity(p.series.method, c, point_request(opt, p));
 }
 
+/// A complete record written before the record carried its validity verdict
+/// (csbench 0.27 and older) cannot stand in a table: it is run again.
+bool lacks_validity(const io::ResultRecord& r) { return r.ok() && !r.validity; }
+
 /// The record on disk for `p`, if its summary.json exists, parses and was
 /// run with this deck and request (a record of another deck is not `p`'s).
 bool load_record(const deck::Case& c, const SweepOptions& opt, const SweepPoint& p,
@@ -56,7 +60,7 @@ bool load_record(const deck::Case& c, const SweepOptions& opt, const SweepPoint&
   if (!std::filesystem::exists(file)) return false;
   try {
     r = io::read_result(file);
-    return io::is_run_of(r, identity(c, opt, p));
+    return io::is_run_of(r, identity(c, opt, p)) && !lacks_validity(r);
   } catch (const std::exception&) {
     return false;
   }
@@ -73,13 +77,16 @@ void set_aside_if_stale(const deck::Case& c, const SweepOptions& opt, const Swee
   } catch (const std::exception&) {
     return;  // no record, or an unreadable one: nothing complete to keep
   }
-  if (!r.ok() || io::is_run_of(r, identity(c, opt, p))) return;
+  const bool old_record = lacks_validity(r);
+  if (!r.ok() || (io::is_run_of(r, identity(c, opt, p)) && !old_record)) return;
   const auto aside = std::filesystem::path(
       dir.string() + ".stale-" + r.provenance.deck_sha256.substr(0, 12));
   remove_output_dir(aside, OutputKind::run);
   std::filesystem::rename(dir, aside);
-  std::fprintf(stderr, "sweep: %s holds a run of another deck or request; moved to %s\n",
-               dir.string().c_str(), aside.filename().string().c_str());
+  std::fprintf(stderr, "sweep: %s holds %s; moved to %s\n", dir.string().c_str(),
+               old_record ? "a record without a validity verdict (csbench 0.27 or older)"
+                          : "a run of another deck or request",
+               aside.filename().string().c_str());
 }
 
 std::string describe(const SweepPoint& p) {

@@ -25,6 +25,7 @@ Standard library and numpy; h5py only when a frame is read.
 import csv
 import glob
 import json
+import math
 import os
 import re
 
@@ -45,6 +46,31 @@ def _read_json(directory, name):
 def read_record(run_dir):
     """The result record of a run directory (its summary.json)."""
     return _read_json(run_dir, "summary.json")
+
+
+def validity(rec):
+    """The record's validity verdict, as the run decided it
+    (cs/impact/run_validity.hpp): initial_energy (E0), rebound_energy (COR²
+    E0), energy_error_over_rebound (None without a rebound), tangled and
+    tangled_points, crater_lost and lost_top_points. None for a failed run
+    that ended before its first step; an ok record without one was written by
+    csbench 0.27 or older and raises (a sweep reruns it)."""
+    v = rec.get("validity")
+    if v is None and rec.get("status") == "ok":
+        raise ValueError(f"the record of {rec.get('method')} v = {rec.get('velocity_m_s')} m/s, "
+                         f"r = {rec.get('resolution')} has no validity verdict (csbench 0.27 or "
+                         "older): run it again")
+    return v
+
+
+def error_over_rebound(rec):
+    """The energy error over the rebound energy COR² E0: math.inf without a
+    rebound, None without a verdict."""
+    v = validity(rec)
+    if v is None:
+        return None
+    x = v["energy_error_over_rebound"]
+    return math.inf if x is None else x
 
 
 # Directories csbench keeps beside a run directory DIR that are not runs:
@@ -152,19 +178,6 @@ def read_frame(run_dir, fields, time=None, optional=(), required=True):
         data = {k: grp[k][...] for k in fields}
         data.update({k: grp[k][...] for k in optional if k in grp})
         return data, float(grp.attrs["time"])
-
-
-def undeformed_top(initial_position, half_size, body, particle=0, substrate=1):
-    """Indices of the substrate's points that formed its undeformed top
-    surface, in initial order (x0 ascending): the points the outcome layer's
-    crater depth reads (cs/impact/impact_metrics.cpp: y0 + half_size = 0 to
-    within 1e-9 D). D is taken as the particle's initial extent normal to the
-    substrate (its diameter to within a spacing; the frames carry no D)."""
-    y0 = initial_position[:, 1]
-    par = body == particle
-    d = (np.max(y0[par] + half_size[par]) - np.min(y0[par] - half_size[par])) if par.any() else 0.0
-    top = np.where((body == substrate) & (np.abs(y0 + half_size) <= 1e-9 * d))[0]
-    return top[np.argsort(initial_position[top, 0], kind="stable")]
 
 
 # --- bisection ------------------------------------------------------------------

@@ -352,12 +352,6 @@ def cmd_sensitivity(a):
           "pi D delta_c -> 190 MPa.\n\n" + "\n".join(lines) + "\n")
 
 
-def initial_kinetic(run_dir):
-    """Total kinetic energy at the first series row [J/m or J]; None without a series."""
-    s = runs_io.read_series(run_dir, required=False)
-    return None if s is None else float(s["kinetic"][0])
-
-
 def cmd_numerics(a):
     """One row per (variant, resolution, velocity): how much the COR and the
     energy shares move with the numerical parameters."""
@@ -366,11 +360,10 @@ def cmd_numerics(a):
     for item in a.dirs:
         label, d = item.split("=", 1)
         for run, r in sorted(runs_io.find_runs([d]), key=lambda x: (x[1]["resolution"], x[1]["velocity_m_s"])):
-            e0 = initial_kinetic(run)
-            if r["status"] != "ok" or not e0:
+            if r["status"] != "ok":
                 lines.append(f"| {label} | {r['resolution']} | {r['velocity_m_s']:g} | {r['status'][:60]} | | | | |")
                 continue
-            e = r["energy"]
+            e, e0 = r["energy"], runs_io.validity(r)["initial_energy"]
             cor = "bonded" if r["bonded"] else f"{r['cor']:.4f}"
             lines.append(f"| {label} | {r['resolution']} | {r['velocity_m_s']:g} | {cor} | "
                          f"{e['viscous'] / e0:.3f} | {e['plastic'] / e0:.3f} | "

@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import csbench_runs as runs_io  # noqa: E402
-from sweep_figures import initial_kinetic, richardson, turn_around, write  # noqa: E402
+from sweep_figures import richardson, turn_around, write  # noqa: E402
 
 
 def window_at(traction, velocities, estimates):
@@ -107,9 +107,9 @@ def threshold_energy_lines(t, no_cohesion_dirs, delta_c):
     for d in no_cohesion_dirs:
         for run, rec in runs_io.find_runs([d]):
             if rec["status"] == "ok" and not rec["cohesion"]:
-                # ½ m v_reb² = E0 COR², with the record's COR (docs/design.md's definition)
+                # ½ m v_reb² = COR² E0, the record's rebound energy
                 rebound[(rec["method"], rec["resolution"], rec["velocity_m_s"])] = \
-                    initial_kinetic(run) * rec["cor"] ** 2
+                    runs_io.validity(rec)["rebound_energy"]
     method = t.get("method", "sph")
     lines = ["", f"At the threshold, {method.upper()}: bonded length L at the end of loading (bonded run at the "
              "bracket's top), the bonds' work of separation W = σc* δc L (δc = "

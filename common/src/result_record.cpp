@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <limits>
@@ -102,12 +103,45 @@ std::string name_at(const json& j, const char* key, std::size_t max = 200) {
   return s;
 }
 
+
+json validity_json(const Validity& v) {
+  return json{{"initial_energy", v.initial_energy},
+              {"rebound_energy", v.rebound_energy},
+              {"energy_error_over_rebound", std::isfinite(v.energy_error_over_rebound)
+                                                ? json(v.energy_error_over_rebound)
+                                                : json(nullptr)},  // no rebound
+              {"interpenetration_m", v.interpenetration_m},
+              {"tangle_depth_m", v.tangle_depth_m},
+              {"tangled_points", v.tangled_points},
+              {"tangled", v.tangled},
+              {"lost_top_points", v.lost_top_points},
+              {"crater_lost", v.crater_lost}};
+}
+
+Validity validity_from_json(const json& j) {
+  Validity v;
+  v.initial_energy = j.at("initial_energy").get<double>();
+  v.rebound_energy = j.at("rebound_energy").get<double>();
+  const json& ratio = j.at("energy_error_over_rebound");
+  v.energy_error_over_rebound =
+      ratio.is_null() ? std::numeric_limits<double>::infinity() : ratio.get<double>();
+  v.interpenetration_m = j.at("interpenetration_m").get<double>();
+  v.tangle_depth_m = j.at("tangle_depth_m").get<double>();
+  v.tangled_points = whole_at(j, "tangled_points", 0, std::numeric_limits<long long>::max());
+  v.tangled = j.at("tangled").get<bool>();
+  v.lost_top_points = whole_at(j, "lost_top_points", 0, std::numeric_limits<long long>::max());
+  v.crater_lost = j.at("crater_lost").get<bool>();
+  if (v.tangled != (v.tangled_points > 0) || v.crater_lost != (v.lost_top_points > 0))
+    throw std::runtime_error("validity: a verdict disagrees with its count");
+  return v;
+}
+
 }  // namespace
 
 json to_json(const ResultRecord& r) {
   const auto& e = r.energy;
   const auto& p = r.provenance;
-  return json{
+  json out = json{
       {"method", r.method},
       {"case", r.case_name},
       {"velocity_m_s", r.velocity_m_s},
@@ -153,6 +187,8 @@ json to_json(const ResultRecord& r) {
            return a;
          }()}}},
   };
+  if (r.validity) out["validity"] = validity_json(*r.validity);
+  return out;
 }
 
 ResultRecord result_from_json(const json& j) {
@@ -184,6 +220,7 @@ ResultRecord result_from_json(const json& j) {
               e.at("plastic").get<double>(),  e.at("thermal").get<double>(),
               e.at("viscous").get<double>(),  e.at("contact").get<double>(),
               e.at("cohesive").get<double>(), e.at("total_error_rel").get<double>()};
+  if (j.contains("validity")) r.validity = validity_from_json(j.at("validity"));
   r.n_points = whole_at(j, "n_points", 0, std::numeric_limits<long long>::max());
   r.n_steps = whole_at(j, "n_steps", 0, std::numeric_limits<long long>::max());
   r.wall_s = j.at("wall_s").get<double>();

@@ -17,11 +17,19 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
 import agreement_table as at  # noqa: E402
 
 
-def record(method, v, r, flattening, crater=5e-6, cor=0.05):
+def record(method, v, r, flattening, crater=5e-6, cor=0.05, tangled=0, lost=0, error=0.001):
+    """A record as csbench writes it, its validity verdict with `tangled`
+    points deep in the substrate and `lost` top points eroded."""
+    e0 = 0.5 * 2e-11 * v * v
     return {"method": method, "velocity_m_s": v, "resolution": r, "cohesion": False, "status": "ok",
             "flattening_ratio": flattening, "crater_depth_m": crater, "penetration_depth_m": 4.5e-6,
             "contact_time_s": 40e-9, "cor": cor, "max_eqps": 1.0, "max_temperature_K": 600.0,
-            "energy": {"total_error_rel": 0.001}, "wall_s": 1.0, "n_steps": 100}
+            "energy": {"total_error_rel": error}, "wall_s": 1.0, "n_steps": 100,
+            "validity": {"initial_energy": e0, "rebound_energy": cor * cor * e0,
+                         "energy_error_over_rebound": error / cor ** 2 if cor > 0 else None,
+                         "interpenetration_m": 0.8e-6 if tangled else 0.0, "tangle_depth_m": 12.5e-6 / r,
+                         "tangled_points": tangled, "tangled": tangled > 0,
+                         "lost_top_points": lost, "crater_lost": lost > 0}}
 
 
 class Convergence(unittest.TestCase):
@@ -46,10 +54,17 @@ class Convergence(unittest.TestCase):
         self.assertEqual(at.convergence([(12, 1.0), (20, 1.1)], "cor")[1], "fewer than three resolutions")
 
     def test_crater_lost_to_erosion_is_not_a_value(self):
-        rec = record("fem", 900, 20, 1.3, crater=0.05e-6)  # 1 % of the 4.5 µm penetration
+        rec = record("fem", 900, 20, 1.3, crater=0.05e-6, lost=9)  # the record says: 9 top points eroded
         self.assertIsNone(at.value(rec, "crater_depth_m"))
-        self.assertIsNone(at.value(record("fem", 900, 40, 1.1, crater=90e-6), "crater_depth_m"))  # dragged
+        self.assertEqual(at.value(rec, "flattening_ratio"), 1.3)  # the other metrics stand
         self.assertEqual(at.value(record("fem", 900, 20, 1.3), "crater_depth_m"), 5e-6)
+        self.assertIsNone(at.value(record("sph", 900, 20, 1.3, tangled=2), "flattening_ratio"))
+
+    def test_a_record_without_a_verdict_is_refused(self):
+        rec = record("fem", 900, 20, 1.3)
+        del rec["validity"]
+        with self.assertRaisesRegex(ValueError, "no validity verdict"):
+            at.value(rec, "crater_depth_m")
 
 
 class WholeTable(unittest.TestCase):
@@ -74,19 +89,17 @@ class WholeTable(unittest.TestCase):
 
     def test_tangled_fem_run_gives_way_to_the_finest_one_that_is_not(self):
         # FEM r = 40 ends with a particle node 0.8 µm inside the substrate
-        # (more than 0.5 D/r = 0.31 µm): its flattening 1.9 is no measurement,
-        # and SPH r = 40 is compared with FEM r = 20.
-        from test_fem_interpenetration import substrate, write_frame
+        # (its record: tangled): its flattening 1.9 is no measurement, and
+        # SPH r = 40 is compared with FEM r = 20.
         with tempfile.TemporaryDirectory() as d:
             for method, rs, flat in (("sph", (12, 20, 40), (1.2, 1.3, 1.4)),
                                      ("fem", (12, 20, 40), (1.5, 1.5, 1.9))):
                 for r, f in zip(rs, flat):
                     run = os.path.join(d, method, f"{method}_v700_r{r}")
                     os.makedirs(run)
+                    tangled = 1 if (method, r) == ("fem", 40) else 0
                     with open(os.path.join(run, "summary.json"), "w") as out:
-                        json.dump(record(method, 700.0, r, f), out)
-            write_frame(os.path.join(d, "fem", "fem_v700_r40", "frame_0000.h5"),
-                        substrate() + [[(1, 0.001), (1.9, -0.8), (2, 1), (1, 1)]], [1, 1, 0])
+                        json.dump(record(method, 700.0, r, f, tangled=tangled), out)
             subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
                             "--out", d, "--name", "t"], check=True, capture_output=True)
             with open(os.path.join(d, "t.csv")) as f:
@@ -118,16 +131,13 @@ class WholeTable(unittest.TestCase):
     def test_variants_only_marks_a_tangled_fem_variant_and_gives_the_error_ratio(self):
         # Ladder FEM r = 40 at 700 m/s, flattening 1.5; variant A 1.65 (+10 %),
         # COR 0.05 and energy error 0.001: 0.001 / 0.05² = 0.40; variant B ends
-        # with a node 0.8 µm deep (> 0.5 D/r = 0.31 µm): no metric, "tangled‡".
-        from test_fem_interpenetration import substrate, write_frame
+        # with a node 0.8 µm deep (its record: tangled): no metric, "tangled‡".
         with tempfile.TemporaryDirectory() as d:
             for sub, f in (("fem", 1.5), ("a", 1.65), ("b", 1.7)):
                 run = os.path.join(d, sub, "fem_v700_r40")
                 os.makedirs(run)
                 with open(os.path.join(run, "summary.json"), "w") as out:
-                    json.dump(record("fem", 700.0, 40, f), out)
-            write_frame(os.path.join(d, "b", "fem_v700_r40", "frame_0000.h5"),
-                        substrate() + [[(1, 0.001), (1.9, -0.8), (2, 1), (1, 1)]], [1, 1, 0])
+                    json.dump(record("fem", 700.0, 40, f, tangled=1 if sub == "b" else 0), out)
             subprocess.run([sys.executable, SCRIPT, "--variants-only", "--ladder", f"fem={d}/fem",
                             "--variant", f"A={d}/a", "--variant", f"B={d}/b", "--out", d, "--name", "v"],
                            check=True, capture_output=True)
@@ -135,7 +145,7 @@ class WholeTable(unittest.TestCase):
                 text = f.read()
             self.assertIn("| A | fem | 40 | 700 | 1.65 (+10 %) |", text)
             self.assertIn("| 0.40 |", text)
-            self.assertIn("| B | fem | 40 | 700 | tangled‡: 1 node deep |", text)
+            self.assertIn("| B | fem | 40 | 700 | tangled‡: 1 point deep |", text)
             self.assertFalse(os.path.exists(os.path.join(d, "v.csv")))  # the ladders' table is another file
 
     def test_verdict_says_why(self):
@@ -146,9 +156,8 @@ class WholeTable(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             for method, limit in (("sph", 1.4), ("fem", 1.5)):
                 for r in (12, 20, 40):
-                    rec = record(method, 700.0, r, limit - 20.0 / r ** 2, cor=0.05 if method == "fem" else 0.08)
-                    if method == "fem":
-                        rec["energy"]["total_error_rel"] = 0.01
+                    rec = record(method, 700.0, r, limit - 20.0 / r ** 2, cor=0.05 if method == "fem" else 0.08,
+                                 error=0.01 if method == "fem" else 0.001)
                     run = os.path.join(d, method, f"{method}_v700_r{r}")
                     os.makedirs(run)
                     with open(os.path.join(run, "summary.json"), "w") as out:

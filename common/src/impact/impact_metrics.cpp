@@ -71,6 +71,15 @@ std::vector<std::size_t> splat_cluster(const MaterialPoints& p, int body) {
   return cluster;
 }
 
+std::vector<std::size_t> undeformed_top(const MaterialPoints& p, int substrate_body, double diameter) {
+  const double on_top = 1e-9 * diameter;  // exact on a lattice or a mesh; well below any spacing
+  std::vector<std::size_t> top;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.body[i] == substrate_body && std::abs(p.y0[i] + p.half_size[i]) <= on_top) top.push_back(i);
+  std::stable_sort(top.begin(), top.end(), [&](std::size_t a, std::size_t b) { return p.x0[a] < p.x0[b]; });
+  return top;
+}
+
 ImpactMetrics measure_impact(const MaterialPoints& p, int particle_body, int substrate_body,
                              double diameter, deck::Geometry geometry) {
   ImpactMetrics m;
@@ -92,11 +101,8 @@ ImpactMetrics measure_impact(const MaterialPoints& p, int particle_body, int sub
     m.final_length = y_hi - y_lo;
     m.penetration_depth = std::max(0.0, -y_lo);
   }
-  // The undeformed top surface: points whose material reached up to y = 0.
-  const double on_top = 1e-9 * diameter;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.body[i] == substrate_body && std::abs(p.y0[i] + p.half_size[i]) <= on_top)
-      m.crater_depth = std::max(m.crater_depth, -(p.y[i] + p.half_size[i]));
+  for (std::size_t i : undeformed_top(p, substrate_body, diameter))
+    m.crater_depth = std::max(m.crater_depth, -(p.y[i] + p.half_size[i]));
 
   for (std::size_t i = 0; i < p.size(); ++i) {
     m.max_temperature = std::max(m.max_temperature, p.temperature[i]);

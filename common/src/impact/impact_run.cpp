@@ -4,6 +4,7 @@
 #include "cs/impact/impact_metrics.hpp"
 #include "cs/impact/impact_outcome.hpp"
 #include "cs/impact/progress_display.hpp"
+#include "cs/impact/run_validity.hpp"
 #include "cs/io/text_output.hpp"
 
 #include <omp.h>
@@ -115,6 +116,9 @@ struct LoopState {
   double vn = 0.0;              ///< normal centre-of-mass velocity of the particle
   double stepping_s = 0.0;      ///< wall time spent in steps (not part of the result)
   double next_checkpoint = 0.0; ///< simulated time of the next checkpoint
+  /// x0 of the substrate's undeformed-top points at t = 0: which of them
+  /// eroded, at the end (run_validity.hpp).
+  std::vector<double> initial_top;
 
   template <class Archive>
   void checkpoint(Archive& ar) {
@@ -122,6 +126,7 @@ struct LoopState {
     frames.checkpoint(ar, "loop.frames.");
     ar("loop.every", every), ar("loop.e0", e0), ar("loop.vn", vn);
     ar("loop.stepping_s", stepping_s), ar("loop.next_checkpoint", next_checkpoint);
+    ar("loop.initial_top", initial_top);
   }
 };
 
@@ -194,7 +199,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
                 io::TimeSeries& series) {
   const EndRule& rule = setup.end;
   ProgressDisplay progress(setup.method, setup.progress, rule.end_time);
-  LoopState loop{ImpactMonitor{}, FrameSchedule(setup.frames, rule.end_time)};
+  LoopState loop{ImpactMonitor{}, FrameSchedule(setup.frames, rule.end_time), 1, 0.0, 0.0, 0.0, 0.0, {}};
   if (!setup.checkpoints.resume_from.empty()) {
     restore_checkpoint(setup, loop, series, probe);
   } else {
@@ -202,6 +207,7 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
     loop.e0 = probe.energy().in_model;
     loop.vn = probe.particle_com_velocity()[1];
     loop.next_checkpoint = setup.checkpoints.every;
+    loop.initial_top = top_initial_positions(probe.material_points(), setup.substrate_body, setup.diameter);
     append(series, sample_of(probe), loop.e0);
     if (loop.frames.due(probe.time())) probe.write_frame();
   }
@@ -252,7 +258,8 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
                                            : 0.0;
   rec.energy = probe.energy().record(e0);
 
-  const ImpactMetrics m = measure_impact(probe.material_points(), setup.particle_body,
+  const MaterialPoints end_points = probe.material_points();
+  const ImpactMetrics m = measure_impact(end_points, setup.particle_body,
                                          setup.substrate_body, setup.diameter, setup.geometry);
   rec.flattening_ratio = m.flattening_ratio;
   rec.foot_radius_m = m.foot_radius;
@@ -263,10 +270,16 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   rec.max_eqps = m.max_eqps;
   rec.contact_time_s = monitor.contact_time();
 
+  ValidityInputs validity{setup.particle_body, setup.substrate_body, setup.diameter,
+                          setup.diameter / rec.resolution, setup.geometry, e0, 0.0,
+                          rec.energy.total_error_rel, m.foot_radius};
+
   const Outcome o = decide_outcome(monitor, vn, rec.velocity_m_s, rule.end_time);
   rec.bonded = o.bonded;
   rec.cor = o.cor;
   rec.rebound_velocity_m_s = o.rebound_velocity;
+  validity.cor = o.cor;
+  rec.validity = assess_validity(end_points, validity, loop.initial_top);
   rec.status = o.status;
   if (failed)
     rec.status = "failed: " + (blow_up.empty() ? probe.failure() : blow_up);

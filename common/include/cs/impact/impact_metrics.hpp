@@ -42,6 +42,11 @@ struct ImpactMetrics {
   std::size_t detached_points = 0; ///< particle points outside it
 };
 
+/// The substrate's points that formed its undeformed top surface, whose
+/// material reached up to y = 0 (y0 + a = 0 to within 1e-9 D), in initial
+/// order (x0 ascending, then index): the points crater depth reads.
+std::vector<std::size_t> undeformed_top(const MaterialPoints& p, int substrate_body, double diameter);
+
 /// Indices of the largest cluster of `body`'s points (links < link_length).
 std::vector<std::size_t> splat_cluster(const MaterialPoints& p, int body);
 

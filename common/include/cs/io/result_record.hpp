@@ -6,6 +6,7 @@
 #include "cs/mat/material_params.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,21 @@ struct EnergyBudget {
   double contact = 0.0;    ///< energy held or dissipated by the contact law
   double cohesive = 0.0;   ///< work of separation of the cohesive bonds
   double total_error_rel = 0.0;  ///< |E(t) − E(0) − W_ext| / E(0)
+};
+
+/// Whether the run's numbers are measurements (cs/impact/run_validity.hpp
+/// defines each; tables read them from here).
+struct Validity {
+  double initial_energy = 0.0;   ///< E0: the energy in the model at t = 0 [J/m or J]
+  double rebound_energy = 0.0;   ///< COR² E0
+  /// The budget error over COR²: +inf without a rebound (null in JSON).
+  double energy_error_over_rebound = 0.0;
+  double interpenetration_m = 0.0;  ///< deepest particle material under the substrate's surface
+  double tangle_depth_m = 0.0;      ///< half a spacing, D/r/2: deeper is tangled
+  long long tangled_points = 0;     ///< particle points deeper than that
+  bool tangled = false;
+  long long lost_top_points = 0;    ///< undeformed-top points under the splat that eroded
+  bool crater_lost = false;
 };
 
 struct Provenance {
@@ -64,6 +80,9 @@ struct ResultRecord {
   double max_eqps = 0.0;
   double contact_time_s = 0.0;
   EnergyBudget energy;
+  /// Absent in a record that ended before its first step, and in records
+  /// written before 0.28.0.
+  std::optional<Validity> validity;
   long long n_points = 0;
   long long n_steps = 0;
   double wall_s = 0.0;
