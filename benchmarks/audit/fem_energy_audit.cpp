@@ -70,8 +70,8 @@ int main(int argc, char** argv) {
   app.add_option("--cfl", cfl, "[fem] cfl");
   app.add_option("--contact-penalty", penalty, "[fem] contact_penalty");
   app.add_flag("--conduction", conduction, "[simulation] heat_conduction = true");
-  app.add_flag("--conservative-penalty", conservative, "[fem] conservative_penalty = true");
-  app.add_flag("--no-vertex-contact", no_vertex, "[fem] vertex_contact = false");
+  app.add_flag("--conservative-penalty", conservative, "[fem.experimental] conservative_penalty = true");
+  app.add_flag("--no-vertex-contact", no_vertex, "[fem.experimental] vertex_contact = false");
   app.add_flag("--no-erosion", no_erosion, "[fem] erosion = false");
   app.add_flag("--pairs", pairs,
                "also split N by what each penalty pair did (cs/fem/contact_audit.hpp), per time bin, "

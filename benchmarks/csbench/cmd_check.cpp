@@ -34,6 +34,10 @@ void add_check_command(CLI::App& app) {
     io::RunRequest req;
     req.out_dir = std::filesystem::path("runs") / c.name;
     for (const auto& m : *methods) check_runnable(m, c, req);
+    for (const auto& m : *methods)
+      for (const std::string& key : research_options(m, c))
+        std::fprintf(stderr, "csbench: warning: %s: %s is a research option: no measurement makes it a "
+                     "user's choice (cs/fem/fem_options.hpp)\n", c.file.string().c_str(), key.c_str());
     const auto& p = c.particle;
     const auto& s = c.substrate;
     const mat::MaterialParams mp = deck::particle_material(c);

@@ -22,6 +22,7 @@
 #include "cs/sph/run.hpp"
 #endif
 #if CS_HAVE_FEM
+#include "cs/fem/fem_options.hpp"
 #include "cs/fem/run.hpp"
 #endif
 
@@ -38,6 +39,14 @@ std::vector<std::string> available_methods() {
   m.push_back("fem");
 #endif
   return m;
+}
+
+std::vector<std::string> research_options(const std::string& method, const deck::Case& c) {
+#if CS_HAVE_FEM
+  if (method == "fem") return fem::research_options(c);
+#endif
+  (void)method, (void)c;
+  return {};
 }
 
 void check_runnable(const std::string& method, const deck::Case& c, const io::RunRequest& req) {

@@ -20,6 +20,10 @@ std::vector<std::string> available_methods();
 /// req.force). `csbench check` and `sweep` call it before running anything.
 void check_runnable(const std::string& method, const deck::Case& c, const io::RunRequest& req);
 
+/// The research options the deck sets for `method` (dotted keys under
+/// [<method>.experimental]), which `csbench check` warns of.
+std::vector<std::string> research_options(const std::string& method, const deck::Case& c);
+
 /// Runs one impact with `method`. Never throws: a refusal (check_runnable),
 /// an exception from the solver (bad parameter, I/O error) or a directory
 /// another csbench is writing comes back as a record with status

@@ -4,7 +4,7 @@
 //
 // Each pass takes one body's surface nodes as slaves against the other's
 // segments (pass 1: particle nodes on substrate segments; pass 2 the other
-// way, [fem] two_pass). A node behind a segment by g < 0 is pushed out by
+// way, [fem.experimental] two_pass). A node behind a segment by g < 0 is pushed out by
 // f = −ε g A along the segment's normal, ε = f_s K/h (the master's bulk
 // modulus over its segment's initial length, f_s = [fem] contact_penalty;
 // Belytschko, Liu & Moran 2000, §10.3; LS-DYNA's SOFT = 0), A the node's
@@ -17,7 +17,7 @@
 // back more than it took (RZ, r = 12, 500 m/s, no erosion: +0.25 % of E0,
 // about three times the rebound energy COR² E0;
 // FemEnergy.ConservativePenaltyDoesNoNetWorkOverTheContact). With
-// [fem] conservative_penalty the force also carries −½ ε g² ∂A/∂x on the node
+// [fem.experimental] conservative_penalty the force also carries −½ ε g² ∂A/∂x on the node
 // and its surface neighbours (area_gradient_forces), and is the exact gradient.
 // With cohesion, a particle node that touched carries a bond
 // (cs/mat/cohesive_law.hpp, the deck's law). Under pressure it is welded

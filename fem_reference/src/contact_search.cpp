@@ -9,7 +9,7 @@
 // seen from the substrate) there is a wedge that projects inside neither of
 // the vertex's two faces. A node there felt no force: it sank unopposed and
 // its spring came back deeper, with energy no work had paid for, when it
-// left the wedge. With [fem] vertex_contact (the default) the closest point
+// left the wedge. With [fem.experimental] vertex_contact (the default) the closest point
 // there is the vertex itself, and the node is pushed towards it by its
 // distance d = |x − x_v| (g = −d). On the wedge's edges, the perpendiculars of
 // the two faces at the vertex, d is the depth behind that face and the pushing

@@ -13,7 +13,7 @@
 // to O(Δt²) (Belytschko, Liu & Moran 2000, §6.5 on energy balance checks).
 // The contact forces' own work (work.contact, contact.cpp) is not a term of
 // it: it checks the springs, being −(contact + cohesive) when the contact
-// forces are the gradient of what the ledger books ([fem] conservative_penalty).
+// forces are the gradient of what the ledger books ([fem.experimental] conservative_penalty).
 // Nor is the re-weighting of the Gauss points' masses (el_reweighted): they
 // are ρ̄ dV_q with the element's mean density, so they shift between the
 // points of a deforming element and Σ m_q e_int moves with no work done. RZ,

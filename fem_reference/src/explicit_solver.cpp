@@ -44,7 +44,7 @@
 //                         the overlap it was created with (LS-DYNA's IGNORE = 1),
 //                         otherwise its penalty spring would start loaded and
 //                         inject energy. (erosion.cpp)
-//   7. rezone():          with [fem] rezone, every rezone_interval steps, the
+//   7. rezone():          with [fem.experimental] rezone, every rezone_interval steps, the
 //                         interior nodes of crushed elements move towards the
 //                         mean of their neighbours and the state is remapped
 //                         conservatively onto the moved mesh (rezone.cpp)

@@ -1,4 +1,4 @@
-// The rezone ([fem] rezone, cs/fem/rezone.hpp): every rezone_interval steps,
+// The rezone ([fem.experimental] rezone, cs/fem/rezone.hpp): every rezone_interval steps,
 // the interior nodes of the elements whose shape quality fell below
 // rezone_quality move towards the mean of their neighbours, and the state is
 // carried across by the volumes the moving faces sweep.

@@ -5,7 +5,7 @@
 // solver and wraps it in an ImpactProbe.
 //
 // Outputs of a run directory: summary.json (the record), series.h5/.csv,
-// rezone.json with [fem] rezone (what the rezones did, RezoneSummary),
+// rezone.json with [fem.experimental] rezone (what the rezones did, RezoneSummary),
 // frames.h5 + points.xdmf (the live nodes as material points, the layout the
 // SPH particles use) and the element frames frame_NNNN.h5 + frames.xdmf of
 // deal.II's DataOut for ParaView.

@@ -101,7 +101,7 @@ struct Work {
   // Done by the contact forces (penalty and bonds) on the nodes, by the
   // trapezoid rule over each step: minus the springs' energy plus the bonds'
   // work when the contact forces are the gradient of what the ledger books
-  // (contact.cpp; the check of [fem] conservative_penalty).
+  // (contact.cpp; the check of [fem.experimental] conservative_penalty).
   double contact = 0.0;
 };
 
@@ -241,7 +241,7 @@ struct ExplicitSolver::Impl {
   internal::SegmentHit nearest_segment(int master, double px, double py) const;  // (contact_search.cpp)
   internal::SegmentHit vertex_hit(int master, std::size_t j, double xi, double px, double py) const;
   void index_vertices();
-  /// −e_n ∂A_n/∂x of the penalty springs on the slave body's surface ([fem] conservative_penalty).
+  /// −e_n ∂A_n/∂x of the penalty springs on the slave body's surface ([fem.experimental] conservative_penalty).
   void area_gradient_forces(int slave, const std::vector<double>& energy_density);
   double contact_force_dot_displacement() const;
   // The contact audit's hooks in contact_forces() (contact_audit.cpp).
@@ -252,7 +252,7 @@ struct ExplicitSolver::Impl {
   void finish_step();                               // 5. a^{n+1}, v^{n+1}
   void absorb();                                    // 5b. the absorbing layer (absorbing_layer.cpp)
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)
-  /// 7. With [fem] rezone, every rezone_interval steps (rezone.cpp).
+  /// 7. With [fem.experimental] rezone, every rezone_interval steps (rezone.cpp).
   void rezone(double& dt_stable);
   long long smooth_nodes(NodeVectors& x_new, std::vector<char>& moved);
   Point2 face_velocity(std::size_t e, int ka, int kb) const;

@@ -57,20 +57,21 @@ cfl = 0.5
 q_quadratic = 1.0
 q_linear = 0.1
 contact_penalty = 1.0
+erosion = false
+fine_zone_half_width = "10 um"
+fine_zone_depth = "5 um"
+grading = 1.1
+max_step_retries = 2
+[fem.experimental]
 two_pass = false
 conservative_penalty = true
 vertex_contact = false
-erosion = false
 erosion_jacobian_ratio = 0.02
 erosion_dt_ratio = 0.1
 erosion_eqps = 5.0
 rezone = true
 rezone_interval = 5
 rezone_quality = 0.2
-fine_zone_half_width = "10 um"
-fine_zone_depth = "5 um"
-grading = 1.1
-max_step_retries = 2
 )"),
                                         "t.toml");
   const fem::FemOptions o = fem::parse_fem_options(c);
@@ -92,6 +93,20 @@ max_step_retries = 2
   EXPECT_DOUBLE_EQ(o.fine_zone_depth, 5e-6);
   EXPECT_DOUBLE_EQ(o.grading, 1.1);
   EXPECT_EQ(o.max_step_retries, 2);
+  EXPECT_EQ(fem::research_options(c).size(), 9u);  // each one set: each one warned of
+  EXPECT_EQ(fem::research_options(c).front(), "fem.experimental.two_pass");
+}
+
+TEST(FemOptions, AResearchOptionUnderFemItselfSaysWhereItWent) {
+  const deck::Case c = deck::parse_case(deck_with("[fem]\nrezone = true\n"), "t.toml");
+  try {
+    fem::parse_fem_options(c);
+    FAIL() << "no error for [fem] rezone";
+  } catch (const deck::DeckError& e) {
+    EXPECT_NE(std::string(e.what()).find("fem.rezone"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[fem.experimental] rezone"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(fem::research_options(deck::parse_case(deck_with("[fem]\ncfl = 0.5\n"), "t.toml")).empty());
 }
 
 TEST(FemOptions, SettleTimeMovedToSimulation) {
@@ -121,20 +136,20 @@ TEST(FemOptions, UnstableCourantNumberIsAnError) {
 }
 
 TEST(FemOptions, ErosionThresholdOutOfRangeIsAnError) {
-  const deck::Case c = deck::parse_case(deck_with("[fem]\nerosion_jacobian_ratio = 1.5\n"), "t.toml");
+  const deck::Case c = deck::parse_case(deck_with("[fem.experimental]\nerosion_jacobian_ratio = 1.5\n"), "t.toml");
   try {
     fem::parse_fem_options(c);
     FAIL() << "no error for a Jacobian ratio above 1";
   } catch (const deck::DeckError& e) {
-    EXPECT_NE(std::string(e.what()).find("fem.erosion_jacobian_ratio"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fem.experimental.erosion_jacobian_ratio"), std::string::npos) << e.what();
   }
 }
 
 TEST(FemOptions, RezoneValuesOutOfRangeAreErrors) {
   for (const std::string& bad : {std::string("rezone_interval = 0"), std::string("rezone_quality = 1.5"),
                                  std::string("rezone_quality = 0")}) {
-    const deck::Case c = deck::parse_case(deck_with("[fem]\n" + bad + "\n"), "t.toml");
-    const std::string key = "fem." + bad.substr(0, bad.find(' '));
+    const deck::Case c = deck::parse_case(deck_with("[fem.experimental]\n" + bad + "\n"), "t.toml");
+    const std::string key = "fem.experimental." + bad.substr(0, bad.find(' '));
     try {
       fem::parse_fem_options(c);
       FAIL() << "no error for " << bad;

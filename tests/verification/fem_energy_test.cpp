@@ -60,9 +60,9 @@ PlaneBudget plane_impact_budget(bool vertex_contact) {
 }
 
 // What is left of the budget's error is the penalty's area term: with
-// [fem] conservative_penalty as well it falls to −0.034 % of E0 at Courant 0.6
+// [fem.experimental] conservative_penalty as well it falls to −0.034 % of E0 at Courant 0.6
 // and −0.005 % at 0.15 (the scheme's O(Δt²); the full seed deck's substrate).
-// Without [fem] vertex_contact the error is 0.9 % and does not fall
+// Without [fem.experimental] vertex_contact the error is 0.9 % and does not fall
 // with Δt: nodes in the wedges behind the crater floor's concave vertices
 // sink unopposed and their springs come back deeper (contact_search.cpp).
 TEST(FemEnergy, PlaneImpactConservesEnergyWithinAThirdOfAPercent) {
@@ -115,9 +115,9 @@ TEST(FemEnergy, ImpactWithHeatConductionAndErosionClosesItsBudget) {
 // A grows with the node's radius and its segments' stretch as the particle
 // spreads, and the springs give back more than they took. The contact
 // forces' own work (trapezoid rule over each step) then does not balance the
-// springs' energy. With [fem] conservative_penalty the force is the exact
+// springs' energy. With [fem.experimental] conservative_penalty the force is the exact
 // gradient, and once the springs are unloaded the contact forces have done no
-// net work, to O(Δt²). That needs [fem] vertex_contact too: without it a node
+// net work, to O(Δt²). That needs [fem.experimental] vertex_contact too: without it a node
 // in the wedge behind a concave vertex (here the particle's axis node below
 // the crater's floor) feels no force, sinks, and its spring comes back deeper
 // (contact_search.cpp). Seed particle, RZ, r = 12, 500 m/s, no erosion (the

@@ -49,7 +49,7 @@ TEST(FemHertz, ElasticSphereContactTimeAndRestitution) {
   EXPECT_GT(r.cor, 0.95);
   EXPECT_LT(r.cor, 1.01);
   EXPECT_LT(r.max_eqps, 1e-12);  // plasticity off
-  // 2.3e-5 of E0; 0.95 % before [fem] vertex_contact, the gain of nodes
+  // 2.3e-5 of E0; 0.95 % before [fem.experimental] vertex_contact, the gain of nodes
   // sinking unopposed in the wedges behind concave vertices (contact_search.cpp).
   cs::test::expect_bounded("fem_hertz_energy", "energy budget error", r.energy.total_error_rel,
                            1e-4, "energy conservation: exact zero");

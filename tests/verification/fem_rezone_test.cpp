@@ -1,4 +1,4 @@
-// The rezone ([fem] rezone, src/rezone.cpp) moves interior nodes and
+// The rezone ([fem.experimental] rezone, src/rezone.cpp) moves interior nodes and
 // remaps the state onto the moved mesh. What it must keep, checked on the
 // seed particle in RZ at r = 12:
 //   - a uniform state stays uniform: a particle in free flight, every

@@ -6,9 +6,9 @@
 // own face and ξ, plus the change of its spring's energy ½ ε g² A. For a
 // spring that stays on one face this is the quadrature's O(Δt²); a spring
 // that appears loaded, vanishes loaded or jumps to another face (or vertex,
-// [fem] vertex_contact) at another depth books the jump. The classes sum to
+// [fem.experimental] vertex_contact) at another depth books the jump. The classes sum to
 // the contact's non-conservation (ExplicitSolver::contact_work() plus the
-// springs' energy) less the area term of [fem] conservative_penalty and the
+// springs' energy) less the area term of [fem.experimental] conservative_penalty and the
 // bonds', which the report gives as the rest.
 #pragma once
 

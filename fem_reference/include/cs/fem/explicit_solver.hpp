@@ -150,9 +150,9 @@ public:
   void enable_contact_audit(double bin_width);
   /// Its accounts so far, with the `top_nodes` nodes of the largest |total|.
   ContactAudit contact_audit(std::size_t top_nodes) const;
-  /// What the rezones ([fem] rezone) did so far (cs/fem/rezone.hpp).
+  /// What the rezones ([fem.experimental] rezone) did so far (cs/fem/rezone.hpp).
   RezoneSummary rezone_summary() const;
-  /// One rezone pass now, whatever the interval and the [fem] rezone switch
+  /// One rezone pass now, whatever the interval and the [fem.experimental] rezone switch
   /// (for tests and diagnostics); returns the nodes it moved. Needs the
   /// edge neighbours: a solver built with rezone or heat conduction on.
   long long rezone_now();

@@ -1,4 +1,4 @@
-// The geometry of the FEM's rezone ([fem] rezone, src/rezone.cpp): the
+// The geometry of the FEM's rezone ([fem.experimental] rezone, src/rezone.cpp): the
 // volumes of polygons and of the regions a moving face sweeps, and the shape
 // quality of a Q1 element. deal.II-free, so that the tests
 // check it directly.
