@@ -44,7 +44,7 @@ run_agreement() {   # agreement study: SPH against FEM in RZ without cohesion, r
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
        --set fem.q_quadratic=0.75 --set fem.q_linear=0.03 --out $o/var_fem_q_half
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities $v3 --resolutions 20 \
-       --set fem.erosion_jacobian_ratio=0.02 --set fem.erosion_dt_ratio=0.02 --out $o/var_fem_erode_later
+       --set fem.experimental.erosion_jacobian_ratio=0.02 --set fem.experimental.erosion_dt_ratio=0.02 --out $o/var_fem_erode_later
   }
   fem_fine() {
     $B sweep "$DECK" --methods fem "${rz[@]}" --velocities 500:1000:100 --resolutions 40 --out $o/rz_fem_r40
@@ -63,7 +63,7 @@ run_agreement() {   # agreement study: SPH against FEM in RZ without cohesion, r
   args+=(--variant "sph α 0.5 β 1=$o/var_sph_av_half" --variant "sph contact ×2=$o/var_sph_contact_x2"
          --variant "sph h/dx 1.6=$o/var_sph_h1.6" --variant "fem penalty ×2=$o/var_fem_penalty_x2"
          --variant "fem bulk viscosity ½=$o/var_fem_q_half" --variant "fem erosion later=$o/var_fem_erode_later")
-  /usr/bin/python3 scripts/agreement_table.py "${args[@]}" --out results --name agreement
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table "${args[@]}" --out results --name agreement
 }
 run_agreement_plane() {  # agreement study in plane strain: the same ladders at 500, 700, 900 m/s
   # The seed deck as it is (plane strain), no cohesion: SPH at r = 12, 20, 30, 40,
@@ -77,7 +77,7 @@ run_agreement_plane() {  # agreement study in plane strain: the same ladders at 
     $B sweep "$DECK" --methods fem "${ps[@]}" --resolutions 12,20 --out $o/fem ) & local b_pid=$!
   wait $a_pid
   wait $b_pid
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --ladder sph=$o/sph --ladder sph=$o/sph_r40 \
      --ladder fem=$o/fem --ladder fem=$o/fem_r40 --title "the seed case in plane strain, no cohesion" \
      --out results --name agreement_plane
 }
@@ -117,20 +117,20 @@ run_agreement_conduction() {  # agreement study: the RZ ladders with heat conduc
     $B sweep "$DECK" --methods sph "${rz[@]}" "${on[@]}" --resolutions 60 --out $o/sph_r60 ) & local a_pid=$!
   wait $a_pid
   wait $c_pid
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --ladder sph=$o/sph --ladder sph=$o/sph_r40 --ladder sph=$o/sph_r60 \
      --ladder sph=$o/sph_r80 --ladder fem=$o/fem --ladder fem=$o/fem_r40 --ladder fem=$o/fem_r60 \
      --variant "adiabatic=$o/adiabatic" \
      --ensemble "v±0.5%=$o/ens_v" --ensemble "gap-1%=$o/ens_gap-" --ensemble "gap+1%=$o/ens_gap+" \
      --title "the seed case in RZ, no cohesion, heat conduction on" \
      --out results --name agreement_conduction
   # Where each run's hottest points are (max T is one point's).
-  /usr/bin/python3 scripts/hot_spots.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
+  /usr/bin/python3 -m benchmarks.analysis.hot_spots --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $o/fem $o/fem_r40 $o/fem_r60 $o/adiabatic \
      --title "the RZ ladders of agreement_conduction.md" --out results/hot_spots_conduction.md
   # Whether each FEM run stayed two solid bodies in contact (the table's tangled‡).
-  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.fem_interpenetration --runs $o/fem $o/fem_r40 $o/fem_r60 \
      --title "the FEM runs of agreement_conduction.md" --out results/fem_interpenetration_conduction.md
   # How thin the FEM's interface elements get against the penalty's depth.
-  /usr/bin/python3 scripts/fem_interface_sheets.py --runs $o/fem $o/fem_r40 $o/fem_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.fem_interface_sheets --runs $o/fem $o/fem_r40 $o/fem_r60 \
      --title "the FEM runs of agreement_conduction.md" --out results/fem_interface_sheets_conduction.md
 }
 
@@ -170,8 +170,8 @@ run_agreement_numerics() {  # agreement study: the numerical parameters that hol
   local crater=(--cohesion off --set case.geometry=axisymmetric --threads 1
                 --set simulation.heat_conduction=true)
   erosion() {  # $1 = the Jacobian and stable-step ratios of the FEM's erosion (0.05 in the ladders)
-    $B sweep "$DECK" --methods fem "${crater[@]}" --velocities 700,500 --set fem.erosion_jacobian_ratio=$1 \
-       --set fem.erosion_dt_ratio=$1 --resolutions 40 --out $o/fem_erosion${1}_r40
+    $B sweep "$DECK" --methods fem "${crater[@]}" --velocities 700,500 --set fem.experimental.erosion_jacobian_ratio=$1 \
+       --set fem.experimental.erosion_dt_ratio=$1 --resolutions 40 --out $o/fem_erosion${1}_r40
   }
   ( $B sweep "$DECK" --methods sph "${rz[@]}" --set sph.av_balsara=true --resolutions 20,30,40,60 \
        --out $o/balsara
@@ -194,7 +194,7 @@ run_agreement_numerics() {  # agreement study: the numerical parameters that hol
   wait $a_pid
   wait $b_pid
   local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
-  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
      --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 "${fem[@]}" --variant "SPH Balsara switch=$o/balsara" \
      --variant "SPH α 0.5, β 1=$o/av_half" --variant "FEM contact penalty 1=$o/fem_penalty1" \
      --variant "FEM contact penalty 1=$o/fem_penalty1_r40" --variant "FEM contact penalty 2=$o/fem_penalty2" \
@@ -206,7 +206,7 @@ run_agreement_numerics() {  # agreement study: the numerical parameters that hol
   # Where the craters part: each ladder and variant's crater in time (csbench
   # measure), its floor, what the FEM's erosion removed, points through the surface.
   local cr=(--csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric)
-  /usr/bin/python3 scripts/crater_study.py "${cr[@]}" --run SPH=$c/sph --run SPH=$c/sph_r40 --run SPH=$c/sph_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.crater_study "${cr[@]}" --run SPH=$c/sph --run SPH=$c/sph_r40 --run SPH=$c/sph_r60 \
      --run SPH=$c/sph_r80 \
      --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 --run "SPH Balsara switch=$o/balsara" \
      --run "SPH α 0.5, β 1=$o/av_half" --run "SPH h/dx 1.6=$o/sph_h1.6_r40" --run "SPH h/dx 1.6=$o/sph_h1.6_r60" \
@@ -219,10 +219,10 @@ run_agreement_numerics() {  # agreement study: the numerical parameters that hol
   # difference from the (unchanged) FEM. No ensemble: its SPH members ran
   # without the variant, so they are no noise floor of it (and the variants'
   # table uses none).
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/balsara "${fem[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --ladder sph=$o/balsara "${fem[@]}" \
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with the Balsara switch" \
      --out results --name agreement_balsara --step agreement_numerics
-  /usr/bin/python3 scripts/agreement_table.py --ladder sph=$o/av_half "${fem[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --ladder sph=$o/av_half "${fem[@]}" \
      --title "the seed case in RZ, no cohesion, heat conduction on, SPH with α = 0.5, β = 1" \
      --out results --name agreement_av_half --step agreement_numerics
 }
@@ -291,9 +291,9 @@ run_segment_contact() {  # agreement study: SPH's ladders with the segment backs
   local bal=(--ladder sph=$o/balsara --ladder sph=$o/balsara_r60 --ladder sph=$o/balsara_r80)
   local fem=(--ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60)
   local t="the seed case in RZ, no cohesion, heat conduction on"
-  /usr/bin/python3 scripts/agreement_table.py "${seg[@]}" "${fem[@]}" --title "$t, SPH with the segment backstop" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table "${seg[@]}" "${fem[@]}" --title "$t, SPH with the segment backstop" \
      --out results --name agreement_segment --step segment_contact
-  /usr/bin/python3 scripts/agreement_table.py "${bal[@]}" "${fem[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table "${bal[@]}" "${fem[@]}" \
      --title "$t, SPH with the Balsara switch and the segment backstop" \
      --out results --name agreement_balsara_segment --step segment_contact
   local variants=()
@@ -301,15 +301,15 @@ run_segment_contact() {  # agreement study: SPH's ladders with the segment backs
   variants+=(--variant "SPH Balsara switch=$n/balsara")
   for d in balsara_r60 balsara balsara_r80; do variants+=(--variant "SPH Balsara switch, segment contact=$o/$d"); done
   variants+=(--variant "SPH α 0.5, β 1=$n/av_half" --variant "SPH α 0.5, β 1, segment contact=$o/av_half_r60")
-  /usr/bin/python3 scripts/agreement_table.py --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --variants-only --ladder sph=$c/sph --ladder sph=$c/sph_r40 \
      --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80 "${variants[@]}" \
      --title "$t, SPH with the segment backstop" --out results --name segment_contact
   # The artificial stress against the backstop's ladders with and without the switch.
-  /usr/bin/python3 scripts/agreement_table.py --variants-only "${seg[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --variants-only "${seg[@]}" \
      --variant "SPH no artificial stress=$o/no_as" \
      --title "$t, SPH with the segment backstop, without artificial stress" \
      --out results --name artificial_stress --step segment_contact
-  /usr/bin/python3 scripts/agreement_table.py --variants-only "${bal[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --variants-only "${bal[@]}" \
      --variant "SPH Balsara switch, no artificial stress=$o/balsara_no_as" \
      --variant "SPH Balsara switch, no artificial stress=$o/balsara_no_as_r80" \
      --title "$t, SPH with the Balsara switch and the segment backstop, without artificial stress" \
@@ -320,12 +320,12 @@ run_segment_contact() {  # agreement study: SPH's ladders with the segment backs
          --run "SPH Balsara switch, segment contact=$o/balsara_r60"
          --run "SPH Balsara switch, segment contact=$o/balsara_r80"
          --run "SPH α 0.5, β 1=$n/av_half" --run "SPH α 0.5, β 1, segment contact=$o/av_half_r60")
-  /usr/bin/python3 scripts/crater_study.py --csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric \
+  /usr/bin/python3 -m benchmarks.analysis.crater_study --csbench "$B" --deck "$DECK" --set case.geometry=axisymmetric \
      "${runs[@]}" --run FEM=$c/fem --run FEM=$c/fem_r40 --run FEM=$c/fem_r60 \
      --title "SPH with the segment backstop (SPH) and without it (SPH pairs only)" \
      --out results/segment_contact_crater.md
   # How much of each contact time is a tail of a few lingering pairs.
-  /usr/bin/python3 scripts/contact_tail.py --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $c/sph $c/sph_r40 \
+  /usr/bin/python3 -m benchmarks.analysis.contact_tail --runs $o/sph $o/sph_r40 $o/sph_r60 $o/sph_r80 $c/sph $c/sph_r40 \
      $c/sph_r60 $c/sph_r80 $o/balsara $o/balsara_r60 $o/balsara_r80 $c/fem $c/fem_r40 $c/fem_r60 \
      --title "SPH with the backstop (segment_contact/), SPH pairs only and FEM (agreement_conduction/)" \
      --out results/contact_tail.md
@@ -339,13 +339,13 @@ run_fem_rezone() {  # the FEM at the jet: the FEM's RZ ladder with its rezone ([
   # interpenetration of the rezoned runs. 1 thread a run, one after another.
   local o=runs/rezone d=runs/agreement_conduction
   local c=(--methods fem --cohesion off --set case.geometry=axisymmetric --threads 1
-           --set simulation.heat_conduction=true --set fem.rezone=true)
+           --set simulation.heat_conduction=true --set fem.experimental.rezone=true)
   $B sweep "$DECK" "${c[@]}" --velocities 500,700,900 --resolutions 20,40 --out $o/fem
   $B sweep "$DECK" "${c[@]}" --velocities "${CS_FEM_R60_VELOCITIES:-500}" --resolutions 60 --out $o/fem_r60
-  /usr/bin/python3 scripts/fem_rezone_table.py --default $d/fem $d/fem_r40 $d/fem_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.fem_rezone_table --default $d/fem $d/fem_r40 $d/fem_r60 \
      --rezone $o/fem $o/fem_r60 --out results/fem_rezone.md
-  /usr/bin/python3 scripts/fem_interface_sheets.py --runs $o/fem $o/fem_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.fem_interface_sheets --runs $o/fem $o/fem_r60 \
      --title "with the rezone" --out results/fem_interface_sheets_rezone.md
-  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r60 \
+  /usr/bin/python3 -m benchmarks.analysis.fem_interpenetration --runs $o/fem $o/fem_r60 \
      --title "with the rezone" --out results/fem_interpenetration_rezone.md
 }

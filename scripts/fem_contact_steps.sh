@@ -21,7 +21,7 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   local c=runs/agreement_conduction o=runs/conservative_penalty
   [[ -d $c/fem_r40 ]] || { echo "conservative_penalty: run agreement_conduction first" >&2; exit 2; }
   local on=(--methods fem --cohesion off --set case.geometry=axisymmetric --threads 1
-            --set simulation.heat_conduction=true --set fem.conservative_penalty=true)
+            --set simulation.heat_conduction=true --set fem.experimental.conservative_penalty=true)
   local v3=500,700,900 v60=${CS_CONSERVATIVE_R60_VELOCITIES:-} fem60=() var60=() runs60=()
   if [[ -n $v60 ]]; then  # r = 60 in the background, beside the rest
     $B sweep "$DECK" "${on[@]}" --velocities "$v60" --resolutions 60 --out $o/fem_r60 &
@@ -40,13 +40,13 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
   wait  # the r = 60 sweep, if any
   local sph=(--ladder sph=$c/sph --ladder sph=$c/sph_r40 --ladder sph=$c/sph_r60 --ladder sph=$c/sph_r80)
   local t="the seed case in RZ, no cohesion, heat conduction on"
-  /usr/bin/python3 scripts/agreement_table.py --variants-only "${sph[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table --variants-only "${sph[@]}" \
      --ladder fem=$c/fem --ladder fem=$c/fem_r40 --ladder fem=$c/fem_r60 \
      --variant "FEM conservative penalty=$o/fem" --variant "FEM conservative penalty=$o/fem_r40" \
      "${var60[@]}" \
      --title "$t" --step conservative_penalty --out results --name conservative_penalty
   # SPH's spread from its agreement_conduction members, the FEM's from its own.
-  /usr/bin/python3 scripts/agreement_table.py "${sph[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.agreement_table "${sph[@]}" \
      --ladder fem=$o/fem --ladder fem=$o/fem_r40 "${fem60[@]}" \
      --variant "FEM conservative penalty, f_s 1=$o/fem_penalty1" \
      --variant "FEM conservative penalty, f_s 2=$o/fem_penalty2" \
@@ -54,7 +54,7 @@ run_conservative_penalty() {  # the FEM's penalty springs as the exact gradient 
      --ensemble "fem v±0.5%=$o/ens_v" --ensemble "fem gap-1%=$o/ens_gap-" --ensemble "fem gap+1%=$o/ens_gap+" \
      --title "$t; FEM with the conservative penalty" --step conservative_penalty \
      --out results --name agreement_conservative
-  /usr/bin/python3 scripts/fem_interpenetration.py --runs $o/fem $o/fem_r40 "${runs60[@]}" \
+  /usr/bin/python3 -m benchmarks.analysis.fem_interpenetration --runs $o/fem $o/fem_r40 "${runs60[@]}" \
      --title "the FEM runs of agreement_conservative.md" --out results/fem_interpenetration_conservative.md
 }
 
@@ -69,6 +69,6 @@ run_energy_audit() {  # what the FEM's energy error is made of (results/fem_ener
   # when CS_BENCH kept make_results.sh from building.
   local audit=${CS_AUDIT:-build/release/benchmarks/fem_energy_audit}
   if [[ -z "${CS_AUDIT:-}" && -n "${CS_BENCH:-}" ]]; then bash scripts/build.sh; fi
-  /usr/bin/python3 scripts/fem_energy_audit.py --audit "$audit" --jobs "${CS_JOBS:-$(nproc)}" \
+  /usr/bin/python3 -m benchmarks.analysis.fem_energy_audit --audit "$audit" --jobs "${CS_JOBS:-$(nproc)}" \
      --out results/fem_energy_audit.md
 }

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 if [[ -z "${CS_BENCH:-}" ]]; then bash scripts/build.sh; fi
 B=${CS_BENCH:-build/release/benchmarks/csbench}
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-F=benchmarks/plots/sweep_figures.py
+F=benchmarks.analysis.sweep_figures
 DECK=benchmarks/cases/al_on_al_seed.toml
 RES=${CS_RESULTS_RESOLUTION:-12}
 step=${1:-all}
@@ -42,7 +42,7 @@ run_geometry() {    # the seed case in plane strain and in RZ, both methods, wit
      --resolutions "$r" --out runs/geometry_plane_r$r
   $B sweep "$DECK" --set case.geometry=axisymmetric --methods sph,fem --velocities 500:1000:100 \
      --cohesion on,off --resolutions "$r" --out runs/geometry_rz_r$r
-  /usr/bin/python3 scripts/geometry_comparison.py --plane runs/geometry_plane_r$r \
+  /usr/bin/python3 -m benchmarks.analysis.geometry_comparison --plane runs/geometry_plane_r$r \
      --axisymmetric runs/geometry_rz_r$r --out results
 }
 run_taylor() {      # the copper Taylor bar: a resolution ladder in RZ, plane strain for contrast
@@ -59,7 +59,7 @@ run_taylor() {      # the copper Taylor bar: a resolution ladder in RZ, plane st
      --cohesion off --resolutions 32 --out runs/taylor_rz_sph_av_half
   $B sweep $T --set sph.av_balsara=true --methods sph --velocities 227 --cohesion off \
      --resolutions 32,64 --out runs/taylor_rz_sph_balsara
-  /usr/bin/python3 scripts/taylor_bar_table.py axisymmetric=runs/taylor_rz_sph \
+  /usr/bin/python3 -m benchmarks.analysis.taylor_bar_table axisymmetric=runs/taylor_rz_sph \
      axisymmetric=runs/taylor_rz_fem "plane strain=runs/taylor_plane" \
      "axisymmetric, SPH alpha 0.5 beta 1=runs/taylor_rz_sph_av_half" \
      "axisymmetric, SPH Balsara switch=runs/taylor_rz_sph_balsara" --out results
@@ -79,15 +79,15 @@ run_all_cases() {   # the finer seed run (r = 20, both methods) and the Cu cases
 run_cor() {         # seed Fig. 3: COR vs velocity with and without cohesion (SPH)
   $B sweep "$DECK" --methods sph --velocities 500,550,600,650,700,750,780,800,850,900,950,1000 \
      --cohesion off,on --resolutions "$RES" --out runs/cor_r$RES
-  /usr/bin/python3 $F cor runs/cor_r$RES --out results
+  /usr/bin/python3 -m $F cor runs/cor_r$RES --out results
 }
 run_figures() {     # seed Fig. 2 (780 m/s, no cohesion) and Fig. 4 (cohesion, in and beyond the window)
-  /usr/bin/python3 $F histories runs/cor_r$RES/sph_v780_r${RES}_coh-off --out results \
+  /usr/bin/python3 -m $F histories runs/cor_r$RES/sph_v780_r${RES}_coh-off --out results \
      --name histories_sph_780_no_cohesion.png
   # At the deck's 6.1 MPa nothing bonds; 20 MPa (sensitivity step) bonds at
   # 600 and 700 m/s and rebounds at 800 m/s.
   local t=runs/traction_20MPa
-  /usr/bin/python3 $F snapshots $t/sph_v600_r${RES}_coh-on $t/sph_v700_r${RES}_coh-on \
+  /usr/bin/python3 -m $F snapshots $t/sph_v600_r${RES}_coh-on $t/sph_v700_r${RES}_coh-on \
      $t/sph_v800_r${RES}_coh-on --out results --name snapshots_cohesion_20MPa_600_700_800.png
 }
 run_convergence() { # critical/maximum velocities by bisection at several resolutions
@@ -114,18 +114,18 @@ run_convergence() { # critical/maximum velocities by bisection at several resolu
   done
   for r in 12 16 20; do refine fem 25 "$r" runs/refine_fem_25MPa_r$r "25 MPa"; done
   for t in 20 30; do refine fem "$t" 12 runs/refine_fem_${t}MPa_r12 "$t MPa"; done
-  /usr/bin/python3 $F convergence "${args[@]}" --out results
+  /usr/bin/python3 -m $F convergence "${args[@]}" --out results
   # Without cohesion at r = 30: the fine jet can hold the particle mechanically.
   $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 30 \
      --out runs/cor_r30
   mkdir -p results/cor_r30
-  /usr/bin/python3 $F cor runs/cor_r30 --out results/cor_r30
+  /usr/bin/python3 -m $F cor runs/cor_r30 --out results/cor_r30
   # ... and whether that holds at r = 40 (900, 1000 m/s: where r = 30 nearly or fully holds;
   # 600 m/s: the rebound energy behind the threshold step's r = 40 run there).
   $B sweep "$DECK" --methods sph --velocities 600,900,1000 --cohesion off --resolutions 40 \
      --out runs/cor_r40
   mkdir -p results/cor_r40
-  /usr/bin/python3 $F cor runs/cor_r40 --out results/cor_r40
+  /usr/bin/python3 -m $F cor runs/cor_r40 --out results/cor_r40
 }
 run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 MPa is the deck's
   args=("6.1 MPa=runs/cor_r$RES")
@@ -134,7 +134,7 @@ run_sensitivity() { # outcome vs cohesive traction (mappings of F = 3 mN); 6.1 M
        --resolutions "$RES" --set "cohesion.traction=$t MPa" --out runs/traction_${t}MPa
     args+=("${t} MPa=runs/traction_${t}MPa")
   done
-  /usr/bin/python3 $F sensitivity "${args[@]}" --out results
+  /usr/bin/python3 -m $F sensitivity "${args[@]}" --out results
 }
 
 run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolution, by bisection
@@ -142,30 +142,30 @@ run_threshold() {   # threshold traction of deposition sigma_c*(v) per resolutio
   # known tractions (absent ones are simply run). Each run uses 1 thread and
   # CS_JOBS (default: the cores) run at once. Brackets: 1.25 MPa at r <= 20,
   # 2.5 MPa where runs are dear (SPH r = 30, 40; FEM).
-  local T=scripts/traction_threshold.py
+  local T=benchmarks.analysis.traction_threshold
   local seeds=(--seed "15=runs/traction_15MPa" --seed "20=runs/refine_20MPa_r{r}"
                --seed "25=runs/refine_25MPa_r{r}" --seed "30=runs/refine_30MPa_r{r}"
                --seed "60=runs/traction_60MPa" --seed "100=runs/traction_100MPa")
   local common=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}")
   local all_v=500,600,700,800,900,1000
-  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 12,16,20 --velocities $all_v \
+  /usr/bin/python3 -m $T "${common[@]}" --method sph --resolutions 12,16,20 --velocities $all_v \
      --range 10:40 --tolerance 1.25 "${seeds[@]}" --out runs/threshold
-  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30 --velocities $all_v \
+  /usr/bin/python3 -m $T "${common[@]}" --method sph --resolutions 30 --velocities $all_v \
      --range 10:40 --tolerance 2.5 "${seeds[@]}" --out runs/threshold
   # r = 40 (~6-10 min a run on one core) where r = 30 departs most from r = 20.
-  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 40 --velocities 600,1000 \
+  /usr/bin/python3 -m $T "${common[@]}" --method sph --resolutions 40 --velocities 600,1000 \
      --range 15:40 --tolerance 2.5 --out runs/threshold
-  /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 40 --velocities 1000 \
+  /usr/bin/python3 -m $T "${common[@]}" --method sph --resolutions 40 --velocities 1000 \
      --range 7.5:40 --tolerance 2.5 --out runs/threshold  # bonded at 15 MPa: below it
   # FEM: a wider range (at r = 12 it rebounds at 30 MPa above 672 m/s).
-  /usr/bin/python3 $T "${common[@]}" --method fem --resolutions 12,16,20 --velocities $all_v \
+  /usr/bin/python3 -m $T "${common[@]}" --method fem --resolutions 12,16,20 --velocities $all_v \
      --range 10:60 --tolerance 2.5 --seed "20=runs/refine_fem_20MPa_r{r}" \
      --seed "25=runs/refine_fem_25MPa_r{r}" --seed "30=runs/refine_fem_30MPa_r{r}" \
      --out runs/threshold_fem
   # The same impacts without cohesion (rebound energies); r = 16 is not run elsewhere.
   $B sweep "$DECK" --methods sph --velocities 500:1000:100 --cohesion off --resolutions 16 \
      --out runs/cor_r16
-  /usr/bin/python3 $F threshold runs/threshold runs/threshold_fem --tractions 20,25 \
+  /usr/bin/python3 -m $F threshold runs/threshold runs/threshold_fem --tractions 20,25 \
      --no-cohesion runs/main runs/cor_r$RES runs/cor_r16 runs/main_r20 runs/cor_r30 runs/cor_r40 \
      --out results
 }
@@ -181,7 +181,7 @@ run_mixed_mode() {  # the threshold study: sigma_c*(v) with a mixed-mode law in 
   # needs the time to resolve. Then the noise floor at r = 12, 700 m/s: the
   # velocity +-0.5 % and the gap (0.25 um) +-1 %, with and without cohesion.
   # Each run 1 thread, CS_JOBS at once.
-  local T=scripts/traction_threshold.py
+  local T=benchmarks.analysis.traction_threshold
   local law=(--set case.geometry=axisymmetric --set cohesion.law=exponential
              --set cohesion.shear_weight=1 --set sph.bond_area=tributary
              --set "simulation.max_end_time=450 ns")
@@ -190,16 +190,16 @@ run_mixed_mode() {  # the threshold study: sigma_c*(v) with a mixed-mode law in 
   local m o v6=500,600,700,800,900,1000
   for m in sph fem; do
     o=runs/mixed_mode_rz; [[ $m == fem ]] && o=runs/mixed_mode_rz_fem
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12,20 --velocities $v6 --out $o
+    /usr/bin/python3 -m $T "${common[@]}" --method $m --resolutions 12,20 --velocities $v6 --out $o
     # SPH r = 30 and 40 (1-5 min a run by machine): the two finest resolutions
     # the 5 % convergence target is judged on.
-    [[ $m == sph ]] && /usr/bin/python3 $T "${common[@]}" --method sph --resolutions 30,40 \
+    [[ $m == sph ]] && /usr/bin/python3 -m $T "${common[@]}" --method sph --resolutions 30,40 \
        --velocities 500,700,900 --out $o
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 696.5 --out $o.v-
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 703.5 --out $o.v+
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
+    /usr/bin/python3 -m $T "${common[@]}" --method $m --resolutions 12 --velocities 696.5 --out $o.v-
+    /usr/bin/python3 -m $T "${common[@]}" --method $m --resolutions 12 --velocities 703.5 --out $o.v+
+    /usr/bin/python3 -m $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
        --set "impact.gap=0.2475 um" --out $o.gap-
-    /usr/bin/python3 $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
+    /usr/bin/python3 -m $T "${common[@]}" --method $m --resolutions 12 --velocities 700 \
        --set "impact.gap=0.2525 um" --out $o.gap+
   done
   # The seed's law beside it (Dugdale-Barenblatt, no shear, SPH bond length
@@ -207,8 +207,8 @@ run_mixed_mode() {  # the threshold study: sigma_c*(v) with a mixed-mode law in 
   local seed_law=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --range 30:800
                   --start 200 --tolerance 25 --set case.geometry=axisymmetric
                   --set "simulation.max_end_time=450 ns" --resolutions 12,20 --velocities 500,700,900)
-  /usr/bin/python3 $T "${seed_law[@]}" --method sph --out runs/seed_law_rz
-  /usr/bin/python3 $T "${seed_law[@]}" --method fem --out runs/seed_law_rz_fem
+  /usr/bin/python3 -m $T "${seed_law[@]}" --method sph --out runs/seed_law_rz
+  /usr/bin/python3 -m $T "${seed_law[@]}" --method fem --out runs/seed_law_rz_fem
   local nc=(--methods sph,fem --cohesion off --set case.geometry=axisymmetric)
   $B sweep "$DECK" "${nc[@]}" --velocities $v6 --resolutions 12,20 --out runs/mixed_mode_rz_off
   $B sweep "$DECK" --methods sph --cohesion off --set case.geometry=axisymmetric --velocities 500,700,900 \
@@ -229,7 +229,7 @@ run_mixed_mode() {  # the threshold study: sigma_c*(v) with a mixed-mode law in 
     ens+=(--ensemble "$m:v-0.5%=$o.v-" --ensemble "$m:v+0.5%=$o.v+"
           --ensemble "$m:gap-1%=$o.gap-" --ensemble "$m:gap+1%=$o.gap+")
   done
-  /usr/bin/python3 scripts/mixed_mode_table.py --ladder sph=runs/mixed_mode_rz \
+  /usr/bin/python3 -m benchmarks.analysis.mixed_mode_table --ladder sph=runs/mixed_mode_rz \
      --ladder fem=runs/mixed_mode_rz_fem "${ens[@]}" --contrast sph=runs/seed_law_rz \
      --contrast fem=runs/seed_law_rz_fem --no-cohesion deck=runs/mixed_mode_rz_off \
      deck=runs/mixed_mode_rz_off.r30 \
@@ -253,12 +253,12 @@ run_mixed_mode_balsara() {  # the threshold study: does SPH's threshold converge
   local bisect=(--csbench "$B" --deck "$DECK" --method sph --jobs "${CS_JOBS:-$(nproc)}" --range 15:500
                 --start 60 "${numerics[@]}" --set cohesion.law=exponential --set cohesion.shear_weight=1
                 --set sph.bond_area=tributary --set "simulation.max_end_time=450 ns" --velocities 500,700 --out $o)
-  /usr/bin/python3 scripts/traction_threshold.py "${bisect[@]}" --tolerance 2 --resolutions 12,20,30,40
+  /usr/bin/python3 -m benchmarks.analysis.traction_threshold "${bisect[@]}" --tolerance 2 --resolutions 12,20,30,40
   # The two finest to brackets <= 0.5 MPa: at 2 MPa the r = 30 and 40 brackets touched.
-  /usr/bin/python3 scripts/traction_threshold.py "${bisect[@]}" --tolerance 0.5 --resolutions 30,40
+  /usr/bin/python3 -m benchmarks.analysis.traction_threshold "${bisect[@]}" --tolerance 0.5 --resolutions 30,40
   $B sweep "$DECK" --methods sph --cohesion off "${numerics[@]}" --threads 1 --velocities 500,700 \
      --resolutions 12,20,30,40 --out $o.off
-  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "sph Balsara, backstop, conduction=$o" \
+  /usr/bin/python3 -m benchmarks.analysis.mixed_mode_table --ladder "sph Balsara, backstop, conduction=$o" \
      --no-cohesion deck=$o.off --name mixed_mode_balsara --out results
 }
 
@@ -273,30 +273,30 @@ run_mixed_mode_plane() {  # the threshold study: sigma_c*(v) in plane strain, SP
   # one 500, 700, 900 m/s at r = 12 and 20. Then the same impacts without
   # cohesion (COR, energy error over rebound energy). Each run 1 thread,
   # CS_JOBS at once.
-  local T=scripts/traction_threshold.py finest=${CS_PLANE_FINEST:-30}
+  local T=benchmarks.analysis.traction_threshold finest=${CS_PLANE_FINEST:-30}
   local base=(--csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method sph
               --range 2:200 --start 20 --set cohesion.shear_weight=1 --set sph.bond_area=tributary
               --set "simulation.max_end_time=450 ns" --velocities 500,700,900)
-  /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
+  /usr/bin/python3 -m $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
      --resolutions 12,20 --velocities 500,600,700,800,900,1000 --out runs/mixed_mode_plane_exp
-  /usr/bin/python3 $T "${base[@]}" --tolerance 2 --set cohesion.law=bilinear \
+  /usr/bin/python3 -m $T "${base[@]}" --tolerance 2 --set cohesion.law=bilinear \
      --resolutions 12,20 --out runs/mixed_mode_plane_bilinear
   $B sweep "$DECK" --methods sph --cohesion off --velocities 500,600,700,800,900,1000 --resolutions 12,20 \
      --threads 1 --out runs/mixed_mode_plane_off
   $B sweep "$DECK" --methods sph --cohesion off --velocities 500,700,900 --resolutions "$finest" \
      --threads 1 --out runs/mixed_mode_plane_off.r$finest
-  /usr/bin/python3 $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
+  /usr/bin/python3 -m $T "${base[@]}" --tolerance 1 --set cohesion.law=exponential \
      --resolutions "$finest" --velocities "${CS_PLANE_FINEST_VELOCITIES:-500,700,900}" \
      --out runs/mixed_mode_plane_exp
   # The noise floor of the exponential threshold at r = 20, 700 m/s (where r = 12 -> 20
   # moves it by -30 %): the velocity +-0.5 % and the gap (0.25 um) +-1 %, with and
   # without cohesion; two members at a time, one run each.
   local e=runs/mixed_mode_plane_exp exp=(--tolerance 1 --set cohesion.law=exponential --resolutions 20 --jobs 1)
-  ( /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 696.5 --out $e.v-
-    /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 703.5 --out $e.v+ ) &
+  ( /usr/bin/python3 -m $T "${base[@]}" "${exp[@]}" --velocities 696.5 --out $e.v-
+    /usr/bin/python3 -m $T "${base[@]}" "${exp[@]}" --velocities 703.5 --out $e.v+ ) &
   local chain=$!
-  /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2475 um" --out $e.gap-
-  /usr/bin/python3 $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2525 um" --out $e.gap+
+  /usr/bin/python3 -m $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2475 um" --out $e.gap-
+  /usr/bin/python3 -m $T "${base[@]}" "${exp[@]}" --velocities 700 --set "impact.gap=0.2525 um" --out $e.gap+
   wait $chain
   local o=runs/mixed_mode_plane_off
   $B sweep "$DECK" --methods sph --cohesion off --velocities 696.5,703.5 --resolutions 20 --out $o.v
@@ -305,7 +305,7 @@ run_mixed_mode_plane() {  # the threshold study: sigma_c*(v) in plane strain, SP
   $B sweep "$DECK" --methods sph --cohesion off --velocities 700 --resolutions 20 \
      --set "impact.gap=0.2525 um" --out $o.gap+
   local L="sph exponential"
-  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "$L=$e" \
+  /usr/bin/python3 -m benchmarks.analysis.mixed_mode_table --ladder "$L=$e" \
      --ladder "sph bilinear=runs/mixed_mode_plane_bilinear" \
      --ensemble "$L:v-0.5%=$e.v-" --ensemble "$L:v+0.5%=$e.v+" \
      --ensemble "$L:gap-1%=$e.gap-" --ensemble "$L:gap+1%=$e.gap+" --ensemble-velocity 700 \
@@ -318,14 +318,14 @@ run_mixed_mode_plane_fem() {  # the threshold study: the FEM's sigma_c*(v) in pl
   # first run at 20 MPa, max_end_time 450 ns) with the FEM at r = 12 and 20,
   # 500-1000 m/s in steps of 100, then the same impacts without cohesion; each
   # run 1 thread, CS_JOBS at once.
-  local T=scripts/traction_threshold.py
-  /usr/bin/python3 $T --csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method fem --range 2:200 \
+  local T=benchmarks.analysis.traction_threshold
+  /usr/bin/python3 -m $T --csbench "$B" --deck "$DECK" --jobs "${CS_JOBS:-$(nproc)}" --method fem --range 2:200 \
      --start 20 --set cohesion.shear_weight=1 --set sph.bond_area=tributary \
      --set "simulation.max_end_time=450 ns" --velocities 500,600,700,800,900,1000 --tolerance 1 \
      --set cohesion.law=exponential --resolutions 12,20 --out runs/mixed_mode_plane_fem_exp
   $B sweep "$DECK" --methods fem --cohesion off --velocities 500,600,700,800,900,1000 --resolutions 12,20 \
      --threads 1 --out runs/mixed_mode_plane_fem_off
-  /usr/bin/python3 scripts/mixed_mode_table.py --ladder "fem exponential=runs/mixed_mode_plane_fem_exp" \
+  /usr/bin/python3 -m benchmarks.analysis.mixed_mode_table --ladder "fem exponential=runs/mixed_mode_plane_fem_exp" \
      --no-cohesion deck=runs/mixed_mode_plane_fem_off --name mixed_mode_plane_fem --out results
 }
 
@@ -347,7 +347,7 @@ VARIANTS
   $B sweep "$DECK" --methods sph --velocities 780 --cohesion off \
      --resolutions ${CS_NUMERICS_RESOLUTIONS:-12,20,30} --out runs/numerics_resolution
   args+=("resolution=runs/numerics_resolution")
-  /usr/bin/python3 $F numerics "${args[@]}" --out results
+  /usr/bin/python3 -m $F numerics "${args[@]}" --out results
 }
 
 # The agreement steps (SPH against FEM) live in their own file.
@@ -356,7 +356,7 @@ source scripts/fem_contact_steps.sh
 
 case "$step" in
   checkpoints) run_checkpoints ;;
-  scaling) /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md ;;
+  scaling) /usr/bin/python3 -m benchmarks.analysis.thread_scaling --csbench "$B" --out results/thread_scaling.md ;;
   main) run_main ;;
   geometry) run_geometry ;;
   taylor) run_taylor ;;
@@ -381,7 +381,7 @@ case "$step" in
   fem_rezone) run_fem_rezone ;;
   all)  # every step, each after the ones it reads (many hours on two cores)
     run_main; run_all_cases; run_cor; run_sensitivity; run_figures; run_convergence; run_threshold
-    run_numerics; run_checkpoints; /usr/bin/python3 scripts/thread_scaling.py --csbench "$B" --out results/thread_scaling.md
+    run_numerics; run_checkpoints; /usr/bin/python3 -m benchmarks.analysis.thread_scaling --csbench "$B" --out results/thread_scaling.md
     run_geometry; run_taylor; run_mixed_mode; run_mixed_mode_balsara; run_mixed_mode_plane; run_mixed_mode_plane_fem
     run_agreement; run_agreement_plane; run_agreement_conduction; run_agreement_numerics; run_segment_contact
     run_conservative_penalty; run_energy_audit; run_fem_rezone ;;

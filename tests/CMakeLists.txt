@@ -143,14 +143,17 @@ if(TARGET cs_sph AND TARGET cs_fem)
     ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endif()
 
-# A Python unit test of a script (tests/unit/<file>), label unit.
-function(cs_add_python_unit_test name file)
-  add_test(NAME ${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/unit/${file})
+# A Python unit test of the analysis package (tests/unit/<module>.py), label
+# unit. It runs from the source root, where benchmarks.analysis and
+# tests.unit import as packages.
+function(cs_add_python_unit_test name module)
+  add_test(NAME ${name} COMMAND /usr/bin/python3 -m unittest tests.unit.${module}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
 
-# The Richardson extrapolation of the convergence step (benchmarks/plots/sweep_figures.py).
-cs_add_python_unit_test(SweepFigures.Richardson test_sweep_figures.py)
+# The Richardson extrapolation of the convergence step (benchmarks/analysis/derived.py).
+cs_add_python_unit_test(SweepFigures.Richardson test_sweep_figures)
 
 add_test(NAME csbench.check_seed_deck
   COMMAND csbench check ${PROJECT_SOURCE_DIR}/benchmarks/cases/al_on_al_seed.toml)
@@ -166,15 +169,15 @@ set_tests_properties(csbench.deck_fuzz PROPERTIES LABELS unit)
 add_test(NAME csbench.hugoniot_seed
   COMMAND csbench hugoniot --material aluminium-seed --velocity 780)
 set_tests_properties(csbench.hugoniot_seed PROPERTIES PASS_REGULAR_EXPRESSION "pressure +P +6\\.24[0-9] GPa")
-# The traction-threshold bisection (scripts/traction_threshold.py) and its report.
-cs_add_python_unit_test(TractionThreshold.Bisection test_traction_threshold.py)
-# The agreement table of SPH against FEM (scripts/agreement_table.py).
-cs_add_python_unit_test(AgreementTable.OrderDifferenceAndLostCrater test_agreement_table.py)
-# The crater study's geometry (scripts/crater_study.py).
-cs_add_python_unit_test(CraterStudy.VolumesAndProfile test_crater_study.py)
-# The FEM interpenetration count (scripts/fem_interpenetration.py).
-cs_add_python_unit_test(FemInterpenetration.DeepNodesAndFolds test_fem_interpenetration.py)
-# How thin the FEM's interface elements get (scripts/fem_interface_sheets.py).
-cs_add_python_unit_test(FemInterfaceSheets.ThicknessAndPinnedSheets test_fem_interface_sheets.py)
+# The traction-threshold bisection (benchmarks/analysis/traction_threshold.py) and its report.
+cs_add_python_unit_test(TractionThreshold.Bisection test_traction_threshold)
+# The agreement table of SPH against FEM (benchmarks/analysis/agreement_table.py).
+cs_add_python_unit_test(AgreementTable.OrderDifferenceAndLostCrater test_agreement_table)
+# The crater study's geometry (benchmarks/analysis/crater_study.py).
+cs_add_python_unit_test(CraterStudy.VolumesAndProfile test_crater_study)
+# The FEM interpenetration count (benchmarks/analysis/fem_interpenetration.py).
+cs_add_python_unit_test(FemInterpenetration.DeepNodesAndFolds test_fem_interpenetration)
+# How thin the FEM's interface elements get (benchmarks/analysis/fem_interface_sheets.py).
+cs_add_python_unit_test(FemInterfaceSheets.ThicknessAndPinnedSheets test_fem_interface_sheets)
 # A contact time's tail of a few lingering pairs.
-cs_add_python_unit_test(ContactTail.BulkAndTail test_contact_tail.py)
+cs_add_python_unit_test(ContactTail.BulkAndTail test_contact_tail)

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Cross-method agreement at converged resolution: SPH against FEM
 on the seed case without cohesion, from the resolution ladders of
 `scripts/make_results.sh agreement`.
@@ -18,7 +17,7 @@ For every metric of the result record and every velocity it writes
   - the cost of every ladder.
 Writes OUT/NAME.md, OUT/NAME.csv and OUT/NAME.png.
 
-Usage: agreement_table.py --ladder sph=DIR [--ladder fem=DIR ...]
+Usage: python3 -m benchmarks.analysis.agreement_table --ladder sph=DIR [--ladder fem=DIR ...]
          [--ensemble LABEL=DIR ...] [--variant LABEL=DIR ...] --out results [--name agreement]
 A ladder directory is a sweep directory (or several, repeated); ensemble and
 variant directories are sweeps of the same case with one change each. An
@@ -31,11 +30,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
-from sweep_figures import richardson  # noqa: E402
-sys.path.insert(0, os.path.dirname(__file__))
-import fem_interface_sheets  # noqa: E402
+from . import csbench_runs, fem_interface_sheets
+from .derived import convergence
 
 # (record key, label, unit scale, unit, target relative difference or None)
 METRICS = [
@@ -47,10 +43,6 @@ METRICS = [
     ("max_eqps", "max εp", 1.0, "", None),
     ("max_temperature_K", "max T", 1.0, "K", None),
 ]
-# Adiabatic Johnson-Cook flow has no length scale: the shear band narrows with
-# h, so its peak strain and temperature need not converge (a metric that cannot
-# converge).
-LOCALISING = {"max_eqps", "max_temperature_K"}
 
 
 def load_ladders(items):
@@ -134,23 +126,6 @@ def conducts(rec):
     """Whether the run conducted heat (a material with k > 0 in its provenance)."""
     mats = (rec or {}).get("provenance", {}).get("materials", [])
     return any(m.get("thermal_conductivity", 0.0) > 0.0 for m in mats)
-
-
-def convergence(points, key, adiabatic=True):
-    """(order, estimate or reason) of the three finest (resolution, value).
-    A localising metric of an adiabatic ladder that does not converge is
-    said to have no length scale; with heat conduction it has one."""
-    pts = [(r, v) for r, v in sorted(points) if v is not None]
-    if len(pts) < 3:
-        return None, "fewer than three resolutions"
-    top = pts[-3:]
-    p, f = richardson([1.0 / r for r, _ in top], [v for _, v in top])
-    if p is None:
-        reason = {"not converging": "the changes shrink slower than order 0.05"}.get(f, f)
-        if key in LOCALISING and adiabatic:
-            reason += "; adiabatic localisation (no length scale)"
-        return None, reason
-    return p, f
 
 
 def last_change(points):

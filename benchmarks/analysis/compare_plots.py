@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Comparison figures of ColdSprayBench runs (called by `csbench compare`).
 
 Reads the same directories as the tables (run directories with summary.json,
@@ -23,8 +22,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import csbench_runs as runs_io  # noqa: E402
-from csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
+from . import csbench_runs as runs_io  # noqa: E402
+from .csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
 
 # External data of the seed paper (Figs. 3 and 6), drawn as such.
 SEED_WINDOW = (650.0, 900.0)        # SPH with cohesion: COR = 0 inside

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """How much of a run's contact time is a tail of a few pairs (the agreement
 study).
 
@@ -11,15 +10,13 @@ contact to the last sample with at least FRACTION of the run's peak pair
 count (the bulk of the interface) and how many pairs were left then. A
 diagnostic, not a metric of the record.
 
-Usage: contact_tail.py --runs DIR [DIR ...] --out FILE.md [--fraction 0.1] [--title T]
+Usage: python3 -m benchmarks.analysis.contact_tail --runs DIR [DIR ...] --out FILE.md [--fraction 0.1] [--title T]
 Each DIR is a sweep directory (its run directories are read) or a run directory.
 """
 import argparse
 import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
+from . import csbench_runs
 
 
 def contact_tail(times, pairs, fraction):

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Where the two methods' craters part: the crater depth in time, the crater
 floor's profile, and what the FEM's erosion took out of the substrate
 (the physics behind the methods' disagreement: FEM erosion, mass and energy removed; why the FEM's crater
@@ -26,8 +25,8 @@ the faces they exposed. SPH removes nothing. This reads each run's frames, in fo
   deep below the original surface the eroded substrate reaches, over which
   initial radii, and when the first substrate element went.
 
-Usage: crater_study.py --csbench BIN --deck DECK [--set K=V ...] --run LABEL=DIR [--run ...]
-                       --out FILE.md [--title T]
+Usage: python3 -m benchmarks.analysis.crater_study --csbench BIN --deck DECK [--set K=V ...]
+                       --run LABEL=DIR [--run ...] --out FILE.md [--title T]
 DECK and the --set overrides are those the runs were made with (the
 particle's diameter and the geometry, which the frames do not carry).
 Each DIR is a sweep directory (its run directories are read) or a run
@@ -37,16 +36,13 @@ RZ runs only: the volumes are of revolution.
 import argparse
 import csv
 import io
-import os
 import subprocess
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
-import fem_interpenetration  # noqa: E402  (its list of element frames)
-from agreement_table import convergence  # noqa: E402  (order and Richardson estimate of a ladder)
+from . import csbench_runs
+from . import fem_interpenetration  # its list of element frames
+from .derived import convergence  # order and Richardson estimate of a ladder, as the agreement table's
 
 UM = 1e-6
 PROFILE_RADII_UM = (0.0, 2.0, 4.0, 6.0)

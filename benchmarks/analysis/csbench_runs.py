@@ -1,8 +1,7 @@
 """What the Python tools read of csbench's output, in one place.
 
-Used by benchmarks/plots/compare_plots.py, benchmarks/plots/sweep_figures.py
-(both find it next to themselves) and scripts/traction_threshold.py (which
-puts this directory on sys.path).
+Used by every module of benchmarks.analysis that reads runs (as
+`from . import csbench_runs`).
 
 Layout read here (written by `csbench run` / `csbench sweep`):
 
@@ -14,11 +13,10 @@ Layout read here (written by `csbench run` / `csbench sweep`):
   SWEEP_DIR/<run>/       one run directory per point of the sweep
 
   THRESHOLD_DIR/r<R>_v<V>/<sigma>MPa/   one `csbench sweep` per bisection point
-  THRESHOLD_DIR/threshold.json          the brackets (scripts/traction_threshold.py)
+  THRESHOLD_DIR/threshold.json          the brackets (benchmarks/analysis/traction_threshold.py)
 
-Bisection: bisect() finds the root of a function (the observed order of the
-Richardson extrapolation); threshold() and bracket() bisect the cohesive
-traction between "rebounds" and "bonded" (the threshold traction of deposition).
+What the tables derive from it (the bisections, the Richardson extrapolation)
+is in derived.py.
 
 Standard library and numpy; h5py only when a frame is read.
 """
@@ -179,59 +177,3 @@ def read_frame(run_dir, fields, time=None, optional=(), required=True):
         data.update({k: grp[k][...] for k in optional if k in grp})
         return data, float(grp.attrs["time"])
 
-
-# --- bisection ------------------------------------------------------------------
-
-def bisect(g, lo, hi, iterations=200):
-    """A root of g in [lo, hi] by bisection (the midpoint of the last
-    interval), or None when g(lo) and g(hi) have the same sign."""
-    if g(lo) * g(hi) > 0:
-        return None
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        if g(lo) * g(mid) <= 0:
-            hi = mid
-        else:
-            lo = mid
-    return 0.5 * (lo + hi)
-
-
-def bracket_estimate(lo, hi):
-    """The estimate of a bracketed threshold: its midpoint (the next point
-    the bisection would run)."""
-    return 0.5 * (lo + hi)
-
-
-def threshold(outcomes):
-    """(lo, hi, monotone) of the bracket in `outcomes`, or None without one.
-
-    outcomes: {sigma [MPa]: bonded (bool)} of the runs that succeeded. The
-    bracket is the lowest rebound -> bonded change in traction: hi is the
-    smallest bonded traction, lo the largest rebounding one below it."""
-    bonded = [s for s, b in outcomes.items() if b]
-    rebound = [s for s, b in outcomes.items() if not b]
-    if not bonded:
-        return None
-    hi = min(bonded)
-    below = [s for s in rebound if s < hi]
-    if not below:
-        return None
-    return max(below), hi, len(below) == len(rebound)
-
-
-def bracket(outcomes, lo_limit, hi_limit, start=None):
-    """Next traction to run for one (resolution, velocity): (sigma, "bisect")
-    inside the bracket, (sigma, "extend") towards a missing side, or
-    (None, "always bonded" | "never bonded") at the range's limits. The first
-    run is at `start` (default: the range's low end); extensions step by 1.5."""
-    t = threshold(outcomes)
-    if t:
-        return bracket_estimate(t[0], t[1]), "bisect"
-    if not outcomes:
-        return (lo_limit if start is None else start), "extend"
-    bonded = [s for s, b in outcomes.items() if b]
-    if not bonded:
-        top = max(outcomes)
-        return (None, "never bonded") if top >= hi_limit else (min(hi_limit, top * 1.5), "extend")
-    hi = min(bonded)
-    return (None, "always bonded") if hi <= lo_limit else (max(lo_limit, hi / 1.5), "extend")

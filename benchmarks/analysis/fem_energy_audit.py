@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """What the FEM reference's energy error is made of, across a set of seed impacts.
 
 Runs benchmarks/audit/fem_energy_audit (one 1-thread impact each) and writes a
@@ -7,10 +6,10 @@ table of its split of the budget error (results/README.md item 18):
   N  the contact's non-conservation (the contact forces' work plus the springs'
      energy), at the steps right after an erosion and elsewhere,
   Q  the rest (the scheme's own error),
-all in % of E0, with and without [fem] vertex_contact and conservative_penalty,
+all in % of E0, with and without [fem.experimental] vertex_contact and conservative_penalty,
 and N split by what each penalty pair did (the contact audit, --pairs).
 
-  scripts/fem_energy_audit.py --audit build/release/benchmarks/fem_energy_audit \
+  python3 -m benchmarks.analysis.fem_energy_audit --audit build/release/benchmarks/fem_energy_audit \
       --out results/fem_energy_audit.md
 """
 import argparse

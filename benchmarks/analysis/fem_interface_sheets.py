@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """How thin the FEM's elements at the contact interface get (the agreement
 study: why its fine runs tangle and its rebound follows the contact; results/README.md
 item 20).
@@ -20,19 +19,16 @@ the mesh's elements could make it (evened_rows): if evening its stretch of
 the interface row, and the row behind it, leaves it below the limit, only more
 elements there would lift it.
 
-Usage: fem_interface_sheets.py --runs DIR [DIR ...] [--sheet 0.2] [--diameter 25] --out FILE.md [--title T]
+Usage: python3 -m benchmarks.analysis.fem_interface_sheets --runs DIR [DIR ...] [--sheet 0.2] [--diameter 25] --out FILE.md [--title T]
 Each DIR is a sweep directory (its FEM run directories are read) or a run directory.
 """
 import argparse
-import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
-from fem_interpenetration import (SEED_DIAMETER_UM, add_frame_script_arguments, boundary_edges,  # noqa: E402
-                                  frames, read_frame, segment_distance)
+from . import csbench_runs
+from .fem_interpenetration import (SEED_DIAMETER_UM, add_frame_script_arguments, boundary_edges,
+                                   frames, read_frame, segment_distance)
 
 SHEET_FRACTION = 0.2  # of D/r: twice the penalty's depth at 500 m/s (module docstring)
 NEAR_FRACTION = 0.5   # of D/r: how near the other body an interface edge lies

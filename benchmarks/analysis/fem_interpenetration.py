@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Whether an FEM run's mesh stayed a mesh: particle nodes inside the substrate,
 and inside other particle elements (the agreement study: why the FEM holds a
 particle without cohesion at the jet).
@@ -16,19 +15,17 @@ wrote (frame_NNNN.h5, the live elements) and counts, per frame:
   folded: particle nodes inside a live particle element they are not a
           vertex of.
 
-Usage: fem_interpenetration.py --runs DIR [DIR ...] [--depth 0.5] [--diameter 25] --out FILE.md [--title T]
+Usage: python3 -m benchmarks.analysis.fem_interpenetration --runs DIR [DIR ...] [--depth 0.5] [--diameter 25] --out FILE.md [--title T]
 Each DIR is a sweep directory (its FEM run directories are read) or a run directory.
 """
 import argparse
 import os
 import re
-import sys
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
+from . import csbench_runs
 
 DEPTH_FRACTION = 0.5  # of an element, D/r: the node-to-segment search's reach behind a face
 SEED_DIAMETER_UM = 25.0  # the seed deck's particle (runs record no diameter)

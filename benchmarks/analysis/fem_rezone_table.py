@@ -1,5 +1,4 @@
-#!/usr/bin/env python3
-"""The FEM with and without its rezone ([fem] rezone; the FEM at the jet,
+"""The FEM with and without its rezone ([fem.experimental] rezone; the FEM at the jet,
 results/README.md item 21): per velocity and resolution, the outcome of the
 default run beside the rezoned one, and what the rezone did.
 
@@ -8,16 +7,14 @@ run, RezoneSummary): that change is not booked in the energy ledger, so it is
 part of the budget's error, and it is set against the rebound energy
 COR² E0 that a COR measures. Usage:
 
-  scripts/fem_rezone_table.py --default runs/agreement_conduction/fem ... \\
+  python3 -m benchmarks.analysis.fem_rezone_table --default runs/agreement_conduction/fem ... \\
       --rezone runs/rezone/fem ... --out results/fem_rezone.md
 """
 import argparse
 import json
 import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
+from . import csbench_runs
 
 
 def key(rec):
@@ -52,7 +49,7 @@ def main():
     rows.sort(key=lambda r: (r[0][1], r[0][0]))
     lines = ["# The FEM with its rezone", "",
              "RZ seed case, no cohesion, heat conduction on, 1 thread a run. \"default\": the runs of "
-             "`agreement_conduction`; \"rezone\": the same deck with `[fem] rezone = true` (interval 10 "
+             "`agreement_conduction`; \"rezone\": the same deck with `[fem.experimental] rezone = true` (interval 10 "
              "steps, quality 0.3; step `fem_rezone`). The rezone's kinetic-energy change is what its remap "
              "did to Σ ½ m v² (rezone.json); it is not booked in the ledger, so it is part of the "
              "energy error. The elastic shear change is what mixing the points' deviatoric stresses took "
@@ -68,8 +65,8 @@ def main():
         sp, sz = summary(p) if p else None, summary(rec)
         ke = 100.0 * z["kinetic_change_of_E0"] if z else float("nan")
         shear = 100.0 * z["shear_elastic_change_of_E0"] if z else float("nan")
-        v = csbench_runs.validity(p) if sp else None
-        cor2 = 100.0 * v["rebound_energy"] / v["initial_energy"] if v else float("nan")  # COR² E0 [% E0]
+        verdict = csbench_runs.validity(p) if sp else None
+        cor2 = 100.0 * verdict["rebound_energy"] / verdict["initial_energy"] if verdict else float("nan")  # COR² E0 [% E0]
         ratio = f"{(ke + shear) / cor2:+.2f}" if sp and cor2 > 0 and z else "—"
         lines.append(
             f"| {v:g} | {r} | {cell(sp, 0, '{:.4f}')} | {cell(sz, 0, '{:.4f}')} | "

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The seed case in plane strain and in axisymmetry side by side: COR,
 deposition and splat shape against impact velocity for both methods, with and
 without cohesion. Reads two sweep directories (the same deck, velocities,
@@ -9,8 +8,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
+from . import csbench_runs
 
 GEOMETRIES = ("plane strain", "axisymmetric")
 

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Where the hottest material points are at the end of each run (the
 agreement study: why max T differs between the methods).
 
@@ -11,7 +10,7 @@ point's temperature, where it is and where it started, its εp, and how many
 points are above a threshold, so that a reader sees whether a maximum is a
 body's bulk or a few points at the jet.
 
-Usage: hot_spots.py --runs DIR [DIR ...] [--above 600] --out FILE.md [--title T]
+Usage: python3 -m benchmarks.analysis.hot_spots --runs DIR [DIR ...] [--above 600] --out FILE.md [--title T]
 Each DIR is a sweep directory (its run directories are read) or a run directory.
 """
 import argparse

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """How much of the SPH-FEM difference was bookkeeping and boundary.
 
 Compares comparison.csv tables of the main job (csbench compare) made at
@@ -11,7 +10,7 @@ results/method_gap.md:
   - after one absorbing layer for both methods (cs/impact/absorbing_layer.hpp;
     before it, only SPH absorbed at the substrate's base and sides).
 
-    scripts/method_gap.py LABEL=A.csv LABEL=B.csv [...] > results/method_gap.md
+    python3 -m benchmarks.analysis.method_gap LABEL=A.csv LABEL=B.csv [...] > results/method_gap.md
 """
 import csv
 import sys

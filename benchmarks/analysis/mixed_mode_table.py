@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The deposition threshold with a mixed-mode cohesive law (the threshold study):
 sigma_c*(v) per method and resolution from the bisection directories of
 `scripts/make_results.sh mixed_mode`, its change between the two finest
@@ -8,18 +7,16 @@ no-cohesion COR with the ratio of each run's energy error to its rebound
 energy COR^2 E0, the deposition window each sigma_c*(v) gives at a few
 tractions, and the cost of every ladder. Writes results/mixed_mode.{md,png}.
 
-Usage: mixed_mode_table.py --ladder sph=runs/mixed_mode_rz --ladder fem=DIR
+Usage: python3 -m benchmarks.analysis.mixed_mode_table --ladder sph=runs/mixed_mode_rz --ladder fem=DIR
          [--ensemble sph:gap-1%=DIR ...] [--no-cohesion LABEL=DIR ...]
          [--no-cohesion-variant LABEL=DIR ...] --out results
 """
 import argparse
 import math
 import os
-import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
-from sweep_figures import richardson  # noqa: E402
+from . import csbench_runs
+from .derived import bracket_estimate, richardson
 
 
 def estimate(row):
@@ -32,7 +29,7 @@ def estimate(row):
             return None, f"> {hi:g} (rebounds at {hi:g})"
         return None, row["state"]
     lo, hi = row["lo_MPa"], row["hi_MPa"]
-    est = csbench_runs.bracket_estimate(lo, hi)
+    est = bracket_estimate(lo, hi)
     note = "" if row["monotone"] else " (not monotone)"
     return est, f"{est:.0f} [{lo:.1f}, {hi:.1f}]{note}"
 

@@ -1,5 +1,4 @@
-#!/usr/bin/env python3
-"""diagnosis.md and ladders.csv of the SPH convergence study (run_study.sh).
+"""diagnosis.md and ladders.csv of the SPH convergence study (studies/sph_convergence/run_study.sh).
 
 Reads every run directory RUNS/<variant>/sph_v500_r<r>_coh-off (summary.json,
 series.csv, frames.h5) and RUNS/measure/<variant>_r<r>.csv (`csbench measure`:
@@ -34,7 +33,8 @@ defaults' flattening against the ledger's viscous term W_visc / E0 (a
 straight-line fit over the five rungs); each variant's distance from it says
 whether the switch moves the flattening other than through W_visc.
 
-Usage: table.py --runs runs/studies/sph_convergence --out studies/sph_convergence/diagnosis.md
+Usage: python3 -m benchmarks.analysis.sph_convergence_table --runs runs/studies/sph_convergence \
+         --out studies/sph_convergence/diagnosis.md
 """
 import argparse
 import csv

@@ -1,25 +1,26 @@
-#!/usr/bin/python3
 """Figures and tables of velocity sweeps in the style of the seed paper.
 
-  sweep_figures.py cor SWEEP_DIR... --out DIR
+/usr/bin/python3 -m benchmarks.analysis.sweep_figures WHAT ..., from the repository root:
+
+  cor SWEEP_DIR... --out DIR
       COR against impact velocity with and without cohesion (seed Fig. 3):
       cor_vs_velocity.{md,csv,png}
-  sweep_figures.py histories RUN_DIR --out DIR
+  histories RUN_DIR --out DIR
       particle velocity and kinetic energy against time (seed Fig. 2)
-  sweep_figures.py snapshots RUN_DIR... --out DIR [--name NAME]
+  snapshots RUN_DIR... --out DIR [--name NAME]
       deformation with damage D >= 1 marked, and temperature (seed Fig. 4)
-  sweep_figures.py convergence SWEEP_DIR... --out DIR
+  convergence SWEEP_DIR... --out DIR
       critical and maximum velocities per resolution with a Richardson
       extrapolation and the observed order: convergence.md, and the
       deposition window against the particle spacing: convergence.png
-  sweep_figures.py sensitivity LABEL=SWEEP_DIR... --out DIR
+  sensitivity LABEL=SWEEP_DIR... --out DIR
       deposition window against the cohesive traction: sensitivity.md
-  sweep_figures.py threshold THRESHOLD_DIR... --out DIR [--tractions 20,25]
+  threshold THRESHOLD_DIR... --out DIR [--tractions 20,25]
           [--no-cohesion SWEEP_DIR...] [--delta-c 0.2e-6]
       threshold cohesive traction of deposition against velocity, per
-      resolution and method (scripts/traction_threshold.py), with a Richardson
+      resolution and method (traction_threshold.py), with a Richardson
       extrapolation per velocity: threshold.md, threshold.png (threshold_report.py)
-  sweep_figures.py numerics LABEL=SWEEP_DIR... --out DIR
+  numerics LABEL=SWEEP_DIR... --out DIR
       COR and the energy shares (artificial viscosity, plastic work) against
       the numerical parameters (viscosity, switches, resolution): cor_numerics.md
 
@@ -35,8 +36,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import csbench_runs as runs_io  # noqa: E402
-from csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
+from . import csbench_runs as runs_io  # noqa: E402
+from . import threshold_report  # noqa: E402
+from .csbench_runs import COL_KE, COL_TIME, COL_VY  # noqa: E402
+from .derived import richardson, turn_around, write  # noqa: E402
 
 SEED = "seed SPH: rebound at every velocity without cohesion, COR minimum at 780 m/s; " \
        "with cohesion COR = 0 from 650 to 900 m/s; experiment 680-880 m/s"
@@ -47,13 +50,6 @@ def records(dirs):
     for d in dirs:
         out += runs_io.read_sweep(d)["records"]
     return out
-
-
-def write(path, text):
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
 
 
 def cmd_cor(a):
@@ -161,27 +157,6 @@ def cmd_snapshots(a):
     fig.savefig(os.path.join(a.out, a.name or "snapshots.png"), dpi=150)
 
 
-def richardson(h, f):
-    """Observed order p and extrapolated f* from f_i = f* + C h_i^p at three
-    spacings (any ratios; Roache 1998, generalised Richardson extrapolation).
-    Returns (None, "non-monotone") when the three values are not monotone in h
-    and (None, "not converging") when the differences do not shrink fast
-    enough for any order p in [0.05, 8]."""
-    (h1, f1), (h2, f2), (h3, f3) = sorted(zip(h, f), reverse=True)  # coarsest first
-    if (f1 - f2) * (f2 - f3) <= 0:
-        return None, "non-monotone"
-    ratio = (f1 - f2) / (f2 - f3)
-
-    def g(p):
-        return (h1 ** p - h2 ** p) / (h2 ** p - h3 ** p) - ratio
-
-    p = runs_io.bisect(g, 0.05, 8.0)
-    if p is None:
-        return None, "not converging"
-    C = (f2 - f3) / (h2 ** p - h3 ** p)
-    return p, f3 - C * h3 ** p
-
-
 def plot_convergence(table, ends, path):
     """Critical (filled) and maximum (open) velocity against D/dx, one colour per
     series, brackets as error bars (every transition of a resolution: a
@@ -218,16 +193,6 @@ def plot_convergence(table, ends, path):
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)
-
-
-def turn_around(run_dir):
-    """Series row where the particle's centre of mass stops moving down (the
-    end of loading): (intact bonds, bonded length [m]); None without bonds."""
-    s = runs_io.read_series(run_dir)
-    if "bonded_length" not in s:
-        return None
-    k = int(np.argmax(s[COL_VY] >= 0.0)) if np.any(s[COL_VY] >= 0.0) else -1
-    return int(s["intact_bonds"][k]), float(s["bonded_length"][k])
 
 
 def bonded_length_table(items):
@@ -390,8 +355,7 @@ def main():
                     help="critical opening of the decks' cohesive law [m] (threshold)")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
-    if a.what == "threshold":  # its own module (it imports this one's helpers)
-        import threshold_report
+    if a.what == "threshold":  # the report is its own module
         threshold_report.cmd_threshold(a)
     else:
         globals()["cmd_" + a.what](a)

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The copper Taylor bar (benchmarks/cases/taylor_bar_cu.toml) against its
 reference values: final length and foot radius per method, geometry and
 resolution from the runs of `scripts/make_results.sh taylor`, with the
@@ -8,8 +7,7 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "benchmarks", "plots"))
-import csbench_runs  # noqa: E402
+from . import csbench_runs
 
 # Wilkins & Guinan (1973) copper bar: reference ranges of the final state
 # (Simo 1992; Zienkiewicz; a converged FE study), as the deck quotes them.

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Thread scaling of both solvers (does a second thread pay?): the seed case at 780 m/s, the
 first 20 ns (contact and the jet), no frames, at resolutions 12, 20 and 40, on
 1 and 2 OpenMP threads, run one after the other in this one script. Prints a
@@ -11,7 +10,8 @@ runs can say 1.2x or 2.5x. Each row therefore runs --repeats pairs, 1 then 2
 threads in turn, and reports the median rate of each thread count, the median
 of the pairs' speed-ups and their range.
 
-  scripts/thread_scaling.py --csbench build/release/benchmarks/csbench [--repeats 3] [--out results/thread_scaling.md]
+  python3 -m benchmarks.analysis.thread_scaling --csbench build/release/benchmarks/csbench [--repeats 3]
+      [--out results/thread_scaling.md]
 """
 import argparse
 import json
@@ -20,8 +20,7 @@ import statistics
 import subprocess
 import tempfile
 
-DECK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "cases",
-                    "al_on_al_seed.toml")
+DECK = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "cases", "al_on_al_seed.toml")
 
 
 def rate(csbench, method, res, threads, work):

@@ -1,7 +1,6 @@
-#!/usr/bin/python3
-"""The threshold report of `sweep_figures.py threshold`: the threshold
+"""The threshold report of `sweep_figures threshold`: the threshold
 cohesive traction of deposition sigma_c*(v) per resolution and method, from
-the bisection directories of scripts/traction_threshold.py, with a
+the bisection directories of traction_threshold.py, with a
 Richardson extrapolation per velocity, the windows it implies at fixed
 tractions, and the bonds' work of separation against the rebound energy
 (threshold.md, threshold.png).
@@ -16,8 +15,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import csbench_runs as runs_io  # noqa: E402
-from sweep_figures import richardson, turn_around, write  # noqa: E402
+from . import csbench_runs as runs_io  # noqa: E402
+from .derived import bracket_estimate, richardson, turn_around, write  # noqa: E402
 
 
 def window_at(traction, velocities, estimates):
@@ -40,7 +39,7 @@ def threshold_estimate(row):
     """Midpoint of a row's bracket [MPa], None without a bracket."""
     if row is None or row["lo_MPa"] is None:
         return None
-    return runs_io.bracket_estimate(row["lo_MPa"], row["hi_MPa"])
+    return bracket_estimate(row["lo_MPa"], row["hi_MPa"])
 
 
 def threshold_tables(t, tractions):

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """Threshold cohesive traction of deposition, sigma_c*(v), by bisection.
 
 At a fixed traction the deposition window is the set of velocities where
@@ -16,10 +15,11 @@ the brackets: --seed "20=runs/refine_20MPa_r{r}" reads every run of that
 directory (the resolution is read from each record).
 
 Usage:
-  traction_threshold.py --csbench B --deck D --resolutions 12,16,20
+  python3 -m benchmarks.analysis.traction_threshold --csbench B --deck D --resolutions 12,16,20
       --velocities 500,600,700 [--method sph|fem] [--range 10:40] [--tolerance 1.25]
       [--seed "20=runs/refine_20MPa_r{r}" ...] [--jobs 2] --out runs/threshold
-The report (table, figure) is `sweep_figures.py threshold OUT`. Invocations
+The report (table, figure) is
+`python3 -m benchmarks.analysis.sweep_figures threshold OUT`. Invocations
 that share OUT may run one after another (threshold.json keeps the rows of
 the others), not at the same time on the same (resolution, velocity): both
 would bisect into the same run directory.
@@ -32,10 +32,9 @@ import os
 import subprocess
 import sys
 
-# Run discovery and the bisection: benchmarks/plots/csbench_runs.py.
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "benchmarks", "plots"))
-from csbench_runs import (bracket, find_runs, point_dir, read_threshold,  # noqa: E402,F401
-                         sigma_name, threshold, threshold_runs)
+# Run discovery (csbench_runs) and the bisection (derived).
+from .csbench_runs import find_runs, point_dir, read_threshold, sigma_name, threshold_runs
+from .derived import bracket, threshold
 
 
 def outcomes_of(entries):

@@ -1,4 +1,3 @@
-#!/usr/bin/env python3
 """The verification table, from what the tests measured.
 
 Each verification test records its result through
@@ -6,7 +5,7 @@ tests/verification/verification_record.hpp (one JSON line per check in
 <build>/tests/verification/<name>.json). This script gathers them into one
 markdown table; the READMEs quote it instead of copying numbers by hand.
 
-    scripts/verification_table.py [build/release/tests/verification] > results/verification.md
+    python3 -m benchmarks.analysis.verification_table [build/release/tests/verification] > results/verification.md
 
 Run the tests first (scripts/test.sh, or ctest -L verification). Records are
 appended; the latest record of each check is the one shown.

@@ -1,5 +1,6 @@
 // `csbench compare DIR... [--out results/]`: tables (markdown, CSV, LaTeX)
-// and, through benchmarks/plots/compare_plots.py, the comparison figures.
+// and, through the Python module benchmarks.analysis.compare_plots, the
+// comparison figures.
 #include "commands.hpp"
 
 #include "compare.hpp"
@@ -46,9 +47,10 @@ void add_compare_command(CLI::App& app) {
     std::printf("compare: %zu runs (%d failed) -> %s/comparison.{md,csv,tex}\n", in.runs.size(),
                 failed, a->out.c_str());
     if (!a->plots) return;
-    std::string cmdline = "/usr/bin/python3 " +
-                          shell_quote(std::string(CS_SOURCE_DIR) + "/benchmarks/plots/compare_plots.py") +
-                          " --out " + shell_quote(a->out);
+    // The package resolves from the source root; the paths stay the caller's.
+    std::string cmdline = "PYTHONPATH=" + shell_quote(std::string(CS_SOURCE_DIR)) +
+                          " /usr/bin/python3 -m benchmarks.analysis.compare_plots --out " +
+                          shell_quote(a->out);
     for (const auto& d : a->dirs) cmdline += " " + shell_quote(d);
     if (std::system(cmdline.c_str()) != 0)
       throw std::runtime_error("plotting failed: " + cmdline);

@@ -2,7 +2,7 @@
 // directories side by side per case, with the seed's SPH numbers and the
 // experimental window as external rows, as markdown, CSV and LaTeX (booktabs)
 // tables and a short agreement summary. Plots come from
-// benchmarks/plots/compare_plots.py over the same directories.
+// benchmarks/analysis/compare_plots.py over the same directories.
 #pragma once
 
 #include "cs/io/result_record.hpp"

@@ -8,7 +8,8 @@
 # segment backstop. Each variant is a sweep directory under
 # runs/studies/sph_convergence/ (restartable: a complete run is skipped).
 # After the runs, `csbench measure` reads every run's frames back
-# (measure/<variant>_r<r>.csv) and table.py writes diagnosis.md.
+# (measure/<variant>_r<r>.csv) and benchmarks/analysis/sph_convergence_table.py
+# writes diagnosis.md.
 #
 # Usage: studies/sph_convergence/run_study.sh        (from the repository root)
 #        CSBENCH=/path/to/csbench studies/sph_convergence/run_study.sh
@@ -42,8 +43,8 @@ VARIANTS=(
 )
 # agreement_conduction's noise ensemble changed the gap by 1 %: for SPH it is
 # inert (below 2e-6 in flattening and 1e-7 in COR at r = 20, 30, 40), so the
-# noise floor table.py uses is the scatter of the defaults' ladder about a
-# smooth fit; the gap run is kept to show it.
+# noise floor sph_convergence_table.py uses is the scatter of the defaults'
+# ladder about a smooth fit; the gap run is kept to show it.
 ENSEMBLE=(
   "gap-|--set impact.gap=2.475e-7"
 )
@@ -80,4 +81,4 @@ for v in "${VARIANTS[@]}"; do
   IFS='|' read -r name sets ladder <<< "$v"
   if [[ " $FINE_VARIANTS " == *" $name "* ]]; then sweep "$name" "$sets" "$LADDER,$FINE"; fi
 done
-/usr/bin/python3 studies/sph_convergence/table.py --runs "$O" --out studies/sph_convergence/diagnosis.md
+/usr/bin/python3 -m benchmarks.analysis.sph_convergence_table --runs "$O" --out studies/sph_convergence/diagnosis.md

@@ -1,8 +1,7 @@
-#!/usr/bin/python3
-"""scripts/agreement_table.py: the observed order and Richardson estimate of
-a ladder built from a known f(h) = f* + C h^p, the reasons when there is none,
-the crater that erosion took, and a whole table from two synthetic ladders
-(SPH and FEM records written as csbench writes them)."""
+"""benchmarks/analysis/agreement_table.py: the observed order and Richardson
+estimate of a ladder built from a known f(h) = f* + C h^p, the reasons when
+there is none, the crater that erosion took, and a whole table from two
+synthetic ladders (SPH and FEM records written as csbench writes them)."""
 import json
 import os
 import subprocess
@@ -10,11 +9,11 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(__file__)
-SCRIPT = os.path.join(HERE, "..", "..", "scripts", "agreement_table.py")
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
-import agreement_table as at  # noqa: E402
+from benchmarks.analysis import agreement_table as at
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+# The table as its callers run it: a module of the package, from the repository root.
+SCRIPT = [sys.executable, "-m", "benchmarks.analysis.agreement_table"]
 
 
 def record(method, v, r, flattening, crater=5e-6, cor=0.05, tangled=0, lost=0, error=0.001):
@@ -76,8 +75,8 @@ class WholeTable(unittest.TestCase):
                     os.makedirs(run)
                     with open(os.path.join(run, "summary.json"), "w") as out:
                         json.dump(record(method, 700.0, r, f), out)
-            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
-                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            subprocess.run(SCRIPT + ["--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                                     "--out", d, "--name", "t"], check=True, capture_output=True, cwd=ROOT)
             with open(os.path.join(d, "t.csv")) as f:
                 rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
             flat = rows["flattening_ratio"]
@@ -100,8 +99,8 @@ class WholeTable(unittest.TestCase):
                     tangled = 1 if (method, r) == ("fem", 40) else 0
                     with open(os.path.join(run, "summary.json"), "w") as out:
                         json.dump(record(method, 700.0, r, f, tangled=tangled), out)
-            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
-                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            subprocess.run(SCRIPT + ["--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                                     "--out", d, "--name", "t"], check=True, capture_output=True, cwd=ROOT)
             with open(os.path.join(d, "t.csv")) as f:
                 rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
             self.assertEqual(rows["flattening_ratio"][4], "20")  # the FEM resolution compared
@@ -138,9 +137,9 @@ class WholeTable(unittest.TestCase):
                 os.makedirs(run)
                 with open(os.path.join(run, "summary.json"), "w") as out:
                     json.dump(record("fem", 700.0, 40, f, tangled=1 if sub == "b" else 0), out)
-            subprocess.run([sys.executable, SCRIPT, "--variants-only", "--ladder", f"fem={d}/fem",
-                            "--variant", f"A={d}/a", "--variant", f"B={d}/b", "--out", d, "--name", "v"],
-                           check=True, capture_output=True)
+            subprocess.run(SCRIPT + ["--variants-only", "--ladder", f"fem={d}/fem",
+                                     "--variant", f"A={d}/a", "--variant", f"B={d}/b", "--out", d, "--name", "v"],
+                           check=True, capture_output=True, cwd=ROOT)
             with open(os.path.join(d, "v.md")) as f:
                 text = f.read()
             self.assertIn("| A | fem | 40 | 700 | 1.65 (+10 %) |", text)
@@ -162,8 +161,8 @@ class WholeTable(unittest.TestCase):
                     os.makedirs(run)
                     with open(os.path.join(run, "summary.json"), "w") as out:
                         json.dump(rec, out)
-            subprocess.run([sys.executable, SCRIPT, "--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
-                            "--out", d, "--name", "t"], check=True, capture_output=True)
+            subprocess.run(SCRIPT + ["--ladder", f"sph={d}/sph", "--ladder", f"fem={d}/fem",
+                                     "--out", d, "--name", "t"], check=True, capture_output=True, cwd=ROOT)
             with open(os.path.join(d, "t.csv")) as f:
                 rows = {r.split(",")[0]: r.split(",") for r in f.read().splitlines()[1:]}
             self.assertEqual(rows["flattening_ratio"][-2], "misses")

@@ -1,15 +1,10 @@
-#!/usr/bin/python3
-"""scripts/contact_tail.py on a hand-made series: a contact that peaks at 20
+"""benchmarks/analysis/contact_tail.py on a hand-made series: a contact that peaks at 20
 pairs and ends with one pair lingering for two samples. Its bulk (≥ 10 % of
 the peak, 2 pairs) ends at the last sample with 5 pairs, 3 ns after first
 contact, with 1 pair left; any pair lasts 5 ns."""
-import os
-import sys
 import unittest
 
-HERE = os.path.dirname(__file__)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import contact_tail as ct  # noqa: E402
+from benchmarks.analysis import contact_tail as ct
 
 NS = 1e-9
 

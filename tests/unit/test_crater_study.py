@@ -1,18 +1,13 @@
-#!/usr/bin/python3
-"""scripts/crater_study.py's geometry against closed forms: the volume of
+"""benchmarks/analysis/crater_study.py's geometry against closed forms: the volume of
 revolution of an eroded element (Pappus), the volume of a conical crater
 from its surface points, the floor's depth at a radius, and the eroded gaps
 in the FEM's surface that neither may bridge."""
 import math
-import os
-import sys
 import unittest
 
 import numpy as np
 
-HERE = os.path.dirname(__file__)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import crater_study as cs  # noqa: E402
+from benchmarks.analysis import crater_study as cs
 
 
 class Geometry(unittest.TestCase):

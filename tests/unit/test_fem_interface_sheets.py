@@ -1,5 +1,4 @@
-#!/usr/bin/python3
-"""scripts/fem_interface_sheets.py on frames written as deal.II's DataOut
+"""benchmarks/analysis/fem_interface_sheets.py on frames written as deal.II's DataOut
 writes them (tests/unit/test_fem_interpenetration.py's writer): a particle
 element 0.1 µm thick lying 0.05 µm above the substrate is an interface sheet
 of thickness 0.1 h, pinned when all its corners are on the particle's
@@ -9,17 +8,13 @@ beside it leave corners inside; elements farther from the substrate than
 row gives its area over its interface length, and with the row behind it
 both rows' area over twice that length."""
 import os
-import sys
 import tempfile
 import unittest
 
 import numpy as np
 
-HERE = os.path.dirname(__file__)
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import fem_interface_sheets as fs  # noqa: E402
-from test_fem_interpenetration import write_frame  # noqa: E402
+from benchmarks.analysis import fem_interface_sheets as fs
+from tests.unit.test_fem_interpenetration import write_frame
 
 
 def substrate():

@@ -1,20 +1,16 @@
-#!/usr/bin/python3
-"""scripts/fem_interpenetration.py on a frame written as deal.II's DataOut
+"""benchmarks/analysis/fem_interpenetration.py on a frame written as deal.II's DataOut
 writes it (one vertex per cell corner, positions in m, cell fields repeated
 per vertex): a particle node pushed into the substrate by a known depth is
 counted deep with that depth, one pushed by a penalty's few nanometres is
 not, and a particle node moved inside its neighbour element is a fold."""
 import os
-import sys
 import tempfile
 import unittest
 
 import h5py
 import numpy as np
 
-HERE = os.path.dirname(__file__)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-import fem_interpenetration as fi  # noqa: E402
+from benchmarks.analysis import fem_interpenetration as fi
 
 UM = 1e-6
 

@@ -1,20 +1,15 @@
-#!/usr/bin/python3
-"""The bisection of scripts/traction_threshold.py and its report
+"""The bisection of benchmarks/analysis/traction_threshold.py and its report
 (sweep_figures.py threshold): against a known threshold function the driver's
 next-traction logic converges to it within the tolerance, extends the range
 when a bracket is missing, and the report reads the windows off correctly."""
 import argparse
 import json
 import os
-import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(__file__)
-sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "benchmarks", "plots"))
-import threshold_report  # noqa: E402
-import traction_threshold as tt  # noqa: E402
+from benchmarks.analysis import threshold_report
+from benchmarks.analysis import traction_threshold as tt
 
 
 def bisect_against(true_threshold, lo=10.0, hi=40.0, tol=1.25, seed=None, start=None):

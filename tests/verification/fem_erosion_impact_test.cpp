@@ -5,7 +5,7 @@
 // the seed (Fig. 3, no cohesive zone: COR > 0 at every velocity) and the SPH
 // solver report. Also checks the run directory's outputs: series.csv with
 // the column names shared with SPH, and frames.h5 with the nodes as points
-// in the SPH layout (benchmarks/plots/compare_plots.py, particle_points()).
+// in the SPH layout (benchmarks/analysis/compare_plots.py, particle_points()).
 //
 // Measured when written (r = 12, 700 m/s): COR 0.024, contact 81 ns, energy
 // error 0.25 %, 8 particle elements eroded (7.0 % of its mass, 15 % of E0),

@@ -2,7 +2,7 @@
 // published reference, the tolerance it holds it to and where the reference
 // comes from. expect_verified() asserts it and appends it as one JSON line to
 // <build>/tests/verification/<name>.json, from which
-// scripts/verification_table.py writes results/verification.md, the table the
+// benchmarks/analysis/verification_table.py writes results/verification.md, the table the
 // READMEs quote. Tolerances are a few times the error achieved (a stated
 // multiple), so that a change that loses accuracy fails.
 #pragma once

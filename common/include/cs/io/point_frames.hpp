@@ -1,5 +1,5 @@
 // Field frames of point clouds in one HDF5 file, the layout that
-// benchmarks/plots/compare_plots.py and sweep_figures.py read:
+// benchmarks/analysis/compare_plots.py and sweep_figures.py read:
 //
 //   frames.h5
 //     frame_00000/            attribute "time" [s]

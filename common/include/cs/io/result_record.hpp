@@ -106,7 +106,7 @@ bool is_complete_run(const std::filesystem::path& run_dir);
 /// True for the directories csbench keeps beside a run directory DIR, which
 /// are not runs of their own: DIR.partial (a run in progress or killed),
 /// DIR.failed (a failed rerun over a complete run), DIR.stale-<hash> (a run
-/// of another deck, moved aside by a sweep). benchmarks/plots/csbench_runs.py
+/// of another deck, moved aside by a sweep). benchmarks/analysis/csbench_runs.py
 /// (KEPT_ASIDE) applies the same rule to the names.
 bool is_kept_aside(const std::filesystem::path& dir);
 
