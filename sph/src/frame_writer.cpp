@@ -28,6 +28,9 @@ void FrameWriter::write(const ParticleData& p, const impact::MaterialPoints& poi
   scalar("pressure", [&](std::size_t i) { return p.state[i].p; });
   scalar("density", [&](std::size_t i) { return p.rho[i]; });
   scalar("damage", [&](std::size_t i) { return p.state[i].damage; });
+  // Where the artificial viscosity and stress heated the material: each
+  // particle's share of the ledger's viscous term (cumulative, its sum).
+  scalar("viscous_work", [&](std::size_t i) { return p.viscous_work[i]; });
   fields.push_back({"bond", 1, bond_state});
   out_.write(time, frame.position, fields, frame.attributes);
 }
