@@ -11,7 +11,8 @@ cs_add_gtest(test_sph_verification
   SOURCES verification/sph_conservation_test.cpp verification/sph_wave_speed_test.cpp
           verification/sph_planar_impact_test.cpp verification/sph_elastic_rebound_test.cpp
           verification/sph_summation_density_test.cpp verification/sph_xsph_test.cpp
-          verification/sph_balsara_test.cpp verification/sph_axisymmetric_test.cpp
+          verification/sph_balsara_test.cpp verification/sph_av_limiter_test.cpp
+          verification/sph_axisymmetric_test.cpp
           verification/sph_heat_conduction_test.cpp
 
   LIBS cs_sph LABELS verification)

@@ -37,7 +37,8 @@ void add_check_command(CLI::App& app) {
     for (const auto& m : *methods)
       for (const std::string& key : research_options(m, c))
         std::fprintf(stderr, "csbench: warning: %s: %s is a research option: no measurement makes it a "
-                     "user's choice (cs/fem/fem_options.hpp)\n", c.file.string().c_str(), key.c_str());
+                     "user's choice (cs/%s/%s_options.hpp)\n", c.file.string().c_str(), key.c_str(),
+                     m.c_str(), m.c_str());
     const auto& p = c.particle;
     const auto& s = c.substrate;
     const mat::MaterialParams mp = deck::particle_material(c);

@@ -20,6 +20,7 @@
 
 #if CS_HAVE_SPH
 #include "cs/sph/run.hpp"
+#include "cs/sph/sph_options.hpp"
 #endif
 #if CS_HAVE_FEM
 #include "cs/fem/fem_options.hpp"
@@ -42,6 +43,9 @@ std::vector<std::string> available_methods() {
 }
 
 std::vector<std::string> research_options(const std::string& method, const deck::Case& c) {
+#if CS_HAVE_SPH
+  if (method == "sph") return sph::research_options(c);
+#endif
 #if CS_HAVE_FEM
   if (method == "fem") return fem::research_options(c);
 #endif

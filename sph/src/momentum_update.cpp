@@ -15,18 +15,26 @@ bool Solver::update_acceleration(double dt, double* next_rate) {
   // other n through std::pow (scalar). Without artificial stress R = 0 and f
   // does not matter.
   const bool simd_exponent = !opt_.artificial_stress || opt_.as_exponent == 4.0;
-  if (axisymmetric_)
-    return simd_exponent ? accelerate<true, true>(dt, next_rate)
-                         : accelerate<false, true>(dt, next_rate);
-  return simd_exponent ? accelerate<true, false>(dt, next_rate)
-                       : accelerate<false, false>(dt, next_rate);
+  const bool limited = !vgrad_.empty();
+  if (axisymmetric_) {
+    if (limited)
+      return simd_exponent ? accelerate<true, true, true>(dt, next_rate)
+                           : accelerate<false, true, true>(dt, next_rate);
+    return simd_exponent ? accelerate<true, true, false>(dt, next_rate)
+                         : accelerate<false, true, false>(dt, next_rate);
+  }
+  if (limited)
+    return simd_exponent ? accelerate<true, false, true>(dt, next_rate)
+                         : accelerate<false, false, true>(dt, next_rate);
+  return simd_exponent ? accelerate<true, false, false>(dt, next_rate)
+                       : accelerate<false, false, false>(dt, next_rate);
 }
 
 // kRZ: the axisymmetric form (solver.hpp): list entries ≥ N are reflections
 // across the axis (x, v_x and the rz components of σB/ρ² and R change sign),
 // Π_ij uses the pair density η = 2π r ρ, and the hoop force −σ_θθ/(ρ r) e_r
 // is added.
-template <bool kExponentIs4, bool kRZ>
+template <bool kExponentIs4, bool kRZ, bool kLimited>
 bool Solver::accelerate(double dt, double* next_rate) {
   ParticleData& p = sys_.particles;
   const long long n = static_cast<long long>(p.size());
@@ -38,6 +46,11 @@ bool Solver::accelerate(double dt, double* next_rate) {
   const double eta2h2 = opt_.av_eta * opt_.av_eta * h_ * h_;
   const double inv_w_dp = 1.0 / kernel_.value(dx_);  // f_ij = (W(r)/W(Δp))^n
   const double as_n = opt_.as_exponent;
+  // av_limiter: the pair's reconstruction comes back in full as it closes in
+  // below a spacing, exp(−((r − dx)/0.2 dx)²) (Frontiere et al. 2017's
+  // η_crit = 1, η_fold = 0.2 in spacings).
+  const double* __restrict vgrad = kLimited ? vgrad_.data() : nullptr;
+  const double close_in = dx_, inv_fold = 1.0 / (0.2 * dx_);
   const double r2_max = kernel_.support() * kernel_.support();
   // The neighbours' fields from one packed array (update_stress wrote them):
   // each gathered neighbour is two cache lines and one base address.
@@ -58,6 +71,7 @@ bool Solver::accelerate(double dt, double* next_rate) {
       const double axx_i = me.axx, axy_i = me.axy, ayx_i = me.ayx, ayy_i = me.ayy;
       const double rxx_i = me.rxx, rxy_i = me.rxy, ryy_i = me.ryy;
       const double ci = me.c, rhoi = me.rho, bal_i = me.balsara;
+      const double* Li = kLimited ? &vgrad[4 * i] : nullptr;
       double ax = 0.0, ay = 0.0, heat = 0.0, mu_max = 0.0;
       const double* __restrict slot_f = &pair_f_[i * stride];
       const double* __restrict slot_w = &pair_w_[i * stride];
@@ -75,12 +89,30 @@ bool Solver::accelerate(double dt, double* next_rate) {
         const double gx = F * dx, gy = F * dy;  // ∇_i W_ij
         const double vxij = vxi - s * o.vx, vyij = vyi - o.vy;
         // Artificial part S_ij = −Π_ij I + (R_i + R_j) f_ij^n.
-        const double vr = std::min(vxij * dx + vyij * dy, 0.0);
+        const double approach = std::min(vxij * dx + vyij * dy, 0.0);
+        double vr = approach;
+        if constexpr (kLimited) {
+          // The velocity jump at the midpoint, v_ij − ½ φ (L_i + L_j) r_ij; a
+          // reflected j's gradient has its xy and yx parts reversed.
+          const double* Lj = &vgrad[4 * j];
+          const double gxi = Li[0] * dx + Li[1] * dy, gyi = Li[2] * dx + Li[3] * dy;
+          const double gxj = Lj[0] * dx + s * Lj[1] * dy, gyj = s * Lj[2] * dx + Lj[3] * dy;
+          const double pi_ = gxi * dx + gyi * dy, pj_ = gxj * dx + gyj * dy;
+          const double sum = pi_ + pj_;
+          double phi = std::max(4.0 * pi_ * pj_, 0.0) / (sum * sum + 1e-300);  // van Leer, 4A/(1+A)²
+          const double r = std::sqrt(r2);
+          const double closer = std::min(r - close_in, 0.0) * inv_fold;
+          phi *= std::exp(-closer * closer);
+          const double jx = vxij - 0.5 * phi * (gxi + gxj), jy = vyij - 0.5 * phi * (gyi + gyj);
+          // Only an approaching pair whose reconstructed jump approaches too.
+          vr = approach < 0.0 ? std::min(jx * dx + jy * dy, 0.0) : 0.0;
+        }
         const double mu = h_av * vr / (r2 + eta2h2);  // Monaghan (1992) Eq. 4.2
         const double pi = 0.5 * (bal_i + o.balsara) *
                           (-alpha * 0.5 * (ci + o.c) * mu + beta * mu * mu) /
                           (0.5 * (rhoi + o.rho));
-        mu_max = std::max(mu_max, r2 < r2_max ? -mu : 0.0);
+        // The time step keeps the unlimited approach (Monaghan 1992, Eq. 4.12).
+        mu_max = std::max(mu_max, r2 < r2_max ? -h_av * approach / (r2 + eta2h2) : 0.0);
         const double f1 = slot_w[k] * inv_w_dp;
         const double f2 = f1 * f1;
         const double f = kExponentIs4 ? f2 * f2 : std::pow(f1, as_n);

@@ -27,6 +27,7 @@ Solver::Solver(ParticleSystem system, const SphOptions& options, const ContactSe
   hoop_.assign(n, 0.0);
   mu_max_.assign(n, 0.0);
   balsara_.assign(n, 1.0);
+  if (options.av_limiter) vgrad_.assign(4 * n, 0.0);
   spin_.assign(n, 0.0);
   damping_rate_.assign(n, 0.0);
   absorbed_.assign(n, 0.0);

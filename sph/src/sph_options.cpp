@@ -85,8 +85,21 @@ SphOptions parse_sph_options(const deck::Case& c) {
   for (const char* moved : {"settle_time", "stop_when_separated"})
     r.require(moved, !r.has(moved), "moved to [simulation] settle_time (0: run to end_time)");
 
+  // Research options: what no measurement has made a default yet.
+  if (const auto experimental = r.table("experimental")) {
+    o.av_limiter = experimental->boolean_or("av_limiter", o.av_limiter);
+    experimental->finish();
+  }
   r.finish();
   return o;
+}
+
+std::vector<std::string> research_options(const deck::Case& c) {
+  std::vector<std::string> set;
+  if (!c.sph) return set;
+  if (const toml::table* t = (*c.sph)["experimental"].as_table())
+    for (const auto& [key, value] : *t) set.push_back("sph.experimental." + std::string(key.str()));
+  return set;
 }
 
 }  // namespace cs::sph

@@ -156,6 +156,10 @@ bool Solver::update_stress_in(double dt) {
       inc.dD(2, 2) = hoop * dt;
       inc.dW(0, 1) = 0.5 * (l01 - l10) * dt;
       spin_[i] = 0.5 * (l10 - l01);
+      if (!vgrad_.empty()) {
+        double* L = &vgrad_[4 * i];
+        L[0] = l00, L[1] = l01, L[2] = l10, L[3] = l11;
+      }
       inc.dW(1, 0) = -inc.dW(0, 1);
       inc.dt = dt;
       inc.rho = rho_new;

@@ -40,6 +40,7 @@ VARIANTS=(
   "h1.6|--set sph.h_over_dx=1.6"
   "no_art_stress|--set sph.artificial_stress=false"
   "cfl_half|--set sph.cfl=0.15"
+  "limiter|--set sph.experimental.av_limiter=true"
 )
 # agreement_conduction's noise ensemble changed the gap by 1 %: for SPH it is
 # inert (below 2e-6 in flattening and 1e-7 in COR at r = 20, 30, 40), so the
@@ -52,7 +53,7 @@ ENSEMBLE_LADDER=${ENSEMBLE_LADDER:-20,30,40}
 # A finer rung for the Balsara switch with the backstop (the defaults' r = 80
 # is agreement_conduction's: 1.243, 3.289 um, COR 0.0540).
 FINE=${FINE:-80}
-FINE_VARIANTS=${FINE_VARIANTS:-"balsara_segment"}
+FINE_VARIANTS=${FINE_VARIANTS:-"balsara_segment limiter"}
 
 sweep() {  # $1 name, $2 overrides, $3 resolutions
   local name=$1 sets=$2 res=$3

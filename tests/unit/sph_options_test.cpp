@@ -148,6 +148,18 @@ TEST(SphOptions, EndRuleKeysMovedToSimulation) {
   }
 }
 
+TEST(SphOptions, ResearchOptionsLiveUnderExperimental) {
+  const auto c = with_sph("cfl = 0.3\n[sph.experimental]\nav_limiter = true\n");
+  EXPECT_TRUE(cs::sph::parse_sph_options(c).av_limiter);
+  EXPECT_FALSE(cs::sph::parse_sph_options(with_sph("cfl = 0.3\n")).av_limiter);
+  const std::vector<std::string> set = cs::sph::research_options(c);
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_EQ(set[0], "sph.experimental.av_limiter");
+  EXPECT_THROW(cs::sph::parse_sph_options(with_sph("av_limiter = true\n")), cs::deck::DeckError);
+  EXPECT_THROW(cs::sph::parse_sph_options(with_sph("[sph.experimental]\nav_limitter = true\n")),
+               cs::deck::DeckError);
+}
+
 TEST(SphOptions, UnknownKeyIsAnError) {
   const auto c = with_sph("h_over_dxx = 1.2\n");
   try {

@@ -192,7 +192,7 @@ private:
   // momentum_update.cpp; with next_rate, each particle's step is closed
   // (close_particle_step) and the largest signal rate returned there.
   bool update_acceleration(double dt, double* next_rate = nullptr);
-  template <bool kExponentIs4, bool kRZ>
+  template <bool kExponentIs4, bool kRZ, bool kLimited>
   bool accelerate(double dt, double* next_rate);
   double stable_time_step() const;
   // heat_conduction.cpp
@@ -253,6 +253,7 @@ private:
   std::vector<double> eta_, hoop_;
   std::vector<double> mu_max_;           // largest approach μ_ij of the step
   std::vector<double> balsara_;          // Balsara factor f_i (1 when the switch is off)
+  std::vector<double> vgrad_;            // L_i (xx, xy, yx, yy) of the step, for av_limiter
   std::vector<double> spin_;             // ω = ½(∂v_y/∂x − ∂v_x/∂y), turns the bond frames
   std::vector<double> damping_rate_;     // absorbing layer [1/s]
   std::vector<double> absorbed_;         // energy taken by the absorbing layer [J/m]

@@ -7,6 +7,7 @@
 #include "cs/impact/absorbing_layer.hpp"
 
 #include <string>
+#include <vector>
 
 namespace cs::sph {
 
@@ -46,6 +47,17 @@ struct SphOptions {
   /// viscosity in compression (shocks: f = 1) and removes it from the nearly
   /// isochoric shear of plastic flow, where it is pure numerical dissipation.
   bool av_balsara = false;
+  /// `[sph.experimental] av_limiter`: limited reconstruction of the pair's velocity jump (Frontiere, Raskin &
+  /// Owen 2017, J. Comput. Phys. 332:160, Sect. 2.4; Rosswog 2020, ApJ
+  /// 898:60, Eq. 24): Π_ij is built from v_ij − ½ φ_ij (L_i + L_j) r_ij, the
+  /// velocities extrapolated with each particle's velocity gradient L to the
+  /// pair's midpoint, φ_ij the van Leer limiter of the two projected
+  /// gradients r_ij·L r_ij (1 where they agree, 0 where they disagree in
+  /// sign, as across a shock). In a linear velocity field the jump vanishes,
+  /// so the viscosity no longer dissipates in smooth compression and plastic
+  /// flow; at shocks and where particles close in below a spacing it acts in
+  /// full.
+  bool av_limiter = false;
 
   // --- Artificial stress, Monaghan (2000) and Gray, Monaghan & Swift (2001) --
   bool artificial_stress = true;
@@ -110,5 +122,9 @@ struct SphOptions {
 /// The case's [sph] section (defaults where it is absent); throws
 /// deck::DeckError for unknown keys, wrong types and impossible values.
 SphOptions parse_sph_options(const deck::Case& c);
+
+/// The [sph.experimental] keys the deck sets, dotted ("sph.experimental.av_limiter"):
+/// what `csbench check` warns of.
+std::vector<std::string> research_options(const deck::Case& c);
 
 }  // namespace cs::sph
