@@ -4,6 +4,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/deck/deck_reader.hpp"
 #include "cs/impact/impact_checkpoint.hpp"
+#include "cs/impact/impact_run.hpp"
 #include "cs/io/result_record.hpp"
 #include "cs/io/run_request.hpp"
 
@@ -42,7 +43,7 @@ constexpr int kMaxThreads = 4096;
 std::filesystem::path default_run_dir(const deck::Case& c, const std::string& method,
                                       const io::RunRequest& req) {
   return std::filesystem::path("runs") / c.name /
-         run_name(method, req.velocity, req.resolution, req.cohesion);
+         run_name(method, impact::run_velocity(c, req), impact::run_resolution(c, req), req.cohesion);
 }
 
 double parse_cli_velocity(const std::string& text) {
@@ -113,8 +114,8 @@ PlannedRun planned_run(const RunArgs& a) {
   PlannedRun r{a.method, deck::load_case(a.file, a.overrides), {}};
   const deck::Case& c = r.c;
   io::RunRequest& req = r.req;
-  req.velocity = a.velocity.empty() ? c.impact.velocity : parse_cli_velocity(a.velocity);
-  req.resolution = a.resolution > 0 ? a.resolution : c.simulation.resolution;
+  req.velocity = a.velocity.empty() ? 0.0 : parse_cli_velocity(a.velocity);  // 0: the deck's
+  req.resolution = a.resolution;
   req.cohesion = a.cohesion.empty() ? c.cohesion.enabled : a.cohesion == "on";
   req.out_dir = a.out.empty() ? default_run_dir(c, a.method, req) : normal_output_path(a.out);
   req.threads = a.threads;

@@ -63,15 +63,16 @@ void check_runnable(const std::string& method, const deck::Case& c, const io::Ru
 #endif
   if (model.bytes_per_point == 0.0)
     throw std::invalid_argument("method '" + method + "' is not built into this csbench");
-  const double v = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
+  const double v = impact::run_velocity(c, req);
   if (const std::string why = deck::beyond_eos_fits(c, v); !why.empty())
     throw std::invalid_argument("velocity " + why);
   // A deck value refused at the deck's own resolution names its key; at a
   // resolution the command line asked for, the resolution.
-  const bool deck_resolution = req.resolution == 0 || req.resolution == c.simulation.resolution;
+  const bool deck_resolution = impact::run_resolution(c, req) == c.simulation.resolution;
   auto refuse = [&](const impact::Refusal& why) {
     if (deck_resolution || why.key != "simulation.resolution") throw deck::error_at(c, why.key, why.why);
-    throw std::invalid_argument("resolution " + std::to_string(req.resolution) + ": " + why.why);
+    throw std::invalid_argument("resolution " + std::to_string(impact::run_resolution(c, req)) + ": " +
+                                why.why);
   };
   if (const impact::Refusal why = impact::unresolvable_body(c, req); !why.empty()) refuse(why);
   if (const double arrival = c.impact.gap / v; c.simulation.end_time <= arrival) {
@@ -88,16 +89,12 @@ void check_runnable(const std::string& method, const deck::Case& c, const io::Ru
 
 namespace {
 
+/// The record of a run refused before its solver started: the same identity
+/// and provenance as a record the solver writes (impact::start_record).
 io::ResultRecord failed_record(const std::string& method, const deck::Case& c,
                                const io::RunRequest& req, const std::string& why) {
-  io::ResultRecord r;
-  r.method = method;
-  r.case_name = c.name;
-  r.velocity_m_s = req.velocity;
-  r.resolution = req.resolution;
-  r.cohesion = req.cohesion;
+  io::ResultRecord r = impact::start_record(method, c, req);
   r.status = "failed: " + why;
-  r.provenance = io::current_provenance(c.sha256);
   return r;
 }
 

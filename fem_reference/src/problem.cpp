@@ -3,6 +3,7 @@
 #include "cs/fem/block_problem.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/fem/run.hpp"
+#include "cs/impact/impact_run.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -10,29 +11,35 @@
 
 namespace cs::fem {
 
-impact::StepModel check_deck(const deck::Case& c) {
+namespace {
+
+/// check_deck's estimate, given the deck's options as read.
+impact::StepModel step_model(const FemOptions& o) {
   // Δt = cfl × the smallest element's size / c (time_step.cpp); the default
   // cfl = 0.6 on elements of dx gives 0.6 dx / c, above the estimate's 0.2.
-  const double relative = parse_fem_options(c).cfl / FemOptions{}.cfl;
+  const double relative = o.cfl / FemOptions{}.cfl;
   return {impact::kFemBytesPerPoint, impact::kCourantLowerBound * std::min(1.0, relative), 0.0,
           relative < 1.0 ? "fem.cfl" : ""};
 }
 
+}  // namespace
+
+impact::StepModel check_deck(const deck::Case& c) { return step_model(parse_fem_options(c)); }
+
 Problem make_problem(const deck::Case& c, const io::RunRequest& request) {
-  check_deck(c);
   Problem p;
   p.geometry = c.geometry;
   p.bodies[0] = {deck::particle_material(c), c.particle.temperature};
   p.bodies[1] = {deck::substrate_material(c), c.substrate.temperature};
   p.model = deck::model_options(c);
-  p.options = parse_fem_options(c);
+  p.options = parse_fem_options(c);  // once: [fem] is read strictly, and once is enough
   p.particle_diameter = c.particle.diameter;
   p.rod = c.particle.shape == deck::ParticleShape::rectangle;
   p.particle_height = c.particle.height;
   p.rigid_substrate = c.substrate.rigid;
   p.gap = c.impact.gap;
-  p.impact_velocity = request.velocity > 0.0 ? request.velocity : c.impact.velocity;
-  p.resolution = request.resolution > 0 ? request.resolution : c.simulation.resolution;
+  p.impact_velocity = impact::run_velocity(c, request);
+  p.resolution = impact::run_resolution(c, request);
   p.substrate_width = c.substrate.width;
   p.substrate_depth = c.substrate.depth;
   p.fix_base = c.substrate.fix_base;

@@ -18,8 +18,10 @@
 
 namespace cs::sph {
 
-impact::StepModel check_deck(const deck::Case& c) {
-  const SphOptions opt = parse_sph_options(c);
+namespace {
+
+/// What check_deck refuses and estimates, given the deck's options as read.
+impact::StepModel check_options(const deck::Case& c, const SphOptions& opt) {
   check_cohesion(c, c.cohesion.enabled);
   // Δt = cfl h / (c + v) with h = h_over_dx dx (integration.cpp); the
   // defaults (0.3, 1.3) give 0.39 dx / (c + v), above the estimate's 0.2.
@@ -32,14 +34,18 @@ impact::StepModel check_deck(const deck::Case& c) {
           opt.fixed_time_step, key};
 }
 
+}  // namespace
+
+impact::StepModel check_deck(const deck::Case& c) { return check_options(c, parse_sph_options(c)); }
+
 io::ResultRecord run(const deck::Case& c, const io::RunRequest& req) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (req.threads > 0) omp_set_num_threads(req.threads);
   io::ResultRecord rec = impact::start_record("sph", c, req);
   io::TimeSeries series = impact::make_impact_series(c.geometry);
   try {
-    check_deck(c);
-    const SphOptions opt = parse_sph_options(c);
+    const SphOptions opt = parse_sph_options(c);  // once: [sph] is read strictly, and once is enough
+    check_options(c, opt);
     ImpactSetup setup = build_impact(c, opt, rec.velocity_m_s, rec.resolution, rec.cohesion);
     std::vector<double> damping = std::move(setup.damping_rate);
     Solver solver(std::move(setup.system), opt, setup.contact, setup.domain);

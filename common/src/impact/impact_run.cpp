@@ -56,10 +56,17 @@ std::string temperature_extremes(const MaterialPoints& mp, int particle_body) {
 
 }  // namespace
 
+double run_velocity(const deck::Case& c, const io::RunRequest& request) {
+  return request.velocity > 0.0 ? request.velocity : c.impact.velocity;
+}
+
+int run_resolution(const deck::Case& c, const io::RunRequest& request) {
+  return request.resolution > 0 ? request.resolution : c.simulation.resolution;
+}
+
 io::RunIdentity run_identity(const std::string& method, const deck::Case& c,
                              const io::RunRequest& request) {
-  return {method, c.sha256, request.velocity > 0.0 ? request.velocity : c.impact.velocity,
-          request.resolution > 0 ? request.resolution : c.simulation.resolution, request.cohesion};
+  return {method, c.sha256, run_velocity(c, request), run_resolution(c, request), request.cohesion};
 }
 
 io::ResultRecord start_record(const std::string& method, const deck::Case& c,

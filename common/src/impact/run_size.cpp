@@ -1,6 +1,8 @@
 // Run-size estimate and limits (see run_size.hpp).
 #include "cs/impact/run_size.hpp"
 
+#include "cs/impact/impact_run.hpp"
+
 #include "cs/mat/material_library.hpp"
 
 #include <unistd.h>
@@ -51,8 +53,8 @@ std::string gigabytes(double bytes) {
 }  // namespace
 
 RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, const StepModel& model) {
-  const int resolution = req.resolution > 0 ? req.resolution : c.simulation.resolution;
-  const double velocity = req.velocity > 0.0 ? req.velocity : c.impact.velocity;
+  const int resolution = run_resolution(c, req);
+  const double velocity = run_velocity(c, req);
   const double dx = c.particle.diameter / resolution;
   RunSize s;
   s.points = particle_points(c, dx) + lattice_points(c.substrate.width, c.substrate.depth, dx);
@@ -74,7 +76,7 @@ RunSize estimate_run_size(const deck::Case& c, const io::RunRequest& req, const 
 }
 
 Refusal unresolvable_body(const deck::Case& c, const io::RunRequest& req) {
-  const int resolution = req.resolution > 0 ? req.resolution : c.simulation.resolution;
+  const int resolution = run_resolution(c, req);
   const double dx = c.particle.diameter / resolution;
   auto too_thin = [&](const char* key, double size) -> Refusal {
     if (size >= 2.0 * dx) return {};

@@ -42,8 +42,13 @@ struct RunSetup {
   } checkpoints;
 };
 
-/// Method, deck hash, velocity and resolution (the request's, else the
-/// deck's) and cohesion: what a record or a checkpoint of this run carries.
+/// The run's impact speed and resolution: the request's where it gives one
+/// (> 0), else the deck's. The one rule every caller applies.
+double run_velocity(const deck::Case& c, const io::RunRequest& request);
+int run_resolution(const deck::Case& c, const io::RunRequest& request);
+
+/// Method, deck hash, velocity and resolution (run_velocity, run_resolution)
+/// and cohesion: what a record or a checkpoint of this run carries.
 io::RunIdentity run_identity(const std::string& method, const deck::Case& c,
                              const io::RunRequest& request);
 
