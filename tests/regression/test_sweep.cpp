@@ -149,6 +149,36 @@ TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
   fs::remove_all(opt.out_dir);
 }
 
+// A complete record of csbench 0.27 or older has no validity verdict, which
+// every table reads: the sweep runs the point again and keeps the old record
+// aside. The record's verdict is written (validity), and the run is reused next.
+TEST(Sweep, RecordsWithoutAVerdictAreRunAgainAndKept) {
+  const deck::Case c = coarse_seed_case();
+  bench::SweepOptions opt;
+  opt.methods = {"sph"};
+  opt.velocities = {600.0};
+  opt.out_dir = cs::test::scratch_dir("sweep_verdict");
+  opt.threads = 1;
+  fs::remove_all(opt.out_dir);
+  const bench::MpiContext mpi;
+  ASSERT_EQ(bench::run_sweep(c, opt, mpi).runs_executed, 1);
+  const fs::path run = opt.out_dir / "sph_v600_r8_coh-off";
+  io::ResultRecord old = io::read_result(run / "summary.json");
+  ASSERT_TRUE(old.validity.has_value());
+  old.validity.reset();  // as 0.27 wrote it
+  io::write_result(old, run / "summary.json");
+  const bench::SweepOutcome again = bench::run_sweep(c, opt, mpi);
+  EXPECT_EQ(again.runs_skipped, 0);
+  EXPECT_EQ(again.runs_executed, 1);
+  ASSERT_EQ(again.records.size(), 1u);
+  EXPECT_TRUE(again.records[0].validity.has_value());
+  const fs::path aside = opt.out_dir / ("sph_v600_r8_coh-off.stale-" + c.sha256.substr(0, 12));
+  ASSERT_TRUE(fs::exists(aside / "summary.json"));
+  EXPECT_FALSE(io::read_result(aside / "summary.json").validity.has_value());
+  EXPECT_EQ(bench::run_sweep(c, opt, mpi).runs_skipped, 1);
+  fs::remove_all(opt.out_dir);
+}
+
 // Early failures: a run refused before the solver starts still leaves a
 // failed record where its directory is, and replacing a run leaves no staging.
 TEST(Sweep, RefusedRunLeavesAFailedRecordAndReplacingLeavesNoStaging) {
