@@ -13,7 +13,6 @@ add_library(cs_fem STATIC
   src/element_kernel.cpp
   src/contact.cpp
   src/contact_search.cpp
-  src/contact_audit.cpp
   src/erosion.cpp
   src/time_step.cpp
   src/energies.cpp

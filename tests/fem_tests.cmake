@@ -13,7 +13,7 @@ cs_add_gtest(test_fem_verification
           verification/fem_erosion_impact_test.cpp verification/fem_taylor_bar_test.cpp
           verification/fem_heat_conduction_test.cpp verification/fem_contact_audit_test.cpp
           verification/fem_rezone_test.cpp
-  LIBS cs_fem LABELS verification)
+  LIBS cs_fem cs_contact_audit LABELS verification)
 # fem_erosion_impact_test.cpp reads frames.h5 with the (parallel) HDF5 C API,
 # whose header includes mpi.h.
 target_link_libraries(test_fem_verification PRIVATE hdf5::hdf5 MPI::MPI_C)

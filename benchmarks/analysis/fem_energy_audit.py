@@ -122,7 +122,7 @@ def main():
         "",
         "## N by what each penalty pair did",
         "",
-        "`fem_energy_audit --pairs` (`ExplicitSolver::enable_contact_audit`, cs/fem/contact_audit.hpp) books",
+        "`fem_energy_audit --pairs` (the solver's contact observer, benchmarks/audit/contact_audit.hpp) books",
         "each pass's slave node's pair per step: the trapezoid-rule work of its push, at its own face",
         "and ξ, plus the change of its spring's energy ½ ε g² A. Steady: the same face (or concave",
         "vertex) both steps, where N is the quadrature's O(Δt²) and, without the conservative",

@@ -9,11 +9,12 @@
 //      springs that appear or vanish loaded) and all the others;
 //   Q  the rest, err − R − N: the scheme's own error.
 // All as % of E0, at the end time. With --pairs, N split by what each
-// penalty pair did (the contact audit, cs/fem/contact_audit.hpp), per time
+// penalty pair did (the contact audit, contact_audit.hpp), per time
 // bin, and the nodes that made most of it. Used for results/fem_energy_audit.md
 // (scripts/make_results.sh energy_audit).
 //
 //   fem_energy_audit --velocity 700 --resolution 20 --geometry axisymmetric --conduction --pairs
+#include "contact_audit.hpp"
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
 
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-vertex-contact", no_vertex, "[fem.experimental] vertex_contact = false");
   app.add_flag("--no-erosion", no_erosion, "[fem] erosion = false");
   app.add_flag("--pairs", pairs,
-               "also split N by what each penalty pair did (cs/fem/contact_audit.hpp), per time bin, "
+               "also split N by what each penalty pair did (benchmarks/audit/contact_audit.hpp), per time bin, "
                "and list the nodes that made most of it");
   app.add_option("--bin", bin_ns, "the time bins of --pairs [ns]");
   CLI11_PARSE(app, argc, argv);
@@ -94,7 +95,8 @@ int main(int argc, char** argv) {
   p.options.vertex_contact = !no_vertex;
   p.options.erosion = !no_erosion;
   fem::ExplicitSolver s(p);
-  if (pairs) s.enable_contact_audit(bin_ns * 1e-9);
+  cs::fem::ContactAuditor audit(bin_ns * 1e-9);
+  if (pairs) s.set_contact_observer(&audit);
 
   const double E0 = s.energies().total();
   const auto budget_error = [&] { return (s.energies().total() - E0 - s.external_work()) / E0; };
@@ -132,6 +134,6 @@ int main(int argc, char** argv) {
               s.time() * 1e9, 100.0 * err, 100.0 * R, 100.0 * N, 100.0 * N_at_erosions,
               100.0 * (N - N_at_erosions), 100.0 * (err - R - N), s.n_eroded(),
               100.0 * s.energies().eroded / E0, s.n_steps());
-  if (pairs) print_pair_audit(s.contact_audit(15), E0, 100.0 * N);
+  if (pairs) print_pair_audit(audit.report(15), E0, 100.0 * N);
   return ok ? 0 : 1;
 }

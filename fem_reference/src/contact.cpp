@@ -116,7 +116,7 @@ void ExplicitSolver::Impl::contact_forces() {
     const int slave = pass == 0 ? 0 : 1, master = 1 - slave;
     const double K = C.bulk_modulus[master];
     if (conservative) spring_energy_density.assign(n_nodes, 0.0);
-    if (audit.on) audit_begin_pass(pass);
+    if (observer) observer->begin_pass(pass, n_nodes);
     for (std::size_t si = 0; si < C.surface_nodes[slave].size(); ++si) {
       const unsigned n = C.surface_nodes[slave][si];
       if (orphan[n]) continue;
@@ -171,7 +171,9 @@ void ExplicitSolver::Impl::contact_forces() {
           const double eps = problem.options.contact_penalty * K / hit.penalty_length;
           fn = -eps * g_pen * A;
           C.energy += 0.5 * eps * g_pen * g_pen * A;
-          if (audit.on) audit_pair(pass, n, hit, s, fn, 0.5 * eps * g_pen * g_pen * A, g_pen);
+          if (observer)
+            observer->pair(pass, {n, hit.at_vertex, s[0], s[1], hit.xi, fn, hit.nx, hit.ny,
+                                  0.5 * eps * g_pen * g_pen * A, g_pen, hit.penalty_length});
           if (conservative) spring_energy_density[n] = 0.5 * eps * g_pen * g_pen;
         }
         if (bond && !bond->state.broken) {  // welded here, under pressure
@@ -223,7 +225,7 @@ void ExplicitSolver::Impl::contact_forces() {
       f_con[s[1]][1] -= hit.xi * fy;
     }
     if (conservative) area_gradient_forces(slave, spring_energy_density);
-    if (audit.on) audit_end_pass(pass);
+    if (observer) observer->end_pass({pass, &x, &clock.x_save, clock.t, C.fresh_pending});
   }
   work.contact += 0.5 * contact_force_dot_displacement();  // and this step's
   if (C.fresh_pending) {

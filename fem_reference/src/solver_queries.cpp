@@ -48,6 +48,8 @@ bool ExplicitSolver::advance_to(double t_end) {
 }
 bool ExplicitSolver::failed() const { return !impl_->clock.failure.empty(); }
 const std::string& ExplicitSolver::failure() const { return impl_->clock.failure; }
+void ExplicitSolver::set_contact_observer(ContactObserver* observer) { impl_->observer = observer; }
+
 double ExplicitSolver::time() const { return impl_->clock.t; }
 double ExplicitSolver::time_step() const { return impl_->clock.dt; }
 long long ExplicitSolver::n_steps() const { return impl_->clock.steps; }

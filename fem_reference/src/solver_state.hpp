@@ -15,14 +15,13 @@
 //   heat_conduction.cpp  Fourier conduction inside each body (deck option)
 //   rezone.cpp           the rezone of crushed elements (deck option)
 //   energies.cpp         the energy ledger (Energies)
-//   contact_audit.cpp    which springs make the contact's energy error (diagnostic)
-//   solver_queries.cpp   the public accessors
+//   solver_queries.cpp   the public accessors (and the contact observer)
 //   solver_output.cpp    frames and material points
 //   problem.cpp          make_problem() and the BlockProblem builder
 #pragma once
 
 #include "cs/fem/block_problem.hpp"
-#include "cs/fem/contact_audit.hpp"
+#include "cs/fem/contact_observer.hpp"
 #include "cs/fem/erosion.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "cs/fem/rezone.hpp"
@@ -115,31 +114,6 @@ struct SegmentHit {
   bool at_vertex = false;  // in a concave vertex's wedge: the vertex is the segment's end at ξ (0 or 1)
 };
 
-/// A slave node's loaded penalty pair in one step, as the contact audit
-/// books it (contact_audit.cpp).
-struct AuditedPair {
-  bool loaded = false;
-  bool at_vertex = false;
-  unsigned a = 0, b = 0;  // the master face's nodes
-  double xi = 0.0, fn = 0.0, nx = 0.0, ny = 0.0;
-  double energy = 0.0, gap = 0.0, penalty_length = 0.0;
-  bool same_target(const AuditedPair& o) const {
-    if (at_vertex != o.at_vertex) return false;
-    if (!at_vertex) return a == o.a && b == o.b;
-    return (xi > 0.5 ? b : a) == (o.xi > 0.5 ? o.b : o.a);
-  }
-};
-
-/// The contact audit (cs/fem/contact_audit.hpp): per pass, the pairs of the
-/// last and of this step, and the accounts. Not checkpointed: a diagnostic.
-struct ContactAuditState {
-  bool on = false;
-  std::array<std::vector<AuditedPair>, 2> last, now;  // per pass, per node
-  std::array<std::vector<unsigned>, 2> last_loaded, now_loaded;
-  ContactAudit totals;
-  std::array<std::vector<ContactAuditNode>, 2> per_node;  // per pass, per node
-};
-
 }  // namespace internal
 
 struct ExplicitSolver::Impl {
@@ -206,7 +180,7 @@ struct ExplicitSolver::Impl {
   RezoneSummary rezone_totals;                        // what the rezones did (rezone.cpp)
 
   internal::ContactState contact;
-  internal::ContactAuditState audit;  // off unless enabled (contact_audit.cpp)
+  ContactObserver* observer = nullptr;  // a diagnostic's, or none (contact_observer.hpp)
   internal::StepControl clock;
   internal::Work work;
   ErosionCriterion erosion_criterion;
@@ -244,11 +218,6 @@ struct ExplicitSolver::Impl {
   /// −e_n ∂A_n/∂x of the penalty springs on the slave body's surface ([fem.experimental] conservative_penalty).
   void area_gradient_forces(int slave, const std::vector<double>& energy_density);
   double contact_force_dot_displacement() const;
-  // The contact audit's hooks in contact_forces() (contact_audit.cpp).
-  void audit_begin_pass(int pass);
-  void audit_pair(int pass, unsigned n, const internal::SegmentHit& hit, const std::array<unsigned, 2>& face,
-                  double fn, double energy, double g_pen);
-  void audit_end_pass(int pass);
   void finish_step();                               // 5. a^{n+1}, v^{n+1}
   void absorb();                                    // 5b. the absorbing layer (absorbing_layer.cpp)
   void erode_elements(double& dt_stable);           // 6. (erosion.cpp)

@@ -1,4 +1,5 @@
-// The contact audit (cs/fem/contact_audit.hpp) books each penalty pair's
+// The contact audit (benchmarks/audit/contact_audit.hpp), the solver's contact
+// observer, books each penalty pair's
 // non-conservation by what the pair did. Two properties make it an account
 // and not an estimate: it changes nothing of the run (a diagnostic), and
 // its classes sum to the contact's non-conservation, the contact forces'
@@ -7,6 +8,7 @@
 // r = 12, 700 m/s with erosion to 30 ns: springs appear, vanish, switch
 // faces and vertices, and an erosion rebuilds the surfaces.
 #include "cs/deck/case_deck.hpp"
+#include "contact_audit.hpp"
 #include "cs/fem/explicit_solver.hpp"
 #include "fem_seed_impact.hpp"
 
@@ -23,7 +25,8 @@ fem::Problem rz_impact_700() { return cs::test::fem_seed_impact(deck::Geometry::
 
 TEST(FemContactAudit, ItsClassesSumToTheContactsNonConservationAndChangeNothing) {
   fem::ExplicitSolver plain(rz_impact_700()), audited(rz_impact_700());
-  audited.enable_contact_audit(10.0e-9);
+  fem::ContactAuditor audit(10.0e-9);
+  audited.set_contact_observer(&audit);
   const double E0 = audited.energies().total();
   ASSERT_TRUE(plain.advance_to(30.0e-9)) << plain.failure();
   ASSERT_TRUE(audited.advance_to(30.0e-9)) << audited.failure();
@@ -33,7 +36,7 @@ TEST(FemContactAudit, ItsClassesSumToTheContactsNonConservationAndChangeNothing)
   EXPECT_EQ(plain.contact_work(), audited.contact_work());
   for (std::size_t n = 0; n < plain.n_nodes(); n += 7) EXPECT_EQ(plain.node_position(n), audited.node_position(n));
 
-  const fem::ContactAudit a = audited.contact_audit(5);
+  const fem::ContactAudit a = audit.report(5);
   double sum = 0.0, binned = 0.0;
   for (double w : a.non_conservation) sum += w;
   for (const auto& bin : a.by_time)

@@ -11,7 +11,7 @@
 #pragma once
 
 #include "cs/deck/case_deck.hpp"
-#include "cs/fem/contact_audit.hpp"
+#include "cs/fem/contact_observer.hpp"
 #include "cs/fem/fem_options.hpp"
 #include "cs/fem/rezone.hpp"
 #include "cs/impact/absorbing_layer.hpp"
@@ -143,13 +143,9 @@ public:
   /// What the re-weighting of the Gauss points' masses (ρ̄ dV_q) has moved Σ m_q e_int by,
   /// with no work done, cumulative [J(/m)]: a check on the ledger's internal energy (energies.cpp).
   double reweighted_internal_energy() const;
-  /// The contact audit (cs/fem/contact_audit.hpp), a diagnostic that changes
-  /// no result: from now on, books each penalty pair's non-conservation by
-  /// what the pair did, per class, per node and per time bin [s] of bin_width.
-  /// Enable it before the first step: a spring loaded then books as appeared.
-  void enable_contact_audit(double bin_width);
-  /// Its accounts so far, with the `top_nodes` nodes of the largest |total|.
-  ContactAudit contact_audit(std::size_t top_nodes) const;
+  /// An observer of the contact's passes (cs/fem/contact_observer.hpp), or
+  /// none (nullptr); it changes no result. Set it before the first step.
+  void set_contact_observer(ContactObserver* observer);
   /// What the rezones ([fem.experimental] rezone) did so far (cs/fem/rezone.hpp).
   RezoneSummary rezone_summary() const;
   /// One rezone pass now, whatever the interval and the [fem.experimental] rezone switch

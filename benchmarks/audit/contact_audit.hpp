@@ -1,6 +1,7 @@
-// Which penalty springs make the FEM contact's energy error (a diagnostic,
-// off unless ExplicitSolver::enable_contact_audit() is called; it changes no
-// result). Per pass and slave node, each step books the pair's own
+// Which penalty springs make the FEM contact's energy error: a diagnostic that
+// watches the solver from outside, as its contact observer
+// (cs/fem/contact_observer.hpp; ExplicitSolver::set_contact_observer), and
+// changes no result. Per pass and slave node, each step books the pair's own
 // non-conservation: the trapezoid-rule work of its push over the step,
 // ½ (f^n + f^{n+1})·(Δx_node − (1 − ξ) Δx_a − ξ Δx_b) with each force at its
 // own face and ξ, plus the change of its spring's energy ½ ε g² A. For a
@@ -11,6 +12,8 @@
 // springs' energy) less the area term of [fem.experimental] conservative_penalty and the
 // bonds', which the report gives as the rest.
 #pragma once
+
+#include "cs/fem/contact_observer.hpp"
 
 #include <array>
 #include <string>
@@ -57,6 +60,36 @@ struct ContactAudit {
   std::vector<std::array<double, n_pair_changes>> by_time;
   /// The nodes with the largest |total|, largest first.
   std::vector<ContactAuditNode> nodes;
+};
+
+/// The audit itself: set it as the solver's contact observer before the first
+/// step (a spring loaded then books as appeared), read report() after.
+class ContactAuditor : public ContactObserver {
+public:
+  /// Time bins [s] of `bin_width`.
+  explicit ContactAuditor(double bin_width);
+  /// The accounts so far, with the `top_nodes` nodes of the largest |total|.
+  ContactAudit report(std::size_t top_nodes) const;
+
+  void begin_pass(int pass, std::size_t n_nodes) override;
+  void pair(int pass, const ContactPair& p) override;
+  void end_pass(const ContactPassEnd& end) override;
+
+private:
+  /// A slave node's loaded pair in one step.
+  struct Pair {
+    bool loaded = false;
+    ContactPair p;
+    bool same_target(const Pair& o) const {
+      if (p.at_vertex != o.p.at_vertex) return false;
+      if (!p.at_vertex) return p.a == o.p.a && p.b == o.p.b;
+      return (p.xi > 0.5 ? p.b : p.a) == (o.p.xi > 0.5 ? o.p.b : o.p.a);
+    }
+  };
+  std::array<std::vector<Pair>, 2> last_, now_;  // per pass, per node
+  std::array<std::vector<unsigned>, 2> last_loaded_, now_loaded_;
+  std::array<std::vector<ContactAuditNode>, 2> per_node_;
+  ContactAudit totals_;
 };
 
 }  // namespace cs::fem
