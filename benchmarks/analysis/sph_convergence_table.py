@@ -64,6 +64,8 @@ LABELS = {  # variant directory -> what the candidate changes
     "av_off": "no artificial viscosity",
     "balsara_segment": "Balsara switch and segment backstop",
     "limiter": "limited artificial viscosity ([sph.experimental] av_limiter)",
+    "limiter_no_as": "limited viscosity, no artificial stress",
+    "limiter_segment": "limited viscosity and segment backstop",
     "cfl_half": "half the time step (CFL 0.15)",
     "h1.6": "smoothing length 1.6 dx (1.3 dx)",
     "no_art_stress": "no artificial stress",

@@ -41,6 +41,9 @@ VARIANTS=(
   "no_art_stress|--set sph.artificial_stress=false"
   "cfl_half|--set sph.cfl=0.15"
   "limiter|--set sph.experimental.av_limiter=true"
+  # What is left of the limiter's flattening drift: the artificial stress, the contact.
+  "limiter_no_as|--set sph.experimental.av_limiter=true --set sph.artificial_stress=false|20,40,60,80"
+  "limiter_segment|--set sph.experimental.av_limiter=true --set sph.segment_contact=true|20,40,60,80"
 )
 # agreement_conduction's noise ensemble changed the gap by 1 %: for SPH it is
 # inert (below 2e-6 in flattening and 1e-7 in COR at r = 20, 30, 40), so the
