@@ -113,9 +113,9 @@ json validity_json(const Validity& v) {
               {"interpenetration_m", v.interpenetration_m},
               {"tangle_depth_m", v.tangle_depth_m},
               {"tangled_points", v.tangled_points},
-              {"tangled", v.tangled},
+              {"tangled", v.tangled()},
               {"lost_top_points", v.lost_top_points},
-              {"crater_lost", v.crater_lost}};
+              {"crater_lost", v.crater_lost()}};
 }
 
 Validity validity_from_json(const json& j) {
@@ -128,10 +128,9 @@ Validity validity_from_json(const json& j) {
   v.interpenetration_m = j.at("interpenetration_m").get<double>();
   v.tangle_depth_m = j.at("tangle_depth_m").get<double>();
   v.tangled_points = whole_at(j, "tangled_points", 0, std::numeric_limits<long long>::max());
-  v.tangled = j.at("tangled").get<bool>();
   v.lost_top_points = whole_at(j, "lost_top_points", 0, std::numeric_limits<long long>::max());
-  v.crater_lost = j.at("crater_lost").get<bool>();
-  if (v.tangled != (v.tangled_points > 0) || v.crater_lost != (v.lost_top_points > 0))
+  // The verdicts are written for the tables; the counts decide them.
+  if (j.at("tangled").get<bool>() != v.tangled() || j.at("crater_lost").get<bool>() != v.crater_lost())
     throw std::runtime_error("validity: a verdict disagrees with its count");
   return v;
 }

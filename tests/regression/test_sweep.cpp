@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 namespace fs = std::filesystem;
 using namespace cs;
@@ -25,6 +26,17 @@ deck::Case coarse_seed_case() {
   return deck::load_case(std::string(CS_SOURCE_DIR) + "/benchmarks/cases/al_on_al_seed.toml",
                          {"simulation.resolution=8", "simulation.end_time=40 ns",
                           "substrate.width=75 um", "substrate.depth=50 um", "output.frames=2"});
+}
+
+/// One SPH point at 600 m/s, one thread, into a fresh scratch directory `name`.
+bench::SweepOptions one_point_sweep(const std::string& name) {
+  bench::SweepOptions opt;
+  opt.methods = {"sph"};
+  opt.velocities = {600.0};
+  opt.out_dir = cs::test::scratch_dir(name);
+  opt.threads = 1;
+  fs::remove_all(opt.out_dir);
+  return opt;
 }
 
 }  // namespace
@@ -119,12 +131,7 @@ TEST(Sweep, VelocityLists) {
 // Stale results: a changed deck must not reuse the records of the old one.
 TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
   const deck::Case old_deck = coarse_seed_case();
-  bench::SweepOptions opt;
-  opt.methods = {"sph"};
-  opt.velocities = {600.0};
-  opt.out_dir = cs::test::scratch_dir("sweep_stale");
-  opt.threads = 1;
-  fs::remove_all(opt.out_dir);
+  const bench::SweepOptions opt = one_point_sweep("sweep_stale");
   const bench::MpiContext mpi;
   const bench::SweepOutcome first = bench::run_sweep(old_deck, opt, mpi);
   ASSERT_EQ(first.runs_executed, 1);
@@ -154,12 +161,7 @@ TEST(Sweep, RecordsOfAnotherDeckAreRunAgainAndKept) {
 // aside. The record's verdict is written (validity), and the run is reused next.
 TEST(Sweep, RecordsWithoutAVerdictAreRunAgainAndKept) {
   const deck::Case c = coarse_seed_case();
-  bench::SweepOptions opt;
-  opt.methods = {"sph"};
-  opt.velocities = {600.0};
-  opt.out_dir = cs::test::scratch_dir("sweep_verdict");
-  opt.threads = 1;
-  fs::remove_all(opt.out_dir);
+  const bench::SweepOptions opt = one_point_sweep("sweep_verdict");
   const bench::MpiContext mpi;
   ASSERT_EQ(bench::run_sweep(c, opt, mpi).runs_executed, 1);
   const fs::path run = opt.out_dir / "sph_v600_r8_coh-off";

@@ -75,9 +75,9 @@ TEST(RunValidity, ResolvedBodiesAreNeitherTangledNorLost) {
   EXPECT_EQ(top.size(), 40u);
   const cs::io::Validity v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_EQ(v.interpenetration_m, 0.0);
-  EXPECT_FALSE(v.tangled);
+  EXPECT_FALSE(v.tangled());
   EXPECT_EQ(v.lost_top_points, 0);
-  EXPECT_FALSE(v.crater_lost);
+  EXPECT_FALSE(v.crater_lost());
   EXPECT_DOUBLE_EQ(v.tangle_depth_m, 0.5e-6);
 }
 
@@ -93,12 +93,12 @@ TEST(RunValidity, CellsDeeperThanHalfASpacingAreTangled) {
   p.y[before] = -0.8e-6;  // 0.3 µm of material inside: not yet
   cs::io::Validity v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_NEAR(v.interpenetration_m, 0.3e-6, 1e-15);
-  EXPECT_FALSE(v.tangled);
+  EXPECT_FALSE(v.tangled());
   p.y[last] = -1.2e-6;  // 0.7 µm inside
   v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_NEAR(v.interpenetration_m, 0.7e-6, 1e-15);
   EXPECT_EQ(v.tangled_points, 1);
-  EXPECT_TRUE(v.tangled);
+  EXPECT_TRUE(v.tangled());
 }
 
 // FEM-like nodes (a = 0): tangled beyond half an element under the surface,
@@ -116,11 +116,11 @@ TEST(RunValidity, NodesDeeperThanHalfAnElementAreTangled) {
   p.y[node] = -2.4e-6;  // 0.4 µm under the pressed surface
   cs::io::Validity v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_NEAR(v.interpenetration_m, 0.4e-6, 1e-15);
-  EXPECT_FALSE(v.tangled);
+  EXPECT_FALSE(v.tangled());
   p.y[node] = -2.6e-6;
   v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_NEAR(v.interpenetration_m, 0.6e-6, 1e-15);
-  EXPECT_TRUE(v.tangled);
+  EXPECT_TRUE(v.tangled());
 }
 
 // Erosion takes the top nodes at x0 = −1, 0, 1 µm (under the splat) and one
@@ -142,13 +142,13 @@ TEST(RunValidity, ErodedTopPointsUnderTheSplatLoseTheCrater) {
   p.y[in_gap] = -0.9e-6;                    // in the pit erosion left
   cs::io::Validity v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_EQ(v.lost_top_points, 3);
-  EXPECT_TRUE(v.crater_lost);
-  EXPECT_FALSE(v.tangled);
+  EXPECT_TRUE(v.crater_lost());
+  EXPECT_FALSE(v.tangled());
   const std::size_t beside = in_gap - 4;  // x = −4 µm: under an intact surface
   p.y[beside] = -0.9e-6;
   v = assess_validity(p, inputs(Geometry::plane_strain), top);
   EXPECT_NEAR(v.interpenetration_m, 0.9e-6, 1e-15);
-  EXPECT_TRUE(v.tangled);
+  EXPECT_TRUE(v.tangled());
   EXPECT_EQ(v.tangled_points, 1);
   // A narrower splat (foot radius 0.5 µm) holds only the point at x0 = 0.
   EXPECT_EQ(assess_validity(p, inputs(Geometry::plane_strain, 0.5e-6), top).lost_top_points, 1);
@@ -166,7 +166,7 @@ TEST(RunValidity, AxisymmetricSurfaceReachesTheAxis) {
   p.y[axis_cell] = -1.5e-6;
   const cs::io::Validity v = assess_validity(p, inputs(Geometry::axisymmetric), top);
   EXPECT_NEAR(v.interpenetration_m, 1.0e-6, 1e-15);
-  EXPECT_TRUE(v.tangled);
+  EXPECT_TRUE(v.tangled());
 }
 
 TEST(RunValidity, RecordRoundTripKeepsTheVerdict) {
@@ -178,7 +178,7 @@ TEST(RunValidity, RecordRoundTripKeepsTheVerdict) {
   cs::io::Validity v;
   v.initial_energy = 0.2, v.rebound_energy = 0.0;
   v.energy_error_over_rebound = std::numeric_limits<double>::infinity();
-  v.tangled_points = 3, v.tangled = true;
+  v.tangled_points = 3;
   r.validity = v;
   const nlohmann::json j = cs::io::to_json(r);
   EXPECT_TRUE(j.at("validity").at("energy_error_over_rebound").is_null());

@@ -277,15 +277,13 @@ void run_impact(ImpactProbe& probe, const RunSetup& setup, io::ResultRecord& rec
   rec.max_eqps = m.max_eqps;
   rec.contact_time_s = monitor.contact_time();
 
-  ValidityInputs validity{setup.particle_body, setup.substrate_body, setup.diameter,
-                          setup.diameter / rec.resolution, setup.geometry, e0, 0.0,
-                          rec.energy.total_error_rel, m.foot_radius};
-
   const Outcome o = decide_outcome(monitor, vn, rec.velocity_m_s, rule.end_time);
   rec.bonded = o.bonded;
   rec.cor = o.cor;
   rec.rebound_velocity_m_s = o.rebound_velocity;
-  validity.cor = o.cor;
+  const ValidityInputs validity{setup.particle_body, setup.substrate_body, setup.diameter,
+                                setup.diameter / rec.resolution, setup.geometry, e0, o.cor,
+                                rec.energy.total_error_rel, m.foot_radius};
   rec.validity = assess_validity(end_points, validity, loop.initial_top);
   rec.status = o.status;
   if (failed)

@@ -46,13 +46,17 @@ std::size_t missing_between(const std::vector<double>& initial_top, double lo, d
   return last > first ? static_cast<std::size_t>(last - first) : 0;
 }
 
-}  // namespace
+struct Interpenetration {
+  double depth = 0.0;           ///< deepest particle material under the surface, d − a [m]
+  std::size_t deep_points = 0;  ///< particle points deeper than half a spacing
+};
 
-Interpenetration interpenetration(const MaterialPoints& p, int particle_body, int substrate_body,
-                                  double diameter, double spacing, deck::Geometry geometry,
-                                  const std::vector<double>& initial_top) {
+/// How far the particle's points went into the substrate under the surface
+/// through `top` (undeformed_top, in initial order).
+Interpenetration interpenetration(const MaterialPoints& p, const std::vector<std::size_t>& top,
+                                  int particle_body, double diameter, double spacing,
+                                  deck::Geometry geometry, const std::vector<double>& initial_top) {
   Interpenetration out;
-  const std::vector<std::size_t> top = undeformed_top(p, substrate_body, diameter);
   if (top.size() < 2) return out;
   // The surface and, per segment, whether it bridges eroded points.
   std::vector<Vertex> surface;
@@ -91,14 +95,19 @@ Interpenetration interpenetration(const MaterialPoints& p, int particle_body, in
   return out;
 }
 
-std::size_t lost_top_points(const MaterialPoints& p, int substrate_body, double diameter,
+/// The initial top points with |x0| <= foot_radius that are no longer among
+/// `top` (undeformed_top now, x0 ascending).
+std::size_t lost_top_points(const MaterialPoints& p, const std::vector<std::size_t>& top,
                             double foot_radius, const std::vector<double>& initial_top) {
-  const std::vector<double> now = top_initial_positions(p, substrate_body, diameter);
+  std::vector<double> now;
+  for (std::size_t i : top) now.push_back(p.x0[i]);
   std::size_t lost = 0;
   for (double x0 : initial_top)
     if (std::abs(x0) <= foot_radius && !std::binary_search(now.begin(), now.end(), x0)) ++lost;
   return lost;
 }
+
+}  // namespace
 
 io::Validity assess_validity(const MaterialPoints& p, const ValidityInputs& in,
                              const std::vector<double>& initial_top) {
@@ -107,15 +116,13 @@ io::Validity assess_validity(const MaterialPoints& p, const ValidityInputs& in,
   v.rebound_energy = in.cor * in.cor * in.initial_energy;
   v.energy_error_over_rebound = in.cor > 0.0 ? in.energy_error_rel / (in.cor * in.cor)
                                              : std::numeric_limits<double>::infinity();
-  const Interpenetration ip = interpenetration(p, in.particle_body, in.substrate_body, in.diameter,
-                                               in.spacing, in.geometry, initial_top);
+  const std::vector<std::size_t> top = undeformed_top(p, in.substrate_body, in.diameter);
+  const Interpenetration ip =
+      interpenetration(p, top, in.particle_body, in.diameter, in.spacing, in.geometry, initial_top);
   v.interpenetration_m = ip.depth;
   v.tangle_depth_m = 0.5 * in.spacing;
   v.tangled_points = static_cast<long long>(ip.deep_points);
-  v.tangled = ip.deep_points > 0;
-  v.lost_top_points = static_cast<long long>(
-      lost_top_points(p, in.substrate_body, in.diameter, in.foot_radius, initial_top));
-  v.crater_lost = v.lost_top_points > 0;
+  v.lost_top_points = static_cast<long long>(lost_top_points(p, top, in.foot_radius, initial_top));
   return v;
 }
 

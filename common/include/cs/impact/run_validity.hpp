@@ -40,22 +40,6 @@ namespace cs::impact {
 std::vector<double> top_initial_positions(const MaterialPoints& p, int substrate_body,
                                           double diameter);
 
-struct Interpenetration {
-  double depth = 0.0;         ///< deepest particle material under the surface, d − a [m]
-  std::size_t deep_points = 0;  ///< particle points deeper than half a spacing
-};
-
-/// How far the particle's points went into the substrate (see above).
-/// `initial_top` is top_initial_positions at t = 0.
-Interpenetration interpenetration(const MaterialPoints& p, int particle_body, int substrate_body,
-                                  double diameter, double spacing, deck::Geometry geometry,
-                                  const std::vector<double>& initial_top);
-
-/// The initial top points with |x0| <= foot_radius that are no longer among
-/// the points.
-std::size_t lost_top_points(const MaterialPoints& p, int substrate_body, double diameter,
-                            double foot_radius, const std::vector<double>& initial_top);
-
 /// What the validity verdict needs of a run besides its end state.
 struct ValidityInputs {
   int particle_body = 0, substrate_body = 1;
@@ -68,6 +52,8 @@ struct ValidityInputs {
   double foot_radius = 0.0;       ///< the splat's (ImpactMetrics)
 };
 
+/// The verdict on the points `p` (see above); `initial_top` is
+/// top_initial_positions at t = 0.
 io::Validity assess_validity(const MaterialPoints& p, const ValidityInputs& in,
                              const std::vector<double>& initial_top);
 

@@ -37,9 +37,10 @@ struct Validity {
   double interpenetration_m = 0.0;  ///< deepest particle material under the substrate's surface
   double tangle_depth_m = 0.0;      ///< half a spacing, D/r/2: deeper is tangled
   long long tangled_points = 0;     ///< particle points deeper than that
-  bool tangled = false;
   long long lost_top_points = 0;    ///< undeformed-top points under the splat that eroded
-  bool crater_lost = false;
+
+  bool tangled() const { return tangled_points > 0; }
+  bool crater_lost() const { return lost_top_points > 0; }
 };
 
 struct Provenance {
