@@ -19,6 +19,11 @@ add_library(cs_fem STATIC
   src/absorbing_layer.cpp
   src/heat_conduction.cpp
   src/rezone.cpp
+  src/remesh.cpp
+  src/remesh_body.cpp
+  src/remesh_geometry.cpp
+  src/field_transfer.cpp
+  src/quad_mesher.cpp
   src/solver_queries.cpp
   src/solver_output.cpp
   src/checkpoint.cpp
@@ -37,7 +42,12 @@ target_include_directories(cs_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # project's -Wconversion/-Wshadow stay silent inside deal.II headers) and
 # deal.II's flags as PUBLIC compile options (-std=c++17, the project's
 # standard, and -O2, raised again to -O3 below for the element loop).
-target_link_libraries(cs_fem cs_common hdf5::hdf5)
+# gmsh (Debian's libgmsh-dev, the library deal.II 9.4 is built with) meshes
+# the remesh's new bodies: src/quad_mesher.cpp is its one user.
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+target_include_directories(cs_fem PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(cs_fem cs_common hdf5::hdf5 ${GMSH_LIBRARY})
 target_compile_options(cs_fem PRIVATE $<TARGET_PROPERTY:cs_warnings,INTERFACE_COMPILE_OPTIONS>)
 deal_ii_setup_target(cs_fem)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")

@@ -8,6 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev
   libdeal.ii-dev              # deal.II 9.4 (fem_reference/ only)
+  libgmsh-dev                 # gmsh, the FEM remesh's mesher (deal.II 9.4 depends on it too)
   libhdf5-openmpi-dev         # the HDF5 build deal.II links (DESIGN.md pitfalls)
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev googletest

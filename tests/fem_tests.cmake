@@ -5,6 +5,7 @@
 cs_add_gtest(test_fem_unit
   SOURCES unit/fem_options_test.cpp unit/fem_mesh_test.cpp unit/fem_erosion_test.cpp
           unit/fem_contact_geometry_test.cpp unit/fem_rezone_geometry_test.cpp
+          unit/fem_remesh_geometry_test.cpp
   LIBS cs_fem LABELS unit)
 cs_add_gtest(test_fem_verification
   SOURCES verification/fem_wave_speed_test.cpp verification/fem_planar_impact_test.cpp
@@ -12,7 +13,7 @@ cs_add_gtest(test_fem_verification
           verification/fem_seed_case_test.cpp verification/fem_cohesion_test.cpp
           verification/fem_erosion_impact_test.cpp verification/fem_taylor_bar_test.cpp
           verification/fem_heat_conduction_test.cpp verification/fem_contact_audit_test.cpp
-          verification/fem_rezone_test.cpp
+          verification/fem_rezone_test.cpp verification/fem_remesh_test.cpp
   LIBS cs_fem cs_contact_audit LABELS verification)
 # fem_erosion_impact_test.cpp reads frames.h5 with the (parallel) HDF5 C API,
 # whose header includes mpi.h.

@@ -21,9 +21,10 @@ void ExplicitSolver::Impl::setup_absorbing_layer() {
   const double c_L = models[1].params().longitudinal_wave_speed();
   const double half = 0.5 * problem.substrate_width;
   const double left = axi ? 0.0 : -half, right = half, bottom = -problem.substrate_depth;
+  const NodeVectors& x0 = mesh_io.mesh().x;  // the reference positions (a remesh keeps them)
   for (std::size_t i = 0; i < n_nodes; ++i) {
     if (node_body[i] != 1 || (fixed[i][0] && fixed[i][1])) continue;
-    const double d = impact::AbsorbingLayer::to_boundary(x[i][0], x[i][1], left, right, bottom, axi);
+    const double d = impact::AbsorbingLayer::to_boundary(x0[i][0], x0[i][1], left, right, bottom, axi);
     damping_rate[i] = layer.rate(d, c_L);
   }
 }

@@ -54,8 +54,10 @@ using internal::two_pi;
 void ExplicitSolver::Impl::setup_contact() {
   const internal::FlatMesh& m = mesh_io.mesh();
   internal::ContactState& C = contact;
+  // The segments' lengths now: the initial ones, or a new mesh's (remesh.cpp).
   for (int b = 0; b < 2; ++b) {
     C.segments[b] = m.segments[b];
+    C.segment_h0[b].clear(), C.surface_nodes[b].clear();
     std::vector<char> on(n_nodes, 0);
     for (const auto& s : C.segments[b]) {
       on[s[0]] = on[s[1]] = 1;
@@ -67,6 +69,7 @@ void ExplicitSolver::Impl::setup_contact() {
   }
   // The outer edges that are not contact surface: edges of one element only.
   std::map<std::pair<unsigned, unsigned>, int> count;
+  C.outer_edges.clear();
   for (const auto& c : conn)
     for (const auto& ed : q1_edges) ++count[edge_key(c[ed[0]], c[ed[1]])];
   std::set<std::pair<unsigned, unsigned>> on_contact;
@@ -147,7 +150,7 @@ void ExplicitSolver::Impl::contact_forces() {
       // with an energy error of 5e7 (results/agreement.md).
       double g_pen = best_g;
       double& last = C.pen_last[pass][n];
-      if (best_g < 0.0 && problem.options.erosion) {
+      if (best_g < 0.0 && (problem.options.erosion || problem.options.remesh)) {
         const bool fresh = C.fresh_pending && (C.fresh_node[n] || C.fresh_segment[master][best]);
         if (!was_in) offset = fresh ? best_g : 0.0;
         const double xi = hit.xi;

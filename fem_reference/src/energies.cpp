@@ -43,7 +43,9 @@ Energies ExplicitSolver::Impl::energies() const {
   E.cohesive = contact.cohesive_work;
   E.eroded = ledger.energy();
   E.eroded_heat = ledger.dissipated;
+  E.absorbed = remesh_state.absorbed_gone;
   for (double w : node_absorbed) E.absorbed += w;  // in node order: the same bits for any thread count
+  E.remap = remesh_state.remap;
   return E;
 }
 
@@ -51,7 +53,7 @@ Energies ExplicitSolver::energies() const { return impl_->energies(); }
 double ExplicitSolver::external_work() const { return impl_->work.external; }
 double ExplicitSolver::contact_work() const { return impl_->work.contact; }
 double ExplicitSolver::reweighted_internal_energy() const {
-  double r = 0.0;
+  double r = impl_->remesh_state.reweighted_gone;
   // Eroded elements too: the "eroded" sink booked their Σ m_q e_int with the shift in it.
   for (double w : impl_->el_reweighted) r += w;  // in element order: the same bits for any thread count
   return r;

@@ -48,6 +48,9 @@
 //                         interior nodes of crushed elements move towards the
 //                         mean of their neighbours and the state is remapped
 //                         conservatively onto the moved mesh (rezone.cpp)
+//   8. remesh():          with [fem.experimental] remesh, a body whose mesh has
+//                         crushed gets a new one of its current shape (gmsh)
+//                         and its state is transferred onto it (remesh.cpp)
 //
 // The energy ledger is energies.cpp, the output (field frames, the material
 // points of the outcome layer) solver_output.cpp; the data all of them share
@@ -92,30 +95,10 @@ void ExplicitSolver::Impl::setup_system() {
   const internal::FlatMesh& m = mesh_io.mesh();
   n_nodes = m.x.size();
   n_el = m.cells.size();
+  allocate_arrays();
   x = m.x;
-  v.assign(n_nodes, {0.0, 0.0});
-  a = f_int = f_con = v;
-  mass.assign(n_nodes, 0.0);
-  node_body.assign(n_nodes, 0);
-  fixed.assign(n_nodes, {0, 0});
-  v_fixed.assign(n_nodes, {0.0, 0.0});
   conn = m.cells;
   el_body = m.cell_body;
-  el_mass.assign(n_el, 0.0);
-  el_length.assign(n_el, 0.0);
-  el_dt.assign(n_el, std::numeric_limits<double>::max());
-  el_node_mass.assign(n_el, {0.0, 0.0, 0.0, 0.0});
-  el_heat.assign(n_el, 0.0);
-  el_reweighted.assign(n_el, 0.0);
-  el_work.assign(n_el, {0.0, 0.0});
-  node_work_ext.assign(n_nodes, 0.0);
-  el_jratio.assign(n_el, 1.0);
-  eroded.assign(n_el, 0);
-  f_el.assign(n_el, {});
-  sigma.assign(4 * n_el, {0.0, 0.0, 0.0, 0.0});
-  qp_mass.assign(4 * n_el, 0.0);
-  state.resize(4 * n_el);
-  parallel = n_el >= 1000 && omp_get_max_threads() > 1;
 
   setup_masses_and_states();
   setup_adjacency();
@@ -133,6 +116,33 @@ void ExplicitSolver::Impl::setup_system() {
   if (conducting || problem.options.rezone) setup_edge_neighbors();
   setup_time_step();  // time_step.cpp
   setup_absorbing_layer();
+  setup_remesh();  // remesh.cpp
+}
+
+void ExplicitSolver::Impl::allocate_arrays() {
+  x.assign(n_nodes, {0.0, 0.0});
+  v = a = f_int = f_con = x;
+  mass.assign(n_nodes, 0.0);
+  node_body.assign(n_nodes, 0);
+  fixed.assign(n_nodes, {0, 0});
+  v_fixed.assign(n_nodes, {0.0, 0.0});
+  node_work_ext.assign(n_nodes, 0.0);
+  conn.assign(n_el, {0u, 0u, 0u, 0u});
+  el_body.assign(n_el, 0);
+  el_mass.assign(n_el, 0.0);
+  el_length.assign(n_el, 0.0);
+  el_dt.assign(n_el, std::numeric_limits<double>::max());
+  el_node_mass.assign(n_el, {0.0, 0.0, 0.0, 0.0});
+  el_heat.assign(n_el, 0.0);
+  el_reweighted.assign(n_el, 0.0);
+  el_work.assign(n_el, {0.0, 0.0});
+  el_jratio.assign(n_el, 1.0);
+  eroded.assign(n_el, 0);
+  f_el.assign(n_el, {});
+  sigma.assign(4 * n_el, {0.0, 0.0, 0.0, 0.0});
+  qp_mass.assign(4 * n_el, 0.0);
+  state.assign(4 * n_el, mat::PointState{});
+  parallel = n_el >= 1000 && omp_get_max_threads() > 1;
 }
 
 /// Lumped (row-sum) mass, element masses, point masses, initial states:
@@ -182,17 +192,9 @@ void ExplicitSolver::Impl::setup_adjacency() {
 /// at −v, its substrate held at the base (and sides); or the blocks' own
 /// velocities, uniaxial strain and a driven left end.
 void ExplicitSolver::Impl::setup_boundary_conditions() {
-  const internal::FlatMesh& m = mesh_io.mesh();
   if (layout.blocks.empty()) {
     for (std::size_t i = 0; i < n_nodes; ++i)
       if (node_body[i] == 0) v[i] = {0.0, -problem.impact_velocity};
-    if (problem.fix_base)
-      for (unsigned n : m.base_nodes) hold(n, 0, 0.0), hold(n, 1, 0.0);
-    if (problem.fix_sides)
-      for (unsigned n : m.side_nodes) hold(n, 0, 0.0);
-    if (problem.rigid_substrate)
-      for (std::size_t i = 0; i < n_nodes; ++i)
-        if (node_body[i] == 1) hold(static_cast<unsigned>(i), 0, 0.0), hold(static_cast<unsigned>(i), 1, 0.0);
   } else {
     // Each block's velocity on its nodes (blocks do not share nodes).
     for (std::size_t i = 0; i < n_nodes; ++i)
@@ -202,6 +204,26 @@ void ExplicitSolver::Impl::setup_boundary_conditions() {
             x[i][1] >= blk.y0 - eps && x[i][1] <= blk.y1 + eps)
           v[i] = {blk.vx, blk.vy};
       }
+  }
+  hold_supports();
+  for (std::size_t i = 0; i < n_nodes; ++i)
+    for (int c = 0; c < 2; ++c)
+      if (fixed[i][c]) v[i][c] = v_fixed[i][c];
+}
+
+/// The held components: the substrate's base (and sides, or all of it when
+/// rigid), the blocks' uniaxial strain and driven end, the axis.
+void ExplicitSolver::Impl::hold_supports() {
+  const internal::FlatMesh& m = mesh_io.mesh();
+  if (layout.blocks.empty()) {
+    if (problem.fix_base)
+      for (unsigned n : m.base_nodes) hold(n, 0, 0.0), hold(n, 1, 0.0);
+    if (problem.fix_sides)
+      for (unsigned n : m.side_nodes) hold(n, 0, 0.0);
+    if (problem.rigid_substrate)
+      for (std::size_t i = 0; i < n_nodes; ++i)
+        if (node_body[i] == 1) hold(static_cast<unsigned>(i), 0, 0.0), hold(static_cast<unsigned>(i), 1, 0.0);
+  } else {
     if (layout.uniaxial_x)
       for (std::size_t i = 0; i < n_nodes; ++i) hold(static_cast<unsigned>(i), 1, 0.0);
     if (layout.drive_left)
@@ -209,9 +231,6 @@ void ExplicitSolver::Impl::setup_boundary_conditions() {
   }
   if (axi)
     for (unsigned n : m.axis_nodes) hold(n, 0, 0.0);
-  for (std::size_t i = 0; i < n_nodes; ++i)
-    for (int c = 0; c < 2; ++c)
-      if (fixed[i][c]) v[i][c] = v_fixed[i][c];
 }
 
 // ---- one step --------------------------------------------------------------
@@ -229,6 +248,7 @@ bool ExplicitSolver::Impl::step() {
   if (problem.options.erosion) erode_elements(dt_stable);  // 6.
   if (problem.options.rezone && clock.steps % problem.options.rezone_interval == 0)
     rezone(dt_stable);  // 7.
+  if (problem.options.remesh && !remesh(dt_stable)) return false;  // 8.
   dt_stable = std::min(dt_stable, dt_heat);
   if (!state_is_finite(dt_stable)) return false;
   return choose_next_step(dt_stable);

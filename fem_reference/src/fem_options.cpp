@@ -10,7 +10,9 @@ namespace {
 /// The research options, which live under [fem.experimental].
 const char* const kResearchKeys[] = {"two_pass",         "conservative_penalty",   "vertex_contact",
                                      "erosion_jacobian_ratio", "erosion_dt_ratio", "erosion_eqps",
-                                     "rezone",           "rezone_interval",        "rezone_quality"};
+                                     "rezone",           "rezone_interval",        "rezone_quality",
+                                     "remesh",           "remesh_quality",         "remesh_dt_ratio",
+                                     "remesh_interval",  "remesh_restore_kinetic"};
 
 void parse_research(const deck::DeckReader& r, FemOptions& o) {
   using deck::Dimension;
@@ -32,6 +34,16 @@ void parse_research(const deck::DeckReader& r, FemOptions& o) {
   o.rezone_quality = r.quantity_or("rezone_quality", Dimension::dimensionless, o.rezone_quality);
   r.require("rezone_quality", o.rezone_quality > 0.0 && o.rezone_quality <= 1.0,
             "a shape quality must lie in (0, 1]");
+  o.remesh = r.boolean_or("remesh", o.remesh);
+  o.remesh_quality = r.quantity_or("remesh_quality", Dimension::dimensionless, o.remesh_quality);
+  r.require("remesh_quality", o.remesh_quality > 0.0 && o.remesh_quality < 1.0,
+            "a shape quality must lie in (0, 1)");
+  o.remesh_dt_ratio = r.quantity_or("remesh_dt_ratio", Dimension::dimensionless, o.remesh_dt_ratio);
+  r.require("remesh_dt_ratio", o.remesh_dt_ratio >= 0.0 && o.remesh_dt_ratio < 1.0,
+            "a ratio of time steps must lie in [0, 1)");
+  o.remesh_interval = r.integer_or("remesh_interval", o.remesh_interval);
+  r.require("remesh_interval", o.remesh_interval >= 1, "must be at least 1 step");
+  o.remesh_restore_kinetic = r.boolean_or("remesh_restore_kinetic", o.remesh_restore_kinetic);
   r.finish();
 }
 

@@ -45,8 +45,9 @@ public:
     e.cohesive = E.cohesive;
     e.eroded = E.eroded;
     e.absorbed = E.absorbed;
+    e.remap = E.remap;
     e.external = s_.external_work();
-    e.in_model = E.total() - E.eroded - E.absorbed;
+    e.in_model = E.total() - E.eroded - E.absorbed - E.remap;
     return e;
   }
   impact::ErosionState erosion() const override {

@@ -24,6 +24,7 @@
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
@@ -236,7 +237,7 @@ void ensure_mpi() {
 struct MeshIo::Impl {
   dealii::Triangulation<2> triangulation;
   dealii::FESystem<2> fe{dealii::FE_Q<2>(1), 2};
-  dealii::DoFHandler<2> dof_handler;
+  std::unique_ptr<dealii::DoFHandler<2>> dofs;  // remade with each new mesh (replace())
   FlatMesh flat;
   std::vector<dealii::XDMFEntry> xdmf_entries;
   std::vector<double> times;  // of the frames written (frame k is frame_file(k))
@@ -247,7 +248,8 @@ struct MeshIo::Impl {
     return name;
   }
 
-  Impl(const Problem& p, const BlockLayout& layout) : dof_handler(triangulation) {
+  Impl(const Problem& p, const BlockLayout& layout)
+      : dofs(std::make_unique<dealii::DoFHandler<2>>(triangulation)) {
     make_grid(p, layout);
     set_boundary_ids(p, layout);
     setup_dofs();
@@ -329,8 +331,19 @@ struct MeshIo::Impl {
       }
   }
 
+  /// A cell's vertex indices; its vertices' DoFs (x, y) noted in flat.dofs.
+  std::array<unsigned, 4> cell_vertices_and_dofs(const dealii::DoFHandler<2>::active_cell_iterator& cell) {
+    std::array<unsigned, 4> v{};
+    for (unsigned i = 0; i < 4; ++i) {
+      v[i] = cell->vertex_index(i);
+      flat.dofs[v[i]] = {static_cast<unsigned>(cell->vertex_dof_index(i, 0)),
+                         static_cast<unsigned>(cell->vertex_dof_index(i, 1))};
+    }
+    return v;
+  }
+
   // Step 3: the nodal DoFs of the vector-valued Q1 field.
-  void setup_dofs() { dof_handler.distribute_dofs(fe); }
+  void setup_dofs() { dofs->distribute_dofs(fe); }
 
   void extract_flat_mesh(const Problem& p) {
     const auto& verts = triangulation.get_vertices();
@@ -338,13 +351,8 @@ struct MeshIo::Impl {
     for (std::size_t i = 0; i < verts.size(); ++i) flat.x[i] = {verts[i][0], verts[i][1]};
     flat.dofs.assign(verts.size(), {0u, 0u});
     std::vector<char> is_base(verts.size(), 0), is_side(verts.size(), 0), is_axis(verts.size(), 0);
-    for (const auto& cell : dof_handler.active_cell_iterators()) {
-      std::array<unsigned, 4> v{};
-      for (unsigned i = 0; i < 4; ++i) {
-        v[i] = cell->vertex_index(i);
-        flat.dofs[v[i]] = {static_cast<unsigned>(cell->vertex_dof_index(i, 0)),
-                           static_cast<unsigned>(cell->vertex_dof_index(i, 1))};
-      }
+    for (const auto& cell : dofs->active_cell_iterators()) {
+      const std::array<unsigned, 4> v = cell_vertices_and_dofs(cell);
       flat.cells.push_back(v);
       flat.cell_body.push_back(cell->material_id());
       const Point<2> cc = cell->center();
@@ -377,6 +385,52 @@ struct MeshIo::Impl {
     }
   }
 
+  // A new mesh (the remesh): built at the current positions x_now, where
+  // every cell is valid; `in` carries the reference positions, the bodies,
+  // surfaces and node lists. deal.II orders each cell's vertices
+  // consistently with its neighbours' (GridTools::consistently_order_cells),
+  // so the cells come back rotated; origin[c] says from where.
+  std::vector<CellOrigin> replace(const FlatMesh& in, const std::vector<std::array<double, 2>>& x_now) {
+    std::vector<Point<2>> vertices(x_now.size());
+    for (std::size_t i = 0; i < x_now.size(); ++i) vertices[i] = Point<2>(x_now[i][0], x_now[i][1]);
+    std::vector<dealii::CellData<2>> cells(in.cells.size());
+    for (std::size_t c = 0; c < in.cells.size(); ++c) {
+      for (unsigned k = 0; k < 4; ++k) cells[c].vertices[k] = in.cells[c][k];
+      cells[c].material_id = static_cast<dealii::types::material_id>(in.cell_body[c]);
+    }
+    dealii::GridTools::consistently_order_cells(cells);
+    dofs.reset();  // it subscribes to the triangulation
+    triangulation.clear();
+    triangulation.create_triangulation(vertices, cells, dealii::SubCellData());
+    dofs = std::make_unique<dealii::DoFHandler<2>>(triangulation);
+    dofs->distribute_dofs(fe);
+    std::map<std::array<unsigned, 4>, std::size_t> input;  // sorted vertices → input cell
+    for (std::size_t c = 0; c < in.cells.size(); ++c) {
+      std::array<unsigned, 4> key = in.cells[c];
+      std::sort(key.begin(), key.end());
+      input[key] = c;
+    }
+    const FlatMesh old = in;
+    flat = in;
+    flat.cells.clear(), flat.cell_body.clear();
+    flat.dofs.assign(vertices.size(), {0u, 0u});
+    std::vector<CellOrigin> origin;
+    for (const auto& cell : dofs->active_cell_iterators()) {
+      const std::array<unsigned, 4> v = cell_vertices_and_dofs(cell);
+      std::array<unsigned, 4> key = v;
+      std::sort(key.begin(), key.end());
+      CellOrigin o;
+      o.input = input.at(key);
+      for (int k = 0; k < 4; ++k)
+        for (int j = 0; j < 4; ++j)
+          if (old.cells[o.input][j] == v[k]) o.vertex[k] = j;
+      origin.push_back(o);
+      flat.cells.push_back(v);
+      flat.cell_body.push_back(cell->material_id());
+    }
+    return origin;
+  }
+
   // Step 4: a frame of the deformed mesh.
   void write_frame(const std::filesystem::path& dir, double time,
                    const std::vector<std::array<double, 2>>& x,
@@ -388,13 +442,13 @@ struct MeshIo::Impl {
         const auto& xi = x[cell->vertex_index(i)];
         cell->vertex(i) = Point<2>(xi[0], xi[1]);
       }
-    dealii::Vector<double> velocity(dof_handler.n_dofs());
+    dealii::Vector<double> velocity(dofs->n_dofs());
     for (std::size_t n = 0; n < v.size(); ++n) {
       velocity[flat.dofs[n][0]] = v[n][0];
       velocity[flat.dofs[n][1]] = v[n][1];  // NOLINT
     }
     dealii::DataOut<2> data_out;
-    data_out.attach_dof_handler(dof_handler);
+    data_out.attach_dof_handler(*dofs);
     const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> vector_part(
         2, dealii::DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(velocity, std::vector<std::string>(2, "velocity"),
@@ -437,6 +491,10 @@ void MeshIo::resume_frames(const std::filesystem::path& dir, const std::vector<d
   std::error_code ignored;
   for (std::size_t k = times.size(); std::filesystem::exists(dir / Impl::frame_file(k)); ++k)
     std::filesystem::remove(dir / Impl::frame_file(k), ignored);
+}
+
+std::vector<CellOrigin> MeshIo::replace(const FlatMesh& mesh, const std::vector<std::array<double, 2>>& x_now) {
+  return impl_->replace(mesh, x_now);
 }
 
 void MeshIo::write_frame(const std::filesystem::path& dir, double time,

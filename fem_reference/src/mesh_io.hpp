@@ -37,6 +37,13 @@ struct FlatMesh {
   std::vector<std::array<unsigned, 2>> dofs;      ///< DoF indices (x, y) per vertex
 };
 
+/// Where a cell of a new mesh came from (MeshIo::replace): the input cell,
+/// and for each of its vertices k the input cell's vertex it is.
+struct CellOrigin {
+  std::size_t input = 0;
+  std::array<int, 4> vertex{0, 1, 2, 3};
+};
+
 /// One named field per cell for a frame.
 struct CellField {
   std::string name;
@@ -56,6 +63,12 @@ public:
                    const std::vector<std::array<double, 2>>& x,
                    const std::vector<std::array<double, 2>>& v,
                    const std::vector<CellField>& fields);
+
+  /// A new mesh (the remesh, src/remesh.cpp): `mesh` with x the nodes'
+  /// reference positions, its cells in any order and rotation; the
+  /// triangulation is built at x_now. mesh() is then `mesh` with the cells
+  /// as deal.II orders them; the result says where each came from.
+  std::vector<CellOrigin> replace(const FlatMesh& mesh, const std::vector<std::array<double, 2>>& x_now);
 
   /// Times of the frames written so far (run checkpoints).
   const std::vector<double>& frame_times() const;

@@ -87,35 +87,17 @@ double cross(const Point2& o, const Point2& a, const Point2& b) {
   return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 
-/// Area over the longest edge: the element's thickness across its long side.
-double thickness(const std::array<Point2, 4>& x) {
-  const std::array<Point2, 4> cycle = q1_boundary_cycle(x);
-  double longest = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const Point2& a = cycle[i];
-    const Point2& b = cycle[(i + 1) % 4];
-    longest = std::max(longest, std::hypot(b[0] - a[0], b[1] - a[1]));
-  }
-  return longest > 0.0 ? std::abs(polygon_volume(cycle.data(), 4, false)) / longest : 0.0;
-}
-
-// The point quantities the remap carries, packed: s (xx, yy, zz, xy), p, εp,
-// T, D, e_int, σ (xx, yy, xy, zz).
-constexpr int n_fields = 13;
+// The point quantities the remap carries (solver_state.hpp).
+constexpr int n_fields = internal::n_point_fields;
 using Fields = std::array<double, n_fields>;
 
 Fields pack(const mat::PointState& s, const std::array<double, 4>& sigma) {
-  return {s.s(0, 0), s.s(1, 1), s.s(2, 2), s.s(0, 1), s.p,        s.eqps,    s.T,
-          s.damage,  s.e_int,   sigma[0],  sigma[1],  sigma[2], sigma[3]};
+  Fields f;
+  internal::pack_point(s, sigma, f.data());
+  return f;
 }
 
-void unpack(const Fields& f, mat::PointState& s, std::array<double, 4>& sigma) {
-  s.s = mat::Mat3::Zero();
-  s.s(0, 0) = f[0], s.s(1, 1) = f[1], s.s(2, 2) = f[2], s.s(0, 1) = s.s(1, 0) = f[3];
-  s.p = f[4], s.eqps = f[5], s.T = f[6], s.damage = f[7], s.e_int = f[8];
-  s.failed = s.damage >= 1.0;
-  sigma = {f[9], f[10], f[11], f[12]};
-}
+void unpack(const Fields& f, mat::PointState& s, std::array<double, 4>& sigma) { internal::unpack_point(f.data(), s, sigma); }
 
 // The smoothing's relaxation and the cap of one move (× the thinnest
 // adjacent element): the swept regions then stay inside the subcells they
@@ -125,6 +107,17 @@ constexpr double max_move_of_thickness = 0.3;
 constexpr int move_halvings = 3;
 
 }  // namespace
+
+double element_thickness(const std::array<Point2, 4>& x) {
+  const std::array<Point2, 4> cycle = q1_boundary_cycle(x);
+  double longest = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const Point2& a = cycle[i];
+    const Point2& b = cycle[(i + 1) % 4];
+    longest = std::max(longest, std::hypot(b[0] - a[0], b[1] - a[1]));
+  }
+  return longest > 0.0 ? std::abs(polygon_volume(cycle.data(), 4, false)) / longest : 0.0;
+}
 
 double shape_quality(const std::array<Point2, 4>& x) {
   const std::array<Point2, 4> cycle = q1_boundary_cycle(x);
@@ -194,7 +187,7 @@ long long ExplicitSolver::Impl::smooth_nodes(NodeVectors& x_new, std::vector<cha
         sy += x_new[conn[e][nb]][1];
         ++count;
       }
-      t_min = std::min(t_min, thickness(element_points(e, x_new)));
+      t_min = std::min(t_min, element_thickness(element_points(e, x_new)));
     }
     if (count == 0) continue;
     double dx = relaxation * (sx / count - x_new[n][0]), dy = relaxation * (sy / count - x_new[n][1]);

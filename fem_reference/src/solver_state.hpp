@@ -14,6 +14,7 @@
 //   absorbing_layer.cpp  the substrate's absorbing layer (its damping, its sink)
 //   heat_conduction.cpp  Fourier conduction inside each body (deck option)
 //   rezone.cpp           the rezone of crushed elements (deck option)
+//   remesh.cpp           the global remesh of a crushed body (deck option)
 //   energies.cpp         the energy ledger (Energies)
 //   solver_queries.cpp   the public accessors (and the contact observer)
 //   solver_output.cpp    frames and material points
@@ -24,6 +25,8 @@
 #include "cs/fem/contact_observer.hpp"
 #include "cs/fem/erosion.hpp"
 #include "cs/fem/explicit_solver.hpp"
+#include "cs/fem/field_transfer.hpp"
+#include "cs/fem/remesh.hpp"
 #include "cs/fem/rezone.hpp"
 #include "mesh_io.hpp"
 
@@ -32,6 +35,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <set>
 #include <string>
 #include <utility>
@@ -114,6 +118,52 @@ struct SegmentHit {
   bool at_vertex = false;  // in a concave vertex's wedge: the vertex is the segment's end at ξ (0 or 1)
 };
 
+/// The kinds of a remeshed region's boundary edges (remesh.cpp): a contact
+/// surface, the axis, the substrate's base or sides, another outer edge, or
+/// an edge inside the body (a patch's, which the mesh outside it shares).
+enum EdgeKind : int { kind_contact = 1, kind_axis = 2, kind_base = 3, kind_side = 4, kind_other = 5, kind_interior = 6 };
+
+/// A body's new boundary for gmsh (remesh.cpp): its points, each with the
+/// old node it is (−1: a new point on an old edge), and each edge's kind.
+struct RemeshSkeleton {
+  std::vector<Point2> loop;
+  std::vector<long> loop_old;
+  std::vector<int> kind;
+};
+
+/// A Gauss point's state as the remaps carry it (rezone.cpp, remesh_body.cpp):
+/// s (xx, yy, zz, xy), p, εp, T, D, e_int, σ (xx, yy, xy, zz).
+constexpr int n_point_fields = 13;
+
+inline void pack_point(const mat::PointState& s, const std::array<double, 4>& sigma, double* f) {
+  const double v[n_point_fields] = {s.s(0, 0), s.s(1, 1), s.s(2, 2), s.s(0, 1), s.p,        s.eqps,  s.T,
+                                    s.damage,  s.e_int,   sigma[0],  sigma[1],  sigma[2], sigma[3]};
+  for (int k = 0; k < n_point_fields; ++k) f[k] = v[k];
+}
+
+inline void unpack_point(const double* f, mat::PointState& s, std::array<double, 4>& sigma) {
+  s.s = mat::Mat3::Zero();
+  s.s(0, 0) = f[0], s.s(1, 1) = f[1], s.s(2, 2) = f[2], s.s(0, 1) = s.s(1, 0) = f[3];
+  s.p = f[4], s.eqps = f[5], s.T = f[6], s.damage = f[7], s.e_int = f[8];
+  s.failed = s.damage >= 1.0;
+  sigma = {f[9], f[10], f[11], f[12]};
+}
+
+/// What the remeshes keep (remesh.cpp).
+struct RemeshState {
+  std::array<long long, 2> last_step{-1000000000LL, -1000000000LL};
+  /// Each body's initial mesh (reference positions) and its cells' sizes
+  /// √A: the size field of every remesh.
+  std::array<RemapMesh, 2> initial;
+  std::array<std::vector<double>, 2> initial_cell_size;
+  std::array<double, 2> initial_size{0.0, 0.0};  // the mean
+  std::array<double, 2> dt_born{0.0, 0.0};       // each body's smallest element step when its mesh was made
+  double remap = 0.0;            // the ledger's sink, cumulative
+  double absorbed_gone = 0.0;    // node_absorbed of the nodes a remesh replaced
+  double reweighted_gone = 0.0;  // el_reweighted of the elements it replaced
+  RemeshSummary summary;
+};
+
 }  // namespace internal
 
 struct ExplicitSolver::Impl {
@@ -178,6 +228,8 @@ struct ExplicitSolver::Impl {
   bool conducting = false;
   std::vector<double> qp_heat_rate;                   // Σ_j Q_qj into each point [W(/m)]
   RezoneSummary rezone_totals;                        // what the rezones did (rezone.cpp)
+  internal::RemeshState remesh_state;                 // what the remeshes keep (remesh.cpp)
+  std::vector<double> el_quality0;                    // shape quality when its mesh was made (remesh.cpp)
 
   internal::ContactState contact;
   ContactObserver* observer = nullptr;  // a diagnostic's, or none (contact_observer.hpp)
@@ -190,9 +242,13 @@ struct ExplicitSolver::Impl {
 
   // ---- setup (explicit_solver.cpp, contact.cpp, time_step.cpp)
   void setup_system();
+  /// Every node and element array sized for n_nodes and n_el, zeroed.
+  void allocate_arrays();
   void setup_masses_and_states();
   void setup_adjacency();
   void setup_boundary_conditions();
+  void hold_supports();                             // the held components, from the mesh's node lists
+  void setup_remesh();                              // (remesh.cpp)
   void setup_contact();
   void setup_time_step();
   void setup_absorbing_layer();                     // (absorbing_layer.cpp)
@@ -224,6 +280,16 @@ struct ExplicitSolver::Impl {
   /// 7. With [fem.experimental] rezone, every rezone_interval steps (rezone.cpp).
   void rezone(double& dt_stable);
   long long smooth_nodes(NodeVectors& x_new, std::vector<char>& moved);
+  /// 8. With [fem.experimental] remesh, each body whose mesh has crushed (remesh.cpp);
+  /// false, with the failure set, when a remesh failed.
+  bool remesh(double& dt_stable);
+  bool remesh_due(int body) const;
+  /// A new mesh of body `body`, of the patch of it round the other body
+  /// (the substrate's impact zone) or of all of it (remesh_body.cpp).
+  void remesh_body(int body, bool patch);
+  std::vector<std::size_t> remesh_region(int body, bool patch) const;
+  internal::RemeshSkeleton remesh_skeleton(int body, const std::vector<unsigned>& loop,
+                                           const std::function<double(double, double)>& size) const;
   Point2 face_velocity(std::size_t e, int ka, int kb) const;
   std::array<Point2, 4> element_points(std::size_t e, const NodeVectors& pos) const;
   /// Element e's nodal forces from its stresses (sigma) at x, without a

@@ -15,7 +15,7 @@ const std::vector<std::string> kColumns = {
     "cohesive",      "absorbed",        "eroded",          "external",         "total",
     "total_error_rel", "contact_pairs", "dt",              "intact_bonds",     "broken_bonds",
     "bonded_length", "bonded_area",     "eroded_points",   "eroded_mass",
-    "eroded_particle_mass"};
+    "eroded_particle_mass", "remap"};
 
 }  // namespace
 
@@ -26,7 +26,7 @@ io::TimeSeries make_impact_series(deck::Geometry geometry) {
   for (const char* c : {"time", "dt"}) s.set_units(c, "s");
   for (const char* c : {"particle_com_vx", "particle_com_vy"}) s.set_units(c, "m/s");
   for (const char* c : {"particle_kinetic", "kinetic", "internal", "plastic", "thermal", "viscous",
-                        "contact", "cohesive", "absorbed", "eroded", "external", "total"})
+                        "contact", "cohesive", "absorbed", "eroded", "external", "total", "remap"})
     s.set_units(c, energy);
   for (const char* c : {"total_error_rel", "contact_pairs", "intact_bonds", "broken_bonds",
                         "eroded_points"})
@@ -46,7 +46,7 @@ void append(io::TimeSeries& series, const Sample& s, double e0) {
                  e.error_rel(e0), static_cast<double>(c.pairs_in_compression), s.dt,
                  static_cast<double>(c.intact_bonds), static_cast<double>(c.broken_bonds),
                  c.bonded_length, c.bonded_area, static_cast<double>(s.erosion.points), s.erosion.mass,
-                 s.erosion.particle_mass});
+                 s.erosion.particle_mass, e.remap});
 }
 
 long long series_interval(int series_every, double end_time, double first_dt) {

@@ -19,15 +19,16 @@ namespace cs::impact {
 struct EnergyLedger : io::EnergyBudget {
   double absorbed = 0.0;   ///< taken out by an absorbing layer (SPH), cumulative
   double eroded = 0.0;     ///< carried out by eroded elements (FEM), cumulative
+  double remap = 0.0;      ///< taken out by the remeshes' transfers (FEM), cumulative
   double external = 0.0;   ///< work done on the model by held supports, cumulative
   /// The energy in the model now: kinetic + Σ m e_int (stored, plastic and
   /// viscous heat) + contact + cohesive.
   double in_model = 0.0;
 
-  /// |E(t) + absorbed + eroded − E(0) − W_ext| / E(0): the sinks and the
-  /// external work closed, what is left is the scheme's error.
+  /// |E(t) + absorbed + eroded + remap − E(0) − W_ext| / E(0): the sinks and
+  /// the external work closed, what is left is the scheme's error.
   double error_rel(double e0) const {
-    return e0 > 0.0 ? std::abs(in_model + absorbed + eroded - e0 - external) / e0 : 0.0;
+    return e0 > 0.0 ? std::abs(in_model + absorbed + eroded + remap - e0 - external) / e0 : 0.0;
   }
 
   /// The record's energies, with the budget error against E0 = e0.
@@ -54,6 +55,7 @@ inline std::string energy_blow_up(const EnergyLedger& now, const EnergyLedger& b
       {"plastic", now.plastic, before.plastic},    {"viscous", now.viscous, before.viscous},
       {"contact", now.contact, before.contact},    {"cohesive", now.cohesive, before.cohesive},
       {"absorbed", now.absorbed, before.absorbed}, {"eroded", now.eroded, before.eroded},
+      {"remap", now.remap, before.remap},
       {"external", now.external, before.external}};
   const auto* worst = &terms[0];
   for (const auto& t : terms)

@@ -11,6 +11,7 @@
 //   contact_pairs, dt [s], intact_bonds, broken_bonds, bonded_length [m],
 //   bonded_area [m²/m plane strain, m² axisymmetric]                 (ContactState)
 //   eroded_points, eroded_mass, eroded_particle_mass             (FEM erosion)
+//   remap                           EnergyLedger::remap (FEM remesh)
 // Energies are J/m in plane strain and J in axisymmetry, masses kg/m or kg.
 #pragma once
 

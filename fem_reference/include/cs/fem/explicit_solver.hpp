@@ -13,6 +13,7 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/contact_observer.hpp"
 #include "cs/fem/fem_options.hpp"
+#include "cs/fem/remesh.hpp"
 #include "cs/fem/rezone.hpp"
 #include "cs/impact/absorbing_layer.hpp"
 #include "cs/impact/material_points.hpp"
@@ -95,8 +96,10 @@ struct Energies {
   double eroded_heat = 0.0;
   /// Kinetic energy taken out by the substrate's absorbing layer, cumulative.
   double absorbed = 0.0;
-  /// The conserved sum, with the eroded and the absorbed energy as sinks.
-  double total() const { return kinetic + internal + contact + cohesive + eroded + absorbed; }
+  /// What the remeshes' transfers took out of the model (cs/fem/remesh.hpp), cumulative.
+  double remap = 0.0;
+  /// The conserved sum, with the eroded, the absorbed and the remapped energy as sinks.
+  double total() const { return kinetic + internal + contact + cohesive + eroded + absorbed + remap; }
   double stored_elastic() const { return internal - (plastic + viscous - eroded_heat); }
 };
 
@@ -148,6 +151,11 @@ public:
   void set_contact_observer(ContactObserver* observer);
   /// What the rezones ([fem.experimental] rezone) did so far (cs/fem/rezone.hpp).
   RezoneSummary rezone_summary() const;
+  /// What the remeshes ([fem.experimental] remesh) did so far (cs/fem/remesh.hpp).
+  RemeshSummary remesh_summary() const;
+  /// One remesh of `body` now, whatever the trigger (for tests); false, with
+  /// failure() set, when it failed.
+  bool remesh_now(int body);
   /// One rezone pass now, whatever the interval and the [fem.experimental] rezone switch
   /// (for tests and diagnostics); returns the nodes it moved. Needs the
   /// edge neighbours: a solver built with rezone or heat conduction on.

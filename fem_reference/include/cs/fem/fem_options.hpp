@@ -74,6 +74,29 @@ struct FemOptions {
   int rezone_interval = 10;
   /// `rezone_quality`: in (0, 1]; a square is 1, a 0.1 × 1 sheet 0.1.
   double rezone_quality = 0.3;
+  /// `remesh`: global remeshing (src/remesh.cpp). When an element of a body
+  /// falls below remesh_quality × its shape quality when its mesh was made,
+  /// or its stable step below
+  /// remesh_dt_ratio × the undeformed mesh's, the body gets a new
+  /// quadrilateral mesh of its current boundary (gmsh; cs/fem/quad_mesher.hpp)
+  /// at the initial mesh's element size, and its state is remapped onto it
+  /// (cs/fem/field_transfer.hpp): mass and momentum kept to round-off, the
+  /// energy the transfer changes booked as the `remap` sink.
+  bool remesh = false;
+  /// `remesh_quality`: the fall of an element's shape quality
+  /// (cs/fem/rezone.hpp) that triggers a remesh, (0, 1).
+  double remesh_quality = 0.3;
+  /// `remesh_dt_ratio`: the element stable step, over the undeformed mesh's
+  /// smallest, that triggers a remesh, [0, 1).
+  double remesh_dt_ratio = 0.3;
+  /// `remesh_interval`: the fewest steps between two remeshes of a body, >= 1
+  /// (20 let the jet's tip crush between two remeshes at RZ r = 12, 700 m/s).
+  int remesh_interval = 5;
+  /// `remesh_restore_kinetic`: the kinetic energy the transfer of the
+  /// velocities loses is given back by scaling the new nodes' velocities
+  /// about their mean (src/remesh_body.cpp); false: it is booked in the
+  /// remap sink.
+  bool remesh_restore_kinetic = true;
 };
 
 /// Reads c.fem strictly (unknown keys, wrong types and impossible values are

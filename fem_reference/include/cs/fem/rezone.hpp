@@ -37,6 +37,10 @@ double swept_volume(const Point2& a, const Point2& b, const Point2& a1, const Po
 /// sheet: 0.05), sin θ for a rhombus of angle θ, ≤ 0 once a corner folds.
 double shape_quality(const std::array<Point2, 4>& x);
 
+/// Its area over its longest edge: the element's thickness across its long
+/// side (h for an h × h square, t for a sheet of thickness t).
+double element_thickness(const std::array<Point2, 4>& x);
+
 /// What the rezones of a run did (ExplicitSolver::rezone_summary()).
 struct RezoneSummary {
   long long passes = 0;       ///< rezones that moved at least one node
