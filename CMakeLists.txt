@@ -3,7 +3,7 @@ cmake_minimum_required(VERSION 3.22)
 
 # deal.II (fem_reference/) fixes the language level: its targets force -std=c++17
 # (DESIGN.md, pitfalls), so the whole project is C++17.
-project(ColdSprayBench VERSION 0.28.0 LANGUAGES CXX C)
+project(ColdSprayBench VERSION 0.29.0 LANGUAGES CXX C)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

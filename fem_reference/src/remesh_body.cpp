@@ -132,6 +132,11 @@ void ExplicitSolver::Impl::remesh_body(int b, bool patch) {
 
   // ---- the new mesh of the region (a patch may not split its inner edges)
   const internal::RemeshSkeleton sk = remesh_skeleton(b, loops[0], size);
+  if (const auto cross = first_crossing(sk.loop); cross[0] >= 0) {
+    const Point2& p = sk.loop[static_cast<std::size_t>(cross[0])];
+    throw std::runtime_error("the boundary crosses itself near (" + std::to_string(1e6 * p[0]) + ", " +
+                             std::to_string(1e6 * p[1]) + ") um (the mesh had tangled)");
+  }
   QuadMesherInput in;
   in.loop = sk.loop, in.edge_tag = sk.kind, in.size = size;
   const QuadMesh qm = mesh_quadrilaterals(in);
@@ -230,7 +235,9 @@ void ExplicitSolver::Impl::remesh_body(int b, bool patch) {
     }
   }
   for (std::size_t k = 0; k < qm.boundary_edges.size(); ++k) {
-    const auto [p, q] = directed.at(internal::edge_key(qm.boundary_edges[k][0], qm.boundary_edges[k][1]));
+    const auto it = directed.find(internal::edge_key(qm.boundary_edges[k][0], qm.boundary_edges[k][1]));
+    if (it == directed.end()) throw std::runtime_error("gmsh's mesh does not reach its boundary (an incomplete mesh)");
+    const auto [p, q] = it->second;
     const auto gp = static_cast<unsigned>(qm_node(p)), gq = static_cast<unsigned>(qm_node(q));
     switch (qm.boundary_tag[k]) {
       case kind_contact: mesh.segments[b].push_back({gp, gq}); break;

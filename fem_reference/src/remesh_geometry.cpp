@@ -171,6 +171,25 @@ std::vector<std::vector<unsigned>> boundary_loops(const std::vector<std::array<u
   return loops;
 }
 
+std::array<long, 2> first_crossing(const std::vector<Point2>& loop) {
+  const std::size_t n = loop.size();
+  auto orient = [](const Point2& a, const Point2& b, const Point2& c) {
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // they share point 0
+      const Point2& a = loop[i];
+      const Point2& b = loop[(i + 1) % n];
+      const Point2& c = loop[j];
+      const Point2& d = loop[(j + 1) % n];
+      const double d1 = orient(a, b, c), d2 = orient(a, b, d), d3 = orient(c, d, a), d4 = orient(c, d, b);
+      if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+        return {static_cast<long>(i), static_cast<long>(j)};
+    }
+  return {-1, -1};
+}
+
 std::vector<double> boundary_thickness(const std::vector<Point2>& loop) {
   const std::size_t n = loop.size();
   const double inf = std::numeric_limits<double>::infinity();

@@ -106,6 +106,15 @@ TEST(FemRemeshGeometry, BoundaryLoopsRunCounterClockwise) {
   EXPECT_THROW(cs::fem::boundary_loops(m.cells, {0, 3}), std::runtime_error);
 }
 
+TEST(FemRemeshGeometry, FindsWhereABoundaryCrossesItself) {
+  const std::vector<Point2> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_EQ(cs::fem::first_crossing(square)[0], -1);
+  const std::vector<Point2> bowtie{{0, 0}, {1, 1}, {1, 0}, {0, 1}};  // edges 0 and 2 cross at (0.5, 0.5)
+  const auto c = cs::fem::first_crossing(bowtie);
+  EXPECT_EQ(c[0], 0);
+  EXPECT_EQ(c[1], 2);
+}
+
 TEST(FemRemeshGeometry, ThicknessOfAThinStrip) {
   // A strip 10 × 0.1, its long sides in 10 edges each.
   std::vector<Point2> loop;

@@ -65,6 +65,10 @@ private:
 std::vector<std::vector<unsigned>> boundary_loops(const std::vector<std::array<unsigned, 4>>& conn,
                                                   const std::vector<std::size_t>& elements);
 
+/// The first pair of non-adjacent edges of a closed polygon that cross, as
+/// {i, j} (edge i runs from point i to i + 1), or {−1, −1} when it is simple.
+std::array<long, 2> first_crossing(const std::vector<Point2>& loop);
+
 /// The local thickness of the region inside a closed counter-clockwise
 /// polygon at each of its vertices: from the middle of each edge, the
 /// distance along the inward normal to the first other edge it meets (the
