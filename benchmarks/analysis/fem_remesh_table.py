@@ -28,8 +28,9 @@ def fmt(x, scale=1.0, digits=3):
 
 def main(root):
     print("| variant | v [m/s] | r | status | steps | wall [s] | flattening | crater [µm] | contact [ns] "
-          "| COR | energy error [% E0] | eroded [% E0] | remap [% E0] |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| COR | energy error [% E0] | eroded [% E0] | remap [% E0] | remeshes (particle, substrate) "
+          "| remeshing [% of wall] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for variant in ("erosion", "remesh"):
         runs = []
         for d in sorted(os.listdir(os.path.join(root, variant))) if os.path.isdir(os.path.join(root, variant)) else []:
@@ -48,13 +49,19 @@ def main(root):
             val = rec.get("validity") or {}
             flags = [k.replace("_", " ") for k in ("tangled", "crater_lost") if val.get(k)]
             status = ("ok" + (f" ({', '.join(flags)})" if flags else "")) if ok else rec["status"].replace("|", "/")
+            try:
+                rm = json.load(open(os.path.join(run, "remesh.json")))
+                counts = f"{rm['remeshes']['particle']}, {rm['remeshes']['substrate']}"
+                cost = fmt(100.0 * rm["wall_s"] / rec["wall_s"], 1.0, 1) if rec["wall_s"] > 0 else "–"
+            except (OSError, ValueError, KeyError):
+                counts, cost = "–", "–"
             print(f"| {variant} | {v} | {r} | {status} | {rec['n_steps']} | {rec['wall_s']:.1f} "
                   f"| {fmt(rec.get('flattening_ratio') if ok else None)} "
                   f"| {fmt(rec.get('crater_depth_m') if ok else None, 1e6)} "
                   f"| {fmt(rec.get('contact_time_s') if ok else None, 1e9, 1)} "
                   f"| {fmt(rec.get('cor') if ok else None, 1.0, 4)} "
                   f"| {fmt(rec['energy']['total_error_rel'] if ok else None, 100.0, 2)} "
-                  f"| {fmt(share('eroded'), 1.0, 2)} | {fmt(share('remap'), 1.0, 2)} |")
+                  f"| {fmt(share('eroded'), 1.0, 2)} | {fmt(share('remap'), 1.0, 2)} | {counts} | {cost} |")
 
 
 if __name__ == "__main__":

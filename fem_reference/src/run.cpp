@@ -60,6 +60,26 @@ io::ResultRecord run(const deck::Case& c, const io::RunRequest& request) {
                    100.0 * z.kinetic_change / e0, 100.0 * z.internal_change / e0,
                    100.0 * z.shear_elastic_change / e0);
     }
+    if (problem.options.remesh) {
+      const RemeshSummary m = solver.remesh_summary();
+      if (!request.out_dir.empty()) {  // beside summary.json: the record has no remesh fields
+        const nlohmann::json j{{"remeshes", {{"particle", m.remeshes[0]}, {"substrate", m.remeshes[1]}}},
+                               {"elements_after", {{"particle", m.elements[0]}, {"substrate", m.elements[1]}}},
+                               {"remap_of_E0", m.remap / e0},
+                               {"kinetic_restored_of_E0", m.kinetic_restored / e0},
+                               {"max_mass_rescale", m.max_mass_rescale},
+                               {"max_mass_error", m.max_mass_error},
+                               {"limited_points", m.limited_points},
+                               {"nodes_outside", m.nodes_outside},
+                               {"wall_s", m.wall_seconds}};
+        io::write_text_atomically(request.out_dir / "remesh.json", j.dump(2) + "\n");
+      }
+      std::fprintf(stderr,
+                   "fem: %.0f m/s: remeshed the particle %lld times, the substrate %lld times; remap %+.3g %% "
+                   "of E0, kinetic energy restored %.3g %% of E0; %.1f s of remeshing\n",
+                   rec.velocity_m_s, m.remeshes[0], m.remeshes[1], 100.0 * m.remap / e0,
+                   100.0 * m.kinetic_restored / e0, m.wall_seconds);
+    }
   } catch (const std::exception& ex) {
     rec.status = std::string("failed: ") + ex.what();
   }
