@@ -81,7 +81,9 @@ struct FemOptions {
   /// quadrilateral mesh of its current boundary (gmsh; cs/fem/quad_mesher.hpp)
   /// at the initial mesh's element size, and its state is remapped onto it
   /// (cs/fem/field_transfer.hpp): mass and momentum kept to round-off, the
-  /// energy the transfer changes booked as the `remap` sink.
+  /// energy the transfer changes booked as the `remap` sink. Not yet with
+  /// cohesion (refused), and a checkpoint written after a remesh cannot be
+  /// restarted (refused: the checkpoint does not hold the new mesh).
   bool remesh = false;
   /// `remesh_quality`: the fall of an element's shape quality
   /// (cs/fem/rezone.hpp) that triggers a remesh, (0, 1).
