@@ -45,7 +45,7 @@ Energies ExplicitSolver::Impl::energies() const {
   E.eroded_heat = ledger.dissipated;
   E.absorbed = remesh_state.absorbed_gone;
   for (double w : node_absorbed) E.absorbed += w;  // in node order: the same bits for any thread count
-  E.remap = remesh_state.remap;
+  E.remap = remesh_state.summary.remap;
   return E;
 }
 

@@ -104,10 +104,6 @@ void ExplicitSolver::Impl::setup_system() {
   setup_adjacency();
   setup_boundary_conditions();
   setup_contact();  // contact.cpp
-  active_elements.assign(n_nodes, 0);
-  for (const auto& c : conn)
-    for (unsigned n : c) ++active_elements[n];
-  orphan.assign(n_nodes, 0);
   erosion_criterion.min_jacobian_ratio = problem.options.erosion_jacobian_ratio;
   erosion_criterion.min_dt_ratio = problem.options.erosion_dt_ratio;
   erosion_criterion.max_eqps = problem.options.erosion_eqps;
@@ -176,7 +172,8 @@ void ExplicitSolver::Impl::setup_masses_and_states() {
   }
 }
 
-/// Node → element adjacency (for a race-free, deterministic force gather).
+/// Node → element adjacency (for a race-free, deterministic force gather),
+/// and each node's count of live elements (none is eroded yet: no orphan).
 void ExplicitSolver::Impl::setup_adjacency() {
   adj_start.assign(n_nodes + 1, 0);
   for (const auto& c : conn)
@@ -186,6 +183,10 @@ void ExplicitSolver::Impl::setup_adjacency() {
   std::vector<unsigned> fill(adj_start.begin(), adj_start.end() - 1);
   for (std::size_t e = 0; e < n_el; ++e)
     for (unsigned k = 0; k < 4; ++k) adj_item[fill[conn[e][k]]++] = static_cast<unsigned>(4 * e + k);
+  active_elements.assign(n_nodes, 0);
+  for (const auto& c : conn)
+    for (unsigned n : c) ++active_elements[n];
+  orphan.assign(n_nodes, 0);
 }
 
 /// Initial velocities and boundary conditions: the impact's particle moving

@@ -127,6 +127,10 @@ PointLocator::PointLocator(const RemapMesh& mesh, double size)
         return boxes;
       }(), size) {}
 
+void PointLocator::cells_meeting(const std::array<double, 4>& box, std::vector<std::size_t>& out) const {
+  bins_.query(box, out);
+}
+
 namespace {
 
 /// Barycentric weights of p in the triangle (a, b, c), or false if p lies outside.
@@ -212,13 +216,10 @@ RemapFields remap_fields(const RemapMesh& from, const RemapFields& ff, const Rem
   // Cells: the overlaps' mass and Σ ρ̄ ∫ φ, then the Gauss points.
   std::vector<std::size_t> cand;
   std::vector<double> integral(nf), gx(nf), gy(nf), lo(nf), hi(nf);
-  std::vector<std::array<double, 4>> old_boxes(from.cells.size());
-  for (std::size_t c = 0; c < from.cells.size(); ++c) old_boxes[c] = box_of(vertices(from, c));
-  const ElementBins old_bins(old_boxes, size);
   for (std::size_t c = 0; c < to.cells.size(); ++c) {
     const auto v = vertices(to, c);
     const std::vector<Point2> clip = polygon(v);
-    old_bins.query(box_of(v), cand);
+    locator.cells_meeting(box_of(v), cand);
     double mass = 0.0;
     std::fill(integral.begin(), integral.end(), 0.0);
     std::fill(gx.begin(), gx.end(), 0.0), std::fill(gy.begin(), gy.end(), 0.0);

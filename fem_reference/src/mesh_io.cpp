@@ -410,7 +410,6 @@ struct MeshIo::Impl {
       std::sort(key.begin(), key.end());
       input[key] = c;
     }
-    const FlatMesh old = in;
     flat = in;
     flat.cells.clear(), flat.cell_body.clear();
     flat.dofs.assign(vertices.size(), {0u, 0u});
@@ -423,7 +422,7 @@ struct MeshIo::Impl {
       o.input = input.at(key);
       for (int k = 0; k < 4; ++k)
         for (int j = 0; j < 4; ++j)
-          if (old.cells[o.input][j] == v[k]) o.vertex[k] = j;
+          if (in.cells[o.input][j] == v[k]) o.vertex[k] = j;
       origin.push_back(o);
       flat.cells.push_back(v);
       flat.cell_body.push_back(cell->material_id());

@@ -24,8 +24,8 @@ namespace {
 constexpr double kMinQuality = 0.05;
 
 /// gmsh::initialize() … gmsh::finalize() for one mesh.
-struct GmshSession {
-  GmshSession() {
+struct GmshScope {
+  GmshScope() {
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.NumThreads", 1);
@@ -35,9 +35,9 @@ struct GmshSession {
     // failed mesh leaves (a triangle, a folded element) is checked after.
     gmsh::option::setNumber("General.AbortOnError", 0);
   }
-  ~GmshSession() { gmsh::finalize(); }
-  GmshSession(const GmshSession&) = delete;
-  GmshSession& operator=(const GmshSession&) = delete;
+  ~GmshScope() { gmsh::finalize(); }
+  GmshScope(const GmshScope&) = delete;
+  GmshScope& operator=(const GmshScope&) = delete;
 };
 
 std::string last_error() {
@@ -57,7 +57,7 @@ std::string last_error() {
 /// quadrilateral into four, a triangle left over into three), which always
 /// leaves quadrilaterals only; each boundary edge is then split at its middle.
 bool try_mesh(const QuadMesherInput& in, double scale, bool subdivide, QuadMesh& out) {
-  GmshSession session;
+  GmshScope gmsh_scope;
   const std::size_t n = in.loop.size();
   gmsh::model::add("body");
   std::vector<int> points(n), lines(n);
@@ -82,10 +82,9 @@ bool try_mesh(const QuadMesherInput& in, double scale, bool subdivide, QuadMesh&
   gmsh::model::mesh::generate(2);
 
   std::vector<int> types;
-  std::vector<std::vector<std::size_t>> all_tags, all_nodes;
-  gmsh::model::mesh::getElements(types, all_tags, all_nodes, 2);
-  for (int t : types)
-    if (t != 3) return false;  // a triangle left unmatched
+  std::vector<std::vector<std::size_t>> el_tags, el_nodes;
+  gmsh::model::mesh::getElements(types, el_tags, el_nodes, 2);
+  if (types.size() != 1 || types[0] != 3) return false;  // a triangle left unmatched (3: 4-node quadrangles)
   out = QuadMesh{};
   std::vector<std::size_t> tags;
   std::vector<double> coord, param;
@@ -112,11 +111,9 @@ bool try_mesh(const QuadMesherInput& in, double scale, bool subdivide, QuadMesh&
       out.boundary_tag.push_back(in.edge_tag[i]);
     }
   }
-  std::vector<std::size_t> el_tags, el_nodes;
-  gmsh::model::mesh::getElementsByType(3, el_tags, el_nodes);  // 4-node quadrangles
-  for (std::size_t e = 0; e < el_tags.size(); ++e) {
+  for (std::size_t e = 0; e < el_tags[0].size(); ++e) {
     std::array<unsigned, 4> c{};  // round the element
-    for (int k = 0; k < 4; ++k) c[k] = index.at(el_nodes[4 * e + k]);
+    for (int k = 0; k < 4; ++k) c[k] = index.at(el_nodes[0][4 * e + k]);
     double area2 = 0.0;
     for (int k = 0; k < 4; ++k) {
       const Point2& a = out.x[c[k]];

@@ -89,14 +89,16 @@ double turning_angle(const Point2& a, const Point2& b, const Point2& c) {
 
 // ---- 1. when ------------------------------------------------------------
 
+bool ExplicitSolver::Impl::crushed(std::size_t e, double dt_share, double quality_share) const {
+  return el_dt[e] < dt_share * remesh_state.dt_born[el_body[e]] ||
+         shape_quality(element_points(e, x)) < quality_share * el_quality0[e];
+}
+
 bool ExplicitSolver::Impl::remesh_due(int b) const {
   if (clock.steps - remesh_state.last_step[b] < problem.options.remesh_interval) return false;
-  const double dt_floor = problem.options.remesh_dt_ratio * remesh_state.dt_born[b];
-  for (std::size_t e = 0; e < n_el; ++e) {
-    if (eroded[e] || el_body[e] != b) continue;
-    if (el_dt[e] < dt_floor || shape_quality(element_points(e, x)) < problem.options.remesh_quality * el_quality0[e])
+  for (std::size_t e = 0; e < n_el; ++e)
+    if (!eroded[e] && el_body[e] == b && crushed(e, problem.options.remesh_dt_ratio, problem.options.remesh_quality))
       return true;
-  }
   return false;
 }
 
@@ -108,15 +110,14 @@ bool ExplicitSolver::Impl::remesh(double& dt_stable) {
     // waves); all of the body when the patch cannot be meshed. Everything
     // that can fail does before the solver's arrays change.
     std::string why;
-    for (bool patch : {true, false}) {
+    try {
+      remesh_body(b, true);
+    } catch (const std::exception&) {
       try {
-        remesh_body(b, patch);
-        why.clear();
-        break;
+        remesh_body(b, false);
       } catch (const std::exception& e) {
         why = e.what();
       }
-      if (!patch) break;
     }
     if (!why.empty()) {
       clock.failure = "remesh of the " + std::string(b == 0 ? "particle" : "substrate") + " failed at t = " +
@@ -178,11 +179,10 @@ RemeshSummary ExplicitSolver::remesh_summary() const { return impl_->remesh_stat
 
 std::vector<std::size_t> ExplicitSolver::Impl::remesh_region(int b, bool patch) const {
   std::vector<std::size_t> all, poor;
-  const double dt_floor = kPoorShare * remesh_state.dt_born[b];
   for (std::size_t e = 0; e < n_el; ++e) {
     if (eroded[e] || el_body[e] != b) continue;
     all.push_back(e);
-    if (el_dt[e] < dt_floor || shape_quality(element_points(e, x)) < kPoorShare * el_quality0[e]) poor.push_back(e);
+    if (crushed(e, kPoorShare, kPoorShare)) poor.push_back(e);
   }
   if (!patch || poor.empty()) return all;
   // The elements within kZoneMargin particle diameters of a poor one.

@@ -82,9 +82,8 @@ void ExplicitSolver::Impl::remesh_body(int b, bool patch) {
     for (int k = 0; k < 4; ++k) c[k] = static_cast<unsigned>(local[conn[e][k]]);
     from.cells.push_back(c);
     ff.cell_mass.push_back(el_mass[e]);
-    for (int q = 0; q < 4; ++q) ff.point_mass.push_back(qp_mass[4 * e + q]);
-    for (int q = 0; q < 4; ++q)
-    {
+    for (int q = 0; q < 4; ++q) {
+      ff.point_mass.push_back(qp_mass[4 * e + q]);
       double* f = &ff.point[(4 * i + q) * n_fields];
       internal::pack_point(state[4 * e + q], sigma[4 * e + q], f);
       f[heat_field] = el_heat[e] / el_mass[e];
@@ -452,10 +451,6 @@ void ExplicitSolver::Impl::remesh_body(int b, bool patch) {
     for (unsigned nd : ed)
       if (!was_node[nd]) contact.fresh_node[qm_node(nd)] = 1;
   contact.fresh_pending = true;
-  active_elements.assign(nn, 0);
-  for (const auto& c : conn)
-    for (unsigned nd : c) ++active_elements[nd];
-  orphan.assign(nn, 0);
   setup_heat_conduction();
   if (conducting || problem.options.rezone) setup_edge_neighbors();
   setup_absorbing_layer();
@@ -482,12 +477,11 @@ void ExplicitSolver::Impl::remesh_body(int b, bool patch) {
   const Energies after = energies();
   const double changed = (after.kinetic + after.internal + after.contact) -
                          (before.kinetic + before.internal + before.contact);
-  remesh_state.remap -= changed;
   remesh_state.last_step[b] = clock.steps;
   remesh_state.dt_born[b] = std::min(clock.dt_stable0, born_dt);
   RemeshSummary& sum = remesh_state.summary;
   ++sum.remeshes[b];
-  sum.remap = remesh_state.remap;
+  sum.remap -= changed;
   sum.max_mass_rescale = std::max(sum.max_mass_rescale, std::abs(report.mass_overlapped / report.mass_before - 1.0));
   sum.max_mass_error = std::max(sum.max_mass_error, std::abs(new_mass / old_mass - 1.0));
   sum.wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

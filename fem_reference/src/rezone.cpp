@@ -43,6 +43,8 @@
 //      the next half step starts from the rezoned state.
 #include "cs/fem/rezone.hpp"
 
+#include "cs/fem/remesh_geometry.hpp"
+
 #include "solver_state.hpp"
 
 #include "q1_element.hpp"
@@ -57,16 +59,7 @@ using internal::q1;
 // ---- geometry ---------------------------------------------------------------
 
 double polygon_volume(const Point2* p, int n, bool axisymmetric) {
-  // Green's theorem: 2A = Σ x_i × x_{i+1}, 6 ∫ r dA = Σ (r_i + r_{i+1}) (x_i × x_{i+1}).
-  double twice_area = 0.0, six_moment = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Point2& u = p[i];
-    const Point2& w = p[(i + 1) % n];
-    const double c = u[0] * w[1] - w[0] * u[1];
-    twice_area += c;
-    six_moment += (u[0] + w[0]) * c;
-  }
-  return axisymmetric ? internal::two_pi * six_moment / 6.0 : 0.5 * twice_area;
+  return polygon_moments(p, static_cast<std::size_t>(n), axisymmetric).volume;
 }
 
 double swept_volume(const Point2& a, const Point2& b, const Point2& a1, const Point2& b1,

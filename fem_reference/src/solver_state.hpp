@@ -158,10 +158,9 @@ struct RemeshState {
   std::array<std::vector<double>, 2> initial_cell_size;
   std::array<double, 2> initial_size{0.0, 0.0};  // the mean
   std::array<double, 2> dt_born{0.0, 0.0};       // each body's smallest element step when its mesh was made
-  double remap = 0.0;            // the ledger's sink, cumulative
   double absorbed_gone = 0.0;    // node_absorbed of the nodes a remesh replaced
   double reweighted_gone = 0.0;  // el_reweighted of the elements it replaced
-  RemeshSummary summary;
+  RemeshSummary summary;         // summary.remap is the ledger's sink
 };
 
 }  // namespace internal
@@ -284,6 +283,9 @@ struct ExplicitSolver::Impl {
   /// false, with the failure set, when a remesh failed.
   bool remesh(double& dt_stable);
   bool remesh_due(int body) const;
+  /// Element e's stable step below dt_share × its body's smallest when its
+  /// mesh was made, or its shape quality below quality_share × its own then.
+  bool crushed(std::size_t e, double dt_share, double quality_share) const;
   /// A new mesh of body `body`, of the patch of it round the other body
   /// (the substrate's impact zone) or of all of it (remesh_body.cpp).
   void remesh_body(int body, bool patch);

@@ -6,6 +6,9 @@
 #include "cs/deck/case_deck.hpp"
 #include "cs/fem/explicit_solver.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace cs::test {
 
 inline fem::Problem fem_seed_impact(deck::Geometry geometry, double velocity, int resolution) {
@@ -18,6 +21,26 @@ inline fem::Problem fem_seed_impact(deck::Geometry geometry, double velocity, in
   fem::Problem p = fem::make_problem(c, req);
   p.threads = 1;
   return p;
+}
+
+/// A particle in free flight at `velocity` over a substrate at rest: the
+/// largest departure of a node's velocity from that [m/s] (a remap of a
+/// uniform state must keep it).
+inline double largest_flight_velocity_error(const fem::ExplicitSolver& s, double velocity) {
+  double worst = 0.0;
+  for (std::size_t n = 0; n < s.n_nodes(); ++n) {
+    const auto v = s.node_velocity(n);
+    const double target = v[1] < -0.5 * velocity ? -velocity : 0.0;  // particle or substrate
+    worst = std::max({worst, std::abs(v[0]), std::abs(v[1] - target)});
+  }
+  return worst;
+}
+
+/// The largest |mean pressure| of an element [Pa].
+inline double largest_pressure(const fem::ExplicitSolver& s) {
+  double worst = 0.0;
+  for (std::size_t e = 0; e < s.n_elements(); ++e) worst = std::max(worst, std::abs(s.element_pressure(e)));
+  return worst;
 }
 
 }  // namespace cs::test

@@ -40,16 +40,10 @@ TEST(FemRezone, KeepsAFlyingParticleUniform) {
   const long long moves = s.rezone_now();
   EXPECT_GT(moves, 20);  // 42: the moves that would worsen an element are refused
   EXPECT_NEAR(s.body_mass(0), m0, 1e-14 * m0);
-  double worst_dv = 0.0;
-  for (std::size_t n = 0; n < s.n_nodes(); ++n) {
-    const auto v = s.node_velocity(n);
-    const double target = v[1] < -350.0 ? -700.0 : 0.0;  // particle or substrate
-    worst_dv = std::max({worst_dv, std::abs(v[0]), std::abs(v[1] - target)});
-  }
+  const double worst_dv = cs::test::largest_flight_velocity_error(s, 700.0);
   EXPECT_LT(worst_dv, 1e-10);  // [m/s], of 700
   ASSERT_TRUE(s.step()) << s.failure();
-  double worst_p = 0.0;
-  for (std::size_t e = 0; e < s.n_elements(); ++e) worst_p = std::max(worst_p, std::abs(s.element_pressure(e)));
+  const double worst_p = cs::test::largest_pressure(s);
   std::printf("%lld moves; largest |v - v0| %.2g m/s, |p| %.2g Pa after a step\n", moves, worst_dv, worst_p);
   EXPECT_LT(worst_p, 1e3);  // [Pa]: round-off of a density kept to ~1e-14
 }

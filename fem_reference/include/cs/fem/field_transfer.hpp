@@ -70,6 +70,8 @@ public:
   /// to the distance. Both are exact for a linear field. False when no cell
   /// lies within a few sizes.
   bool locate(const Point2& p, std::size_t& cell, std::array<double, 4>& weights, double& outside) const;
+  /// The cells whose bounding boxes meet {xmin, ymin, xmax, ymax}, ascending.
+  void cells_meeting(const std::array<double, 4>& box, std::vector<std::size_t>& out) const;
 
 private:
   const RemapMesh& mesh_;

@@ -20,7 +20,8 @@ namespace cs::fem {
 
 /// ∫ dV over a simple polygon of n vertices, signed (positive for a
 /// counter-clockwise polygon): its area, or in axisymmetry (x = r) the
-/// volume 2π ∫ r dA it sweeps round the axis (Pappus).
+/// volume 2π ∫ r dA it sweeps round the axis (Pappus); polygon_moments'
+/// volume (cs/fem/remesh_geometry.hpp).
 double polygon_volume(const Point2* p, int n, bool axisymmetric);
 
 /// The signed volume the face a → b sweeps as it moves to a1 → b1: what the
